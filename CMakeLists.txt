@@ -1,0 +1,116 @@
+cmake_minimum_required(VERSION 3.13)
+project(PeelAway VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(PEELAWAY_WRAP_PYTHON "Build the peelaway Python package" ON)
+option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples and benchmarks" ON)
+
+# Debian's VTK links some components against MPI; find it first so that the
+# imported targets resolve.
+find_package(MPI COMPONENTS C QUIET)
+set(peelaway_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonTransforms ImagingCore IOImage
+  RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
+  InteractionStyle InteractionWidgets TestingCore TestingRendering)
+if (PEELAWAY_WRAP_PYTHON)
+  list(APPEND peelaway_vtk_components Python WrappingPythonCore)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${peelaway_vtk_components})
+find_package(glm REQUIRED)
+
+# VTK 9.1 needs this for implementable modules (OpenGL rendering factories).
+set_property(GLOBAL PROPERTY _vtk_module_autoinit_include "\"vtkAutoInit.h\"")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# Baselines are plain PNG files in the source tree.
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+set(PEELAWAY_TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${PEELAWAY_TEST_OUTPUT_DIRECTORY}")
+
+set(peelaway_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/PeelAway")
+if (PEELAWAY_WRAP_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  vtk_module_python_default_destination(peelaway_python_destination)
+  # The interpreter that tests and examples use must be the one VTK's Python
+  # modules were built for (Debian: /usr/bin/python3), not whichever comes
+  # first on PATH.
+  set(PEELAWAY_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
+    "Python interpreter that has VTK's vtkmodules")
+endif ()
+
+if (PEELAWAY_WRAP_PYTHON)
+  # vtk_add_test_python() runs this instead of vtkpython (Debian has none).
+  set(_vtk_testing_python_exe "${PEELAWAY_PYTHON_EXECUTABLE}")
+  set(_vtk_test_python_args
+    "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Python/peelaway_test_driver.py"
+    --package-path "${CMAKE_BINARY_DIR}/${peelaway_python_destination}")
+endif ()
+
+vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_scan(
+  MODULE_FILES        ${peelaway_module_files}
+  REQUEST_MODULES     PeelAway::Filters
+  PROVIDES_MODULES    peelaway_modules
+  ENABLE_TESTS        "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES             ${peelaway_modules}
+  INSTALL_EXPORT      PeelAway
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PeelAway"
+  CMAKE_DESTINATION   "${peelaway_cmake_destination}"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/PeelAway"
+  HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/PeelAway"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "1"
+  TEST_DIRECTORY_NAME "Testing"
+  TEST_DATA_TARGET    PeelAwayData
+  TEST_OUTPUT_DIRECTORY "${PEELAWAY_TEST_OUTPUT_DIRECTORY}")
+
+if (PEELAWAY_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${peelaway_modules}
+    TARGET              PeelAway::Python
+    WRAPPED_MODULES     peelaway_wrapped_modules
+    INSTALL_EXPORT      PeelAwayPython
+    PYTHON_PACKAGE      "peelaway"
+    MODULE_DESTINATION  "${peelaway_python_destination}"
+    CMAKE_DESTINATION   "${peelaway_cmake_destination}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    BUILD_STATIC        OFF)
+  add_subdirectory(Module)
+endif ()
+
+if (BUILD_TESTING)
+  ExternalData_add_target(PeelAwayData)
+endif ()
+
+if (PEELAWAY_BUILD_EXAMPLES)
+  add_subdirectory(Testing/Benchmarks)
+endif ()
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(CMake/PeelAwayConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/PeelAwayConfig.cmake"
+  INSTALL_DESTINATION "${peelaway_cmake_destination}")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/PeelAwayConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/PeelAwayConfig.cmake"
+  "${CMAKE_BINARY_DIR}/PeelAwayConfigVersion.cmake"
+  DESTINATION "${peelaway_cmake_destination}")
+install(EXPORT PeelAway NAMESPACE PeelAway:: FILE PeelAwayTargets.cmake
+  DESTINATION "${peelaway_cmake_destination}")

@@ -1,0 +1,9 @@
+set(classes
+  vtkPeelPhantomSource
+  vtkPeelTemplateSource)
+
+vtk_module_add_module(PeelAway::Filters
+  CLASSES ${classes}
+  NOWRAP_HEADERS vtkPeelMath.h)
+# vtkPeelMath.h is a public, VTK-free header built on GLM.
+vtk_module_link(PeelAway::Filters PUBLIC glm::glm)
