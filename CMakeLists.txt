@@ -17,9 +17,13 @@ option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples and benchmarks" ON)
 # Debian's VTK links some components against MPI; find it first so that the
 # imported targets resolve.
 find_package(MPI COMPONENTS C QUIET)
-set(peelaway_vtk_components
+# The VTK modules the PeelAway libraries link (exported to PeelAwayConfig)
+# and those only the tests, examples and wrapping need.
+set(peelaway_vtk_runtime_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  CommonTransforms ImagingCore IOImage
+  CommonTransforms)
+set(peelaway_vtk_components ${peelaway_vtk_runtime_components}
+  ImagingCore IOImage
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   InteractionStyle InteractionWidgets TestingCore TestingRendering)
 if (PEELAWAY_WRAP_PYTHON)
@@ -103,6 +107,7 @@ if (PEELAWAY_BUILD_EXAMPLES)
 endif ()
 
 include(CMakePackageConfigHelpers)
+string(REPLACE ";" " " PEELAWAY_VTK_RUNTIME_COMPONENTS "${peelaway_vtk_runtime_components}")
 configure_package_config_file(CMake/PeelAwayConfig.cmake.in
   "${CMAKE_BINARY_DIR}/PeelAwayConfig.cmake"
   INSTALL_DESTINATION "${peelaway_cmake_destination}")
@@ -112,5 +117,15 @@ install(FILES
   "${CMAKE_BINARY_DIR}/PeelAwayConfig.cmake"
   "${CMAKE_BINARY_DIR}/PeelAwayConfigVersion.cmake"
   DESTINATION "${peelaway_cmake_destination}")
-install(EXPORT PeelAway NAMESPACE PeelAway:: FILE PeelAwayTargets.cmake
-  DESTINATION "${peelaway_cmake_destination}")
+
+if (BUILD_TESTING)
+  # The install tree works for a downstream find_package(PeelAway) project.
+  add_test(NAME PeelAway-InstallTree
+    COMMAND "${CMAKE_COMMAND}"
+      "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+      "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
+      "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/InstallTree"
+      "-DPYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
+      -P "${CMAKE_SOURCE_DIR}/Testing/InstallTree.cmake")
+  set_tests_properties(PeelAway-InstallTree PROPERTIES TIMEOUT 600)
+endif ()

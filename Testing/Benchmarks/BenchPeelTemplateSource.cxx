@@ -36,8 +36,8 @@ int main(int argc, char* argv[])
     std::sort(times.begin(), times.end());
     const double median = times[times.size() / 2];
     const double points = static_cast<double>(resolution) * resolution * resolution;
-    std::printf("%10d %12.3f %12.3f %12.1f\n", resolution, median, times.front(),
-      points / (median * 1e3));
+    std::printf(
+      "%10d %12.3f %12.3f %12.1f\n", resolution, median, times.front(), points / (median * 1e3));
   }
   return 0;
 }

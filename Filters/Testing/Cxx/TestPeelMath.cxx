@@ -68,9 +68,8 @@ int TestPeelMath(int, char*[])
   Check(!InFlap(glm::dvec3(0.5, 1.5, 0.5)), "flap is bounded by the box");
 
   // The four regions at 90 degrees (s = (z, y, -x)).
-  auto region = [&](double x, double y, double z, bool thesis = false) {
-    return EvaluateRigidPeel(glm::dvec3(x, y, z), a90, thesis).Area;
-  };
+  auto region = [&](double x, double y, double z, bool thesis = false)
+  { return EvaluateRigidPeel(glm::dvec3(x, y, z), a90, thesis).Area; };
   Check(region(0.5, 0, 0.5) == Vacated, "90: (0.5,0,0.5) source (0.5,0,-0.5) -> vacated");
   Check(region(-0.5, 0, 0.5) == FlapOver, "90: (-0.5,0,0.5) source (0.5,0,0.5) -> flap over");
   Check(region(-0.5, 0, 0.5, true) == Flap, "thesis regions write 3 as 1");

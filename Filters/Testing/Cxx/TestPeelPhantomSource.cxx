@@ -46,8 +46,7 @@ void CheckPhantom(int nx, int ny, int nz, double sx, double sy, double sz)
   density->GetSpacing(spacing);
   Check(spacing[0] == sx && spacing[1] == sy && spacing[2] == sz, "spacing");
   Check(density->GetScalarType() == VTK_UNSIGNED_CHAR, "density is unsigned char");
-  Check(vtkUnsignedCharArray::SafeDownCast(density->GetPointData()->GetArray("Density")) !=
-      nullptr,
+  Check(vtkUnsignedCharArray::SafeDownCast(density->GetPointData()->GetArray("Density")) != nullptr,
     "density array named Density");
   Check(vtkUnsignedCharArray::SafeDownCast(labels->GetPointData()->GetArray("Labels")) != nullptr,
     "label array named Labels");

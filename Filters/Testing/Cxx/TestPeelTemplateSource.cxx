@@ -27,7 +27,8 @@ void Fail(const char* what)
 // Region of a point, written out from the specification's words.
 int ExpectedRegion(const double u[3], const double s[3])
 {
-  auto inFlap = [](const double p[3]) {
+  auto inFlap = [](const double p[3])
+  {
     return std::abs(p[0]) <= 1 && std::abs(p[1]) <= 1 && std::abs(p[2]) <= 1 && p[0] > 0 &&
       p[2] > 0;
   };
@@ -65,8 +66,7 @@ void CheckTemplate(int rx, int ry, int rz, double angle, bool thesis)
       Fail("origin -1, spacing 2/(res-1)");
     }
   }
-  auto* values =
-    vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("PeelTemplate"));
+  auto* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("PeelTemplate"));
   if (!values || values->GetNumberOfComponents() != 4 ||
     values->GetNumberOfTuples() != static_cast<vtkIdType>(rx) * ry * rz ||
     image->GetPointData()->GetScalars() != values)
@@ -117,8 +117,8 @@ void CheckTemplate(int rx, int ry, int rz, double angle, bool thesis)
         }
         if (tuple[3] != static_cast<float>(expected))
         {
-          std::cerr << "region at (" << u[0] << ", " << u[1] << ", " << u[2] << ") is "
-                    << tuple[3] << ", expected " << expected << " (angle " << angle << ")\n";
+          std::cerr << "region at (" << u[0] << ", " << u[1] << ", " << u[2] << ") is " << tuple[3]
+                    << ", expected " << expected << " (angle " << angle << ")\n";
           Fail("region equals the direct evaluation");
           return;
         }

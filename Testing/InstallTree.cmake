@@ -1,0 +1,31 @@
+# Installs the build into a fresh prefix and builds Examples/Cxx against it
+# with find_package(PeelAway), then runs it; also imports the installed
+# Python package. Run by ctest as `cmake -P` with BUILD_DIR, SOURCE_DIR,
+# WORK_DIR and PYTHON set.
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif ()
+  message(STATUS "${out}")
+endfunction()
+
+run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
+run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/Examples/Cxx" -B "${WORK_DIR}/example"
+  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+run("${CMAKE_COMMAND}" --build "${WORK_DIR}/example" -j 2)
+run("${WORK_DIR}/example/PeelTemplateInfo" 90)
+
+file(GLOB_RECURSE init "${prefix}/__init__.py")
+list(FILTER init INCLUDE REGEX "/peelaway/__init__\\.py$")
+if (NOT init)
+  message(FATAL_ERROR "the installed tree has no peelaway package")
+endif ()
+list(GET init 0 init)
+get_filename_component(package_dir "${init}" DIRECTORY)
+get_filename_component(site_dir "${package_dir}" DIRECTORY)
+run("${CMAKE_COMMAND}" -E env "PYTHONPATH=${site_dir}" "${PYTHON}" -c
+  "import peelaway, sys; t = peelaway.vtkPeelTemplateSource(); t.Update(); assert t.GetOutput().GetNumberOfPoints() == 64**3; assert '${prefix}' in peelaway.__file__")
