@@ -1,4 +1,6 @@
 set(classes
+  vtkPeel
+  vtkPeelDeformFilter
   vtkPeelPhantomSource
   vtkPeelTemplateSource)
 

@@ -145,6 +145,211 @@ TemplateSample<T> EvaluateRigidPeel(
   return sample;
 }
 
+
+/**
+ * The view-dependent frame of an explore-mode peel (DESIGN.md §3.4).
+ * surfacePoint p0 and outward unit normal n are in data space, viewVector is
+ * the unit vector from p0 toward the eye (parallel projection: minus the
+ * direction of projection), depth d puts the cut plane below the surface,
+ * halfExtents scale the template axes. previousX is the x axis of the last
+ * frame (or zero): it is kept, re-projected, when the view runs along the
+ * normal so that the peel never flips.
+ *
+ * Returns M, the template-to-data matrix: columns sx*x, sy*y, sz*z and the
+ * centre c = p0 - d*n, with x = t/|t|, t = v - (v.n)n, z = n, y = z cross x.
+ */
+inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::dvec3& normal,
+  double depth, const glm::dvec3& halfExtents, const glm::dvec3& viewVector,
+  const glm::dvec3& previousX, glm::dvec3* xAxisOut = nullptr)
+{
+  const glm::dvec3 z = glm::normalize(normal);
+  // Below this |t| the view is taken to run along the normal.
+  const double parallelTolerance = 1e-6;
+  glm::dvec3 t = viewVector - glm::dot(viewVector, z) * z;
+  if (!(glm::length(t) > parallelTolerance))
+  {
+    t = previousX - glm::dot(previousX, z) * z;
+  }
+  if (!(glm::length(t) > parallelTolerance))
+  {
+    // No usable history: any direction perpendicular to the normal, chosen
+    // from the coordinate axis least aligned with it.
+    const glm::dvec3 a = glm::abs(z);
+    const glm::dvec3 e = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1, 0, 0)
+                                                    : (a.y <= a.z ? glm::dvec3(0, 1, 0)
+                                                                  : glm::dvec3(0, 0, 1));
+    t = e - glm::dot(e, z) * z;
+  }
+  const glm::dvec3 x = glm::normalize(t);
+  const glm::dvec3 y = glm::cross(z, x);
+  if (xAxisOut)
+  {
+    *xAxisOut = x;
+  }
+  const glm::dvec3 c = surfacePoint - depth * z;
+  return glm::dmat4(glm::dvec4(halfExtents.x * x, 0.0), glm::dvec4(halfExtents.y * y, 0.0),
+    glm::dvec4(halfExtents.z * z, 0.0), glm::dvec4(c, 1.0));
+}
+
+/// True when every entry of the matrix is finite and its 3x3 part is
+/// invertible (a usable template matrix).
+inline bool IsUsableTemplateMatrix(const glm::dmat4& m)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!std::isfinite(m[c][r]))
+      {
+        return false;
+      }
+    }
+  }
+  const glm::dmat3 a(m);
+  const double scale = glm::length(a[0]) * glm::length(a[1]) * glm::length(a[2]);
+  const double det = glm::determinant(a);
+  return scale > 0.0 && std::isfinite(scale) && std::abs(det) > 1e-12 * scale;
+}
+
+/**
+ * A point-centred template grid of n points per axis spanning [-1, 1]:
+ * continuous grid index of template point u (0 at -1, n-1 at +1).
+ */
+template <typename T>
+glm::tvec3<T> TemplateGridIndex(const glm::tvec3<T>& u, const glm::ivec3& n)
+{
+  return (u + T(1)) * T(0.5) * (glm::tvec3<T>(n) - T(1));
+}
+
+/**
+ * What a template-aware sample reads (DESIGN.md §3.3), decided from the
+ * template at u' = M^-1 p.
+ */
+enum class SampleSource : int
+{
+  Direct = 0,    ///< f(p): outside the box or untouched
+  Displaced = 1, ///< f(p_s): flap material
+  Empty = 2,     ///< the cut: transparent, reads as the empty value
+  Layered = 3    ///< region 3: f(p_s) where it is visible, else f(p)
+};
+
+/// The source decision for region A (nearest) of the template.
+inline SampleSource SourceForRegion(int region)
+{
+  switch (region)
+  {
+    case Flap:
+      return SampleSource::Displaced;
+    case Vacated:
+      return SampleSource::Empty;
+    case FlapOver:
+      return SampleSource::Layered;
+    default:
+      return SampleSource::Direct;
+  }
+}
+
+/**
+ * A template on the CPU: n points per axis of (D, A), x fastest, spanning
+ * [-1, 1]^3 (the layout of vtkPeelTemplateSource's output).
+ */
+struct TemplateGrid
+{
+  const float* Values = nullptr;
+  glm::ivec3 Size = glm::ivec3(0);
+};
+
+/**
+ * Reads the template at u' (inside the box): D trilinearly interpolated, A
+ * from the nearest grid point, as the shader does (D is smooth, A is a
+ * category and must never be blended).
+ */
+inline void FetchTemplate(
+  const TemplateGrid& grid, const glm::dvec3& u, glm::dvec3& displacement, int& region)
+{
+  const glm::dvec3 g = glm::clamp(
+    TemplateGridIndex(u, grid.Size), glm::dvec3(0.0), glm::dvec3(grid.Size - 1));
+  const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), grid.Size - 2);
+  const glm::dvec3 f = g - glm::dvec3(i0);
+  auto at = [&](int i, int j, int k) {
+    return grid.Values +
+      4 * (static_cast<long long>(i) +
+            grid.Size.x * (static_cast<long long>(j) + static_cast<long long>(grid.Size.y) * k));
+  };
+  displacement = glm::dvec3(0.0);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+    const double w = (di ? f.x : 1.0 - f.x) * (dj ? f.y : 1.0 - f.y) * (dk ? f.z : 1.0 - f.z);
+    const float* v = at(i0.x + di, i0.y + dj, i0.z + dk);
+    displacement += w * glm::dvec3(v[0], v[1], v[2]);
+  }
+  const glm::ivec3 nearest = glm::clamp(glm::ivec3(glm::floor(g + 0.5)), glm::ivec3(0), grid.Size - 1);
+  region = static_cast<int>(at(nearest.x, nearest.y, nearest.z)[3] + 0.5f);
+}
+
+/**
+ * The template-aware sampling function f'(p) of DESIGN.md §3.3, on the CPU.
+ * volume(p) returns f at data point p and whether p is inside the volume;
+ * visible(value) says whether the transfer function gives value opacity
+ * (region 3). Empty samples return emptyValue and set *source to Empty.
+ */
+template <typename VolumeFetch, typename Visible>
+double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
+  const glm::dmat4& templateToData, const TemplateGrid& grid, double emptyValue,
+  const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr)
+{
+  SampleSource kind = SampleSource::Direct;
+  double value = emptyValue;
+  // f outside the volume is empty.
+  auto read = [&](const glm::dvec3& q, SampleSource as) {
+    double v;
+    if (volume(q, v))
+    {
+      kind = as;
+      value = v;
+    }
+    else
+    {
+      kind = SampleSource::Empty;
+      value = emptyValue;
+    }
+  };
+  const glm::dvec3 u = glm::dvec3(dataToTemplate * glm::dvec4(p, 1.0));
+  SampleSource rule = SampleSource::Direct;
+  glm::dvec3 displacement(0.0);
+  if (InBox(u))
+  {
+    int region;
+    FetchTemplate(grid, u, displacement, region);
+    rule = SourceForRegion(region);
+  }
+  switch (rule)
+  {
+    case SampleSource::Direct:
+      read(p, SampleSource::Direct);
+      break;
+    case SampleSource::Empty:
+      kind = SampleSource::Empty;
+      value = emptyValue;
+      break;
+    case SampleSource::Displaced:
+    case SampleSource::Layered:
+      read(glm::dvec3(templateToData * glm::dvec4(u + displacement, 1.0)), SampleSource::Displaced);
+      // Region 3: the flap only where it is visible, else what lies below.
+      if (rule == SampleSource::Layered && (kind == SampleSource::Empty || !visible(value)))
+      {
+        read(p, SampleSource::Direct);
+      }
+      break;
+  }
+  if (source)
+  {
+    *source = kind;
+  }
+  return value;
+}
+
 } // namespace vtkPeelMath
 
 #endif

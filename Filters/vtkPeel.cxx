@@ -1,0 +1,305 @@
+#include "vtkPeel.h"
+
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeelMath.h"
+#include "vtkPeelTemplateSource.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPeel);
+
+namespace
+{
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c);
+    }
+  }
+  return g;
+}
+
+void FromGlm(const glm::dmat4& g, vtkMatrix4x4* m)
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      m->SetElement(r, c, g[c][r]);
+    }
+  }
+}
+
+bool AllFinite(double x, double y, double z)
+{
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPeel::vtkPeel()
+  : SurfacePoint{ 0.0, 0.0, 0.0 }
+  , Normal{ 0.0, 0.0, 1.0 }
+  , HalfExtents{ 10.0, 10.0, 10.0 }
+  , Depth(5.0)
+  , OrientationMode(ViewDependent)
+  , PreviousXAxis{ 0.0, 0.0, 0.0 }
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPeel::~vtkPeel() = default;
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetAngle(double degrees)
+{
+  if (std::isnan(degrees))
+  {
+    vtkErrorMacro("The peel angle must be a number of degrees in [0, 180]; got NaN.");
+    return;
+  }
+  const vtkMTimeType before = this->TemplateSource->GetMTime();
+  this->TemplateSource->SetAngle(degrees);
+  if (this->TemplateSource->GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkPeel::GetAngle()
+{
+  return this->TemplateSource->GetAngle();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetTemplateResolution(int rx, int ry, int rz)
+{
+  const vtkMTimeType before = this->TemplateSource->GetMTime();
+  this->TemplateSource->SetResolution(rx, ry, rz);
+  if (this->TemplateSource->GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int* vtkPeel::GetTemplateResolution()
+{
+  return this->TemplateSource->GetResolution();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetThesisRegions(bool thesis)
+{
+  if (thesis != this->TemplateSource->GetThesisRegions())
+  {
+    this->TemplateSource->SetThesisRegions(thesis);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeel::GetThesisRegions()
+{
+  return this->TemplateSource->GetThesisRegions();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetSurfacePoint(double x, double y, double z)
+{
+  if (!AllFinite(x, y, z))
+  {
+    vtkErrorMacro("The surface point must be finite; got (" << x << ", " << y << ", " << z << ").");
+    return;
+  }
+  if (x != this->SurfacePoint[0] || y != this->SurfacePoint[1] || z != this->SurfacePoint[2])
+  {
+    this->SurfacePoint[0] = x;
+    this->SurfacePoint[1] = y;
+    this->SurfacePoint[2] = z;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetNormal(double x, double y, double z)
+{
+  const double length = std::sqrt(x * x + y * y + z * z);
+  if (!AllFinite(x, y, z) || !(length > 0.0) || !std::isfinite(length))
+  {
+    vtkErrorMacro(
+      "The normal must be finite and non-zero; got (" << x << ", " << y << ", " << z << ").");
+    return;
+  }
+  const double n[3] = { x / length, y / length, z / length };
+  if (!std::equal(n, n + 3, this->Normal))
+  {
+    std::copy(n, n + 3, this->Normal);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetHalfExtents(double sx, double sy, double sz)
+{
+  if (!AllFinite(sx, sy, sz) || !(sx > 0.0) || !(sy > 0.0) || !(sz > 0.0))
+  {
+    vtkErrorMacro("Half extents must be positive and finite; got (" << sx << ", " << sy << ", "
+                                                                    << sz << ").");
+    return;
+  }
+  if (sx != this->HalfExtents[0] || sy != this->HalfExtents[1] || sz != this->HalfExtents[2])
+  {
+    this->HalfExtents[0] = sx;
+    this->HalfExtents[1] = sy;
+    this->HalfExtents[2] = sz;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetDepth(double depth)
+{
+  if (!std::isfinite(depth))
+  {
+    vtkErrorMacro("The depth must be finite; got " << depth << ".");
+    return;
+  }
+  if (depth != this->Depth)
+  {
+    this->Depth = depth;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPeel::GetOrientationModeAsString()
+{
+  return this->OrientationMode == Fixed ? "Fixed" : "ViewDependent";
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetTemplateMatrix(vtkMatrix4x4* matrix)
+{
+  if (!matrix)
+  {
+    vtkErrorMacro("SetTemplateMatrix needs a matrix; got nullptr.");
+    return;
+  }
+  if (!vtkPeelMath::IsUsableTemplateMatrix(ToGlm(matrix)))
+  {
+    vtkErrorMacro("The template matrix must be finite and invertible; it was rejected.");
+    return;
+  }
+  this->FixedMatrix->DeepCopy(matrix);
+  if (this->OrientationMode == Fixed)
+  {
+    this->CurrentMatrix->DeepCopy(matrix);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkMatrix4x4* vtkPeel::GetTemplateMatrix()
+{
+  return this->CurrentMatrix;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeel::UpdateTemplateMatrix(const double viewVector[3])
+{
+  if (this->OrientationMode == Fixed)
+  {
+    if (!vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->FixedMatrix)))
+    {
+      return false;
+    }
+    this->CurrentMatrix->DeepCopy(this->FixedMatrix);
+    return true;
+  }
+  const glm::dvec3 v(viewVector[0], viewVector[1], viewVector[2]);
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+  {
+    return false;
+  }
+  glm::dvec3 x;
+  const glm::dmat4 m = vtkPeelMath::ViewDependentFrame(
+    glm::dvec3(this->SurfacePoint[0], this->SurfacePoint[1], this->SurfacePoint[2]),
+    glm::dvec3(this->Normal[0], this->Normal[1], this->Normal[2]), this->Depth,
+    glm::dvec3(this->HalfExtents[0], this->HalfExtents[1], this->HalfExtents[2]), v,
+    glm::dvec3(this->PreviousXAxis[0], this->PreviousXAxis[1], this->PreviousXAxis[2]), &x);
+  if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+  {
+    return false;
+  }
+  // The frame changes every time the camera moves: that is not a change of
+  // the peel's description, so it does not call Modified().
+  FromGlm(m, this->CurrentMatrix);
+  this->PreviousXAxis[0] = x.x;
+  this->PreviousXAxis[1] = x.y;
+  this->PreviousXAxis[2] = x.z;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkPeel::GetTemplate()
+{
+  this->TemplateSource->Update();
+  return this->TemplateSource->GetOutput();
+}
+
+//------------------------------------------------------------------------------
+vtkPeelTemplateSource* vtkPeel::GetTemplateSource()
+{
+  return this->TemplateSource;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::GetTemplateBounds(double bounds[6])
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = VTK_DOUBLE_MAX;
+    bounds[2 * axis + 1] = -VTK_DOUBLE_MAX;
+  }
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double u[4] = { (corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
+      (corner & 4) ? 1.0 : -1.0, 1.0 };
+    double p[4];
+    this->CurrentMatrix->MultiplyPoint(u, p);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], p[axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], p[axis]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Angle: " << this->GetAngle() << "\n";
+  const int* r = this->TemplateSource->GetResolution();
+  os << indent << "TemplateResolution: (" << r[0] << ", " << r[1] << ", " << r[2] << ")\n";
+  os << indent << "ThesisRegions: " << (this->GetThesisRegions() ? "On" : "Off") << "\n";
+  os << indent << "SurfacePoint: (" << this->SurfacePoint[0] << ", " << this->SurfacePoint[1]
+     << ", " << this->SurfacePoint[2] << ")\n";
+  os << indent << "Normal: (" << this->Normal[0] << ", " << this->Normal[1] << ", "
+     << this->Normal[2] << ")\n";
+  os << indent << "HalfExtents: (" << this->HalfExtents[0] << ", " << this->HalfExtents[1] << ", "
+     << this->HalfExtents[2] << ")\n";
+  os << indent << "Depth: " << this->Depth << "\n";
+  os << indent << "OrientationMode: " << this->GetOrientationModeAsString() << "\n";
+  os << indent << "TemplateMatrix:\n";
+  this->CurrentMatrix->PrintSelf(os, indent.GetNextIndent());
+}

@@ -1,0 +1,181 @@
+/**
+ * @class   vtkPeel
+ * @brief   one peel: its template, placement and orientation
+ *
+ * vtkPeel describes one view-dependent peel-away and is usable without
+ * OpenGL. It owns a vtkPeelTemplateSource (regenerated when the angle or the
+ * resolution changes) and computes the template matrix M, which maps
+ * template space [-1, 1]^3 to the volume's data space.
+ *
+ * In ViewDependent mode (the default) M is computed for each view from the
+ * surface point p0, the outward normal n, the depth d of the cut below the
+ * surface and the half extents, so that the flap always bends away from the
+ * viewer (DESIGN.md §3.4): x = the view vector projected onto the surface,
+ * z = n, centre p0 - d n. When the view runs along the normal the previous x
+ * axis is kept. In Fixed mode M is the matrix given to SetTemplateMatrix.
+ *
+ * vtkPeelVolumeMapper calls UpdateTemplateMatrix with the camera's view
+ * vector each render; GetTemplateMatrix returns the matrix of the last one.
+ *
+ * @sa
+ * vtkPeelTemplateSource vtkPeelVolumeMapper vtkPeelDeformFilter
+ */
+
+#ifndef vtkPeel_h
+#define vtkPeel_h
+
+#include "PeelAwayFiltersModule.h" // For export macro
+#include "vtkNew.h"                // For vtkNew
+#include "vtkObject.h"
+
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkPeelTemplateSource;
+
+class PEELAWAYFILTERS_EXPORT vtkPeel : public vtkObject
+{
+public:
+  static vtkPeel* New();
+  vtkTypeMacro(vtkPeel, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OrientationModes
+  {
+    ViewDependent = 0,
+    Fixed = 1
+  };
+
+  ///@{
+  /**
+   * Peel angle in degrees, forwarded to the template source. Default 90;
+   * clamped to [0, 180]; NaN is rejected with an error.
+   */
+  void SetAngle(double degrees);
+  double GetAngle();
+  ///@}
+
+  ///@{
+  /**
+   * Resolution of the template grid. Default 64 x 64 x 64; clamped to
+   * [2, 512] per axis.
+   */
+  void SetTemplateResolution(int rx, int ry, int rz);
+  int* GetTemplateResolution() VTK_SIZEHINT(3);
+  ///@}
+
+  ///@{
+  /**
+   * Write region 3 as 1 (the thesis's regions). Default off.
+   */
+  void SetThesisRegions(bool thesis);
+  bool GetThesisRegions();
+  ///@}
+
+  ///@{
+  /**
+   * The clicked surface point p0 in data space. Default (0, 0, 0). Non-finite
+   * values are rejected with an error.
+   */
+  void SetSurfacePoint(double x, double y, double z);
+  void SetSurfacePoint(const double p[3]) { this->SetSurfacePoint(p[0], p[1], p[2]); }
+  vtkGetVector3Macro(SurfacePoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Outward surface normal at p0 (data space); normalised when set. Default
+   * (0, 0, 1). A zero or non-finite normal is rejected with an error.
+   */
+  void SetNormal(double x, double y, double z);
+  void SetNormal(const double n[3]) { this->SetNormal(n[0], n[1], n[2]); }
+  vtkGetVector3Macro(Normal, double);
+  ///@}
+
+  ///@{
+  /**
+   * Half extents (sx, sy, sz) of the template box in data units. Default
+   * (10, 10, 10). Each must be positive and finite; others are rejected with
+   * an error.
+   */
+  void SetHalfExtents(double sx, double sy, double sz);
+  void SetHalfExtents(const double s[3]) { this->SetHalfExtents(s[0], s[1], s[2]); }
+  vtkGetVector3Macro(HalfExtents, double);
+  ///@}
+
+  ///@{
+  /**
+   * Depth of the cut plane below the surface point, data units. Default 5.
+   * Must be finite.
+   */
+  void SetDepth(double depth);
+  vtkGetMacro(Depth, double);
+  ///@}
+
+  ///@{
+  /**
+   * How M is obtained: ViewDependent (default) or Fixed.
+   */
+  vtkSetClampMacro(OrientationMode, int, ViewDependent, Fixed);
+  vtkGetMacro(OrientationMode, int);
+  void SetOrientationModeToViewDependent() { this->SetOrientationMode(ViewDependent); }
+  void SetOrientationModeToFixed() { this->SetOrientationMode(Fixed); }
+  const char* GetOrientationModeAsString();
+  ///@}
+
+  /**
+   * The template-to-data matrix for Fixed mode (copied). It must be finite
+   * and invertible; otherwise it is rejected with an error.
+   */
+  void SetTemplateMatrix(vtkMatrix4x4* matrix);
+
+  /**
+   * The matrix used by the last UpdateTemplateMatrix (in Fixed mode: the
+   * matrix given to SetTemplateMatrix). Identity before the first update.
+   */
+  vtkMatrix4x4* GetTemplateMatrix();
+
+  /**
+   * Computes M for a view. viewVector is the unit vector from the surface
+   * point toward the eye in data space (parallel projection: minus the
+   * direction of projection). Ignored in Fixed mode. Returns false, leaving
+   * the matrix as it was, when the result would not be usable (non-finite
+   * input or a singular matrix).
+   */
+  bool UpdateTemplateMatrix(const double viewVector[3]);
+
+  /**
+   * The current template (updated on demand: regenerated only when the
+   * angle, the resolution or the regions changed).
+   */
+  vtkImageData* GetTemplate();
+
+  /// The template source this peel owns.
+  vtkPeelTemplateSource* GetTemplateSource();
+
+  /**
+   * The axis-aligned bounds (data space) of the template box under the
+   * current matrix.
+   */
+  void GetTemplateBounds(double bounds[6]);
+
+protected:
+  vtkPeel();
+  ~vtkPeel() override;
+
+  double SurfacePoint[3];
+  double Normal[3];
+  double HalfExtents[3];
+  double Depth;
+  int OrientationMode;
+
+private:
+  vtkPeel(const vtkPeel&) = delete;
+  void operator=(const vtkPeel&) = delete;
+
+  vtkNew<vtkPeelTemplateSource> TemplateSource;
+  vtkNew<vtkMatrix4x4> FixedMatrix;
+  vtkNew<vtkMatrix4x4> CurrentMatrix;
+  double PreviousXAxis[3];
+};
+
+#endif

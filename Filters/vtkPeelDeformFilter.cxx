@@ -1,0 +1,332 @@
+#include "vtkPeelDeformFilter.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeel.h"
+#include "vtkPeelMath.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkPeelDeformFilter);
+vtkCxxSetObjectMacro(vtkPeelDeformFilter, Peel, vtkPeel);
+vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
+
+namespace
+{
+glm::dmat4 ToGlm(vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c);
+    }
+  }
+  return g;
+}
+
+// Trilinear interpolation of one scalar component on an image's points;
+// false outside the image's (closed) extent.
+struct VolumeInterpolator
+{
+  const vtkDataArray* Scalars;
+  std::vector<double> Values;
+  int Extent[6];
+  glm::dvec3 Origin;
+  glm::dvec3 Spacing;
+
+  bool operator()(const glm::dvec3& p, double& value) const
+  {
+    const glm::dvec3 g = (p - this->Origin) / this->Spacing;
+    int i0[3];
+    double f[3];
+    int n[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const int lo = this->Extent[2 * axis], hi = this->Extent[2 * axis + 1];
+      n[axis] = hi - lo + 1;
+      if (!(g[axis] >= lo && g[axis] <= hi))
+      {
+        return false;
+      }
+      if (lo == hi)
+      {
+        i0[axis] = 0;
+        f[axis] = 0.0;
+        continue;
+      }
+      i0[axis] = std::min(static_cast<int>(std::floor(g[axis])) - lo, n[axis] - 2);
+      f[axis] = g[axis] - lo - i0[axis];
+    }
+    value = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+      double w = 1.0;
+      int idx[3];
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (n[axis] == 1 && d[axis])
+        {
+          w = 0.0;
+          break;
+        }
+        idx[axis] = i0[axis] + d[axis];
+        w *= d[axis] ? f[axis] : 1.0 - f[axis];
+      }
+      if (w != 0.0)
+      {
+        value += w *
+          this->Values[idx[0] + static_cast<size_t>(n[0]) * (idx[1] + static_cast<size_t>(n[1]) * idx[2])];
+      }
+    }
+    return true;
+  }
+};
+
+struct OutputWorker
+{
+  const VolumeInterpolator* Volume;
+  vtkPiecewiseFunction* Opacity;
+  bool HasPeel;
+  glm::dmat4 DataToTemplate;
+  glm::dmat4 TemplateToData;
+  vtkPeelMath::TemplateGrid Grid;
+  double EmptyValue;
+  float* Out;
+  int Extent[6];
+
+  void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
+  {
+    const vtkIdType nx = this->Extent[1] - this->Extent[0] + 1;
+    const vtkIdType ny = this->Extent[3] - this->Extent[2] + 1;
+    auto visible = [this](double v) { return !this->Opacity || this->Opacity->GetValue(v) > 0.0; };
+    for (vtkIdType row = rowBegin; row < rowEnd; ++row)
+    {
+      const int j = this->Extent[2] + static_cast<int>(row % ny);
+      const int k = this->Extent[4] + static_cast<int>(row / ny);
+      float* out = this->Out + row * nx;
+      for (int i = this->Extent[0]; i <= this->Extent[1]; ++i, ++out)
+      {
+        const glm::dvec3 p =
+          this->Volume->Origin + glm::dvec3(i, j, k) * this->Volume->Spacing;
+        double value = this->EmptyValue;
+        if (this->HasPeel)
+        {
+          value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
+            this->Grid, this->EmptyValue, *this->Volume, visible);
+        }
+        else if (!(*this->Volume)(p, value))
+        {
+          value = this->EmptyValue;
+        }
+        *out = static_cast<float>(value);
+      }
+    }
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+vtkPeelDeformFilter::vtkPeelDeformFilter()
+  : Peel(nullptr)
+  , ScalarOpacity(nullptr)
+  , EmptyValue(std::nan(""))
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPeelDeformFilter::~vtkPeelDeformFilter()
+{
+  this->SetPeel(nullptr);
+  this->SetScalarOpacity(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkPeelDeformFilter::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  if (this->Peel)
+  {
+    t = std::max({ t, this->Peel->GetMTime(), this->Peel->GetTemplateMatrix()->GetMTime() });
+  }
+  if (this->ScalarOpacity)
+  {
+    t = std::max(t, this->ScalarOpacity->GetMTime());
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6];
+  double origin[3], spacing[3];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  inInfo->Get(vtkDataObject::SPACING(), spacing);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
+    {
+      vtkErrorMacro("The input's spacing must be positive and finite; got ("
+        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
+      return 0;
+    }
+  }
+  if (this->Peel && vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->Peel->GetTemplateMatrix())))
+  {
+    // Grow the extent on the input's lattice to hold the template box.
+    double bounds[6];
+    this->Peel->GetTemplateBounds(bounds);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double lo = std::floor((bounds[2 * axis] - origin[axis]) / spacing[axis]);
+      const double hi = std::ceil((bounds[2 * axis + 1] - origin[axis]) / spacing[axis]);
+      // Keep the grown extent sane for absurd boxes: at most 4096 points
+      // beyond the input on each side.
+      extent[2 * axis] = static_cast<int>(std::max(
+        std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
+      extent[2 * axis + 1] = static_cast<int>(std::min(
+        std::max(hi, static_cast<double>(extent[2 * axis + 1])), extent[2 * axis + 1] + 4096.0));
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Displaced samples can come from anywhere in the input: ask for all of it.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  if (!scalars || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no point scalars to deform.");
+    return 0;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input scalars have " << scalars->GetNumberOfComponents()
+                                            << " components; the peel needs exactly one.");
+    return 0;
+  }
+
+  VolumeInterpolator volume;
+  volume.Scalars = scalars;
+  input->GetExtent(volume.Extent);
+  double origin[3], spacing[3];
+  input->GetOrigin(origin);
+  input->GetSpacing(spacing);
+  volume.Origin = glm::dvec3(origin[0], origin[1], origin[2]);
+  volume.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  volume.Values.resize(count);
+  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType id = 0; id < count; ++id)
+  {
+    const double v = scalars->GetComponent(id, 0);
+    volume.Values[id] = v;
+    if (std::isfinite(v))
+    {
+      range[0] = std::min(range[0], v);
+      range[1] = std::max(range[1], v);
+    }
+  }
+  const double empty =
+    std::isnan(this->EmptyValue) ? (range[0] <= range[1] ? range[0] : 0.0) : this->EmptyValue;
+
+  int extent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  output->SetExtent(extent);
+  output->SetOrigin(origin);
+  output->SetSpacing(spacing);
+  vtkNew<vtkFloatArray> values;
+  values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
+  values->SetNumberOfTuples(output->GetNumberOfPoints());
+  output->GetPointData()->SetScalars(values);
+
+  OutputWorker worker;
+  worker.Volume = &volume;
+  worker.Opacity = this->ScalarOpacity;
+  worker.EmptyValue = empty;
+  worker.Out = values->GetPointer(0);
+  std::copy(extent, extent + 6, worker.Extent);
+  worker.HasPeel = false;
+  vtkImageData* templ = nullptr;
+  if (this->Peel)
+  {
+    const glm::dmat4 m = ToGlm(this->Peel->GetTemplateMatrix());
+    templ = this->Peel->GetTemplate();
+    auto* data = templ ? vtkFloatArray::SafeDownCast(templ->GetPointData()->GetScalars()) : nullptr;
+    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+    {
+      vtkErrorMacro("The peel's template matrix is not finite and invertible; passing the "
+                    "input through without the peel.");
+    }
+    else if (!data || data->GetNumberOfComponents() != 4)
+    {
+      vtkErrorMacro("The peel's template has no 4-component float array; passing the input "
+                    "through without the peel.");
+    }
+    else
+    {
+      int dims[3];
+      templ->GetDimensions(dims);
+      worker.HasPeel = true;
+      worker.TemplateToData = m;
+      worker.DataToTemplate = glm::inverse(m);
+      worker.Grid.Values = data->GetPointer(0);
+      worker.Grid.Size = glm::ivec3(dims[0], dims[1], dims[2]);
+    }
+  }
+  const vtkIdType rows =
+    static_cast<vtkIdType>(extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  if (output->GetNumberOfPoints() > 0)
+  {
+    vtkSMPTools::For(0, rows, worker);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
+  os << indent << "EmptyValue: " << this->EmptyValue << "\n";
+}

@@ -1,0 +1,91 @@
+/**
+ * @class   vtkPeelDeformFilter
+ * @brief   applies a peel to a volume in object space, on the CPU
+ *
+ * vtkPeelDeformFilter resamples its input volume through the template of a
+ * vtkPeel with exactly the rules of the GPU mapper (DESIGN.md §3.3): for each
+ * output point p, u' = M^-1 p; outside the template box or in region 0 the
+ * output is f(p); region 2 (the cut) is empty; region 1 reads the source
+ * p_s = M(u' + D); region 3 reads p_s where the scalar opacity function gives
+ * it opacity (all of it when no function is set) and f(p) elsewhere. f is the
+ * trilinear interpolation of the input's first scalar component; f outside
+ * the input is empty. Empty points get the EmptyValue.
+ *
+ * The output lies on the input's lattice (same origin and spacing) with an
+ * extent grown to hold the template box, so flap material rotated outside
+ * the input's bounds is kept. The output scalars are float, named like the
+ * input's. The matrix used is the peel's current one (GetTemplateMatrix):
+ * the last view-dependent matrix, or the fixed matrix.
+ *
+ * This is the reference for the GPU mapper's image tests and the path for
+ * ParaView and distributed rendering. It is threaded with vtkSMPTools.
+ *
+ * @sa
+ * vtkPeel vtkPeelVolumeMapper vtkPeelTemplateSource
+ */
+
+#ifndef vtkPeelDeformFilter_h
+#define vtkPeelDeformFilter_h
+
+#include "PeelAwayFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class vtkPeel;
+class vtkPiecewiseFunction;
+
+class PEELAWAYFILTERS_EXPORT vtkPeelDeformFilter : public vtkImageAlgorithm
+{
+public:
+  static vtkPeelDeformFilter* New();
+  vtkTypeMacro(vtkPeelDeformFilter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The peel to apply. Without a peel the input is passed through unchanged
+   * (resampled to float).
+   */
+  virtual void SetPeel(vtkPeel* peel);
+  vtkGetObjectMacro(Peel, vtkPeel);
+  ///@}
+
+  ///@{
+  /**
+   * Value written where the peel leaves empty space and outside the input.
+   * NaN (the default) means the minimum of the input's scalar range.
+   */
+  vtkSetMacro(EmptyValue, double);
+  vtkGetMacro(EmptyValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Optional scalar opacity function that decides region 3: the flap wins
+   * where it gives the displaced value opacity > 0. Default none (the flap
+   * always wins).
+   */
+  virtual void SetScalarOpacity(vtkPiecewiseFunction* opacity);
+  vtkGetObjectMacro(ScalarOpacity, vtkPiecewiseFunction);
+  ///@}
+
+  /// The modification time includes the peel, its matrix and the opacity.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkPeelDeformFilter();
+  ~vtkPeelDeformFilter() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkPeel* Peel;
+  vtkPiecewiseFunction* ScalarOpacity;
+  double EmptyValue;
+
+private:
+  vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;
+  void operator=(const vtkPeelDeformFilter&) = delete;
+};
+
+#endif

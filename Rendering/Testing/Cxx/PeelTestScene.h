@@ -1,0 +1,170 @@
+// Shared scene for PeelAway's rendering tests: the phantom, its transfer
+// functions, a peel placed on its top surface, cameras, and image helpers.
+#ifndef PeelTestScene_h
+#define PeelTestScene_h
+
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPeel.h"
+#include "vtkPeelPhantomSource.h"
+#include "vtkPeelTransferFunctionPresets.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace peeltest
+{
+/// The phantom at n^3 voxels, spacing 1.
+inline vtkSmartPointer<vtkPeelPhantomSource> MakePhantom(int n)
+{
+  auto phantom = vtkSmartPointer<vtkPeelPhantomSource>::New();
+  phantom->SetDimensions(n, n, n);
+  phantom->Update();
+  return phantom;
+}
+
+/**
+ * Places an explore-mode peel on the phantom's outer surface where the
+ * outward normal is (nx, ny, nz) (an ellipsoid point with that normal), with
+ * the thesis's half extents (0.6, 0.5, 0.6 of the semi-axes, as a fraction of
+ * the smallest) and a cut at depth * (smallest semi-axis).
+ */
+inline void PlaceOnSurface(
+  vtkPeel* peel, vtkPeelPhantomSource* phantom, const double direction[3], double depth)
+{
+  double c[3], a[3];
+  phantom->GetOuterEllipsoid(c, a);
+  // The ellipsoid point with outward normal n is c + a^2 n / |a n|.
+  double n[3] = { direction[0], direction[1], direction[2] };
+  const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (double& v : n)
+  {
+    v /= nl;
+  }
+  const double an = std::sqrt(
+    a[0] * a[0] * n[0] * n[0] + a[1] * a[1] * n[1] * n[1] + a[2] * a[2] * n[2] * n[2]);
+  double p[3];
+  double normal[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    p[i] = c[i] + a[i] * a[i] * n[i] / an;
+    normal[i] = (p[i] - c[i]) / (a[i] * a[i]);
+  }
+  const double r = std::min(a[0], std::min(a[1], a[2]));
+  peel->SetSurfacePoint(p);
+  peel->SetNormal(normal);
+  peel->SetHalfExtents(0.6 * r, 0.5 * r, 0.6 * r);
+  peel->SetDepth(depth * r);
+}
+
+/// A volume with the phantom preset on the given mapper.
+inline vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper)
+{
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  vtkNew<vtkVolumeProperty> property;
+  vtkPeelTransferFunctionPresets::ApplyPhantom(property);
+  volume->SetProperty(property);
+  volume->SetMapper(mapper);
+  return volume;
+}
+
+/// Looks at the phantom's centre from the given azimuth and elevation
+/// (degrees) about its +z axis, up = +z.
+inline void LookAt(
+  vtkRenderer* renderer, vtkPeelPhantomSource* phantom, double azimuth, double elevation)
+{
+  double c[3], a[3];
+  phantom->GetOuterEllipsoid(c, a);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera();
+  camera->Zoom(1.25);
+  renderer->ResetCameraClippingRange();
+}
+
+/// The window's pixels (RGB) after a render.
+inline vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+/// Pixel statistics of the difference of two RGB images of one size.
+struct Difference
+{
+  double RMSE = 0.0;        // over all channels, 8-bit units
+  int Max = 0;              // largest channel difference
+  double DiffFraction = 0.; // pixels with any difference
+  bool Valid = false;
+};
+
+inline Difference Compare(vtkImageData* a, vtkImageData* b)
+{
+  Difference d;
+  auto* pa = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* pb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  if (!pa || !pb || pa->GetNumberOfValues() != pb->GetNumberOfValues() ||
+    pa->GetNumberOfComponents() != pb->GetNumberOfComponents())
+  {
+    return d;
+  }
+  const int nc = pa->GetNumberOfComponents();
+  const vtkIdType pixels = pa->GetNumberOfTuples();
+  double sum = 0.0;
+  vtkIdType differing = 0;
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    bool any = false;
+    for (int c = 0; c < nc; ++c)
+    {
+      const int delta = std::abs(int(pa->GetValue(i * nc + c)) - int(pb->GetValue(i * nc + c)));
+      sum += double(delta) * delta;
+      d.Max = std::max(d.Max, delta);
+      any = any || delta != 0;
+    }
+    differing += any;
+  }
+  d.RMSE = std::sqrt(sum / (double(pixels) * nc));
+  d.DiffFraction = double(differing) / pixels;
+  d.Valid = true;
+  return d;
+}
+
+/// Counts pixels that differ from the background colour (8-bit RGB).
+inline vtkIdType CountForeground(vtkImageData* image, const unsigned char background[3])
+{
+  auto* p = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; p && i < p->GetNumberOfTuples(); ++i)
+  {
+    count += p->GetValue(3 * i) != background[0] || p->GetValue(3 * i + 1) != background[1] ||
+      p->GetValue(3 * i + 2) != background[2];
+  }
+  return count;
+}
+}
+
+#endif

@@ -1,0 +1,170 @@
+#include "vtkPeelShaderInjector.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkShaderProperty.h"
+#include "vtkUniforms.h"
+
+#include "vtkPeelDeclarations.h"
+#include "vtkPeelRayInit.h"
+#include "vtkPeelRaySkip.h"
+#include "vtkPeelSampling.h"
+#include "vtkPeelShading.h"
+
+vtkStandardNewMacro(vtkPeelShaderInjector);
+
+//------------------------------------------------------------------------------
+vtkPeelShaderInjector::vtkPeelShaderInjector() = default;
+
+//------------------------------------------------------------------------------
+vtkPeelShaderInjector::~vtkPeelShaderInjector()
+{
+  this->Remove();
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configuration& c)
+{
+  std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
+    "in_peelEmptyRaw", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelTemplate" };
+  if (c.SeparateTransferFunction)
+  {
+    names.emplace_back("in_peelTransferFunction");
+    names.emplace_back("in_peelOpacityUnitDistance");
+  }
+  return names;
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeReplacements(
+  const Configuration& c)
+{
+  // Features the shader is specialised for: what a scene does not use is not
+  // in its shader.
+  std::string defines;
+  if (c.SeparateTransferFunction)
+  {
+    defines += "#define PEEL_SEPARATE_TRANSFER_FUNCTION\n";
+  }
+  if (c.Shade)
+  {
+    defines += "#define PEEL_SHADE\n";
+  }
+
+  std::vector<Replacement> r;
+  // "First" replacements work on the raw raycasterfs.glsl, before the
+  // mapper substitutes its //VTK:: tags; the others on the generated code.
+  r.push_back({ "vec3 g_terminatePos;", true,
+    "vec3 g_terminatePos;\n" + defines + vtkPeelDeclarations, false });
+  r.push_back({ "uniform float in_scale;", true,
+    std::string(vtkPeelSampling) + vtkPeelShading + "\nuniform float in_scale;", false });
+  r.push_back({ "/// For all samples along the ray", true,
+    std::string(vtkPeelRayInit) + "  /// For all samples along the ray", false });
+
+  // Every volume fetch goes through the template-aware sampling function:
+  // the main sample and the central differences of computeGradient().
+  r.push_back({ "texture3D(in_volume[0], g_dataPos)", false, "peelSampleVolume(g_dataPos)", true });
+  r.push_back({ "texture3D(volume,", false, "peelSampleGradient(", true });
+  r.push_back({ "g_srcColor.a = computeOpacity(scalar);", false,
+    "g_srcColor.a = peelComputeOpacity(scalar);", true });
+  if (c.SeparateTransferFunction)
+  {
+    r.push_back({ "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
+      "g_srcColor = peelComputeColor(scalar, g_srcColor.a);", true });
+  }
+
+  // Rays run through the union of the volume box and the template box.
+  r.push_back({ "g_dataPos - in_texMax[0]", false, "g_dataPos - in_peelRayBoxMax", true });
+  r.push_back({ "g_dataPos - in_texMin[0]", false, "g_dataPos - in_peelRayBoxMin", true });
+  r.push_back({ "startPosTex, in_texMax[0]", false, "startPosTex, in_peelRayBoxMax", true });
+  r.push_back({ "startPosTex, in_texMin[0]", false, "startPosTex, in_peelRayBoxMin", true });
+  r.push_back({ "++g_currentT;", false, std::string("++g_currentT;\n") + vtkPeelRaySkip, false });
+
+  // Custom uniforms can only be scalars, vectors and matrices: samplers are
+  // declared as int (their texture unit) and retyped here.
+  r.push_back(
+    { "uniform int in_peelTemplate;", false, "uniform sampler3D in_peelTemplate;", false });
+  if (c.SeparateTransferFunction)
+  {
+    r.push_back({ "uniform int in_peelTransferFunction;", false,
+      "uniform sampler2D in_peelTransferFunction;", false });
+  }
+  return r;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configuration& c)
+{
+  if (!property)
+  {
+    return;
+  }
+  if (this->Installed && this->Property == property && this->Current == c)
+  {
+    return;
+  }
+  this->Remove();
+
+  vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
+  for (const std::string& name : GetUniformNames(c))
+  {
+    // Declared now with a neutral value; the mapper sets the real values
+    // before every render.
+    if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex")
+    {
+      float identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+      uniforms->SetUniformMatrix4x4(name.c_str(), identity);
+    }
+    else if (name == "in_peelRayBoxMin" || name == "in_peelRayBoxMax")
+    {
+      const float zero[3] = { 0.f, 0.f, 0.f };
+      uniforms->SetUniform3f(name.c_str(), zero);
+    }
+    else if (name == "in_peelTemplate" || name == "in_peelTransferFunction")
+    {
+      uniforms->SetUniformi(name.c_str(), 0);
+    }
+    else
+    {
+      uniforms->SetUniformf(name.c_str(), name == "in_peelOpacityUnitDistance" ? 1.f : 0.f);
+    }
+    this->InstalledUniforms.push_back(name);
+  }
+  this->InstalledReplacements = MakeReplacements(c);
+  for (const Replacement& r : this->InstalledReplacements)
+  {
+    property->AddFragmentShaderReplacement(r.Original, r.First, r.Value, r.All);
+  }
+  this->Property = property;
+  this->Current = c;
+  this->Installed = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::Remove()
+{
+  if (this->Installed && this->Property)
+  {
+    for (const Replacement& r : this->InstalledReplacements)
+    {
+      this->Property->ClearFragmentShaderReplacement(r.Original, r.First);
+    }
+    vtkUniforms* uniforms = this->Property->GetFragmentCustomUniforms();
+    for (const std::string& name : this->InstalledUniforms)
+    {
+      uniforms->RemoveUniform(name.c_str());
+    }
+  }
+  this->InstalledReplacements.clear();
+  this->InstalledUniforms.clear();
+  this->Property = nullptr;
+  this->Installed = false;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Installed: " << (this->Installed ? "yes" : "no") << "\n";
+  os << indent << "SeparateTransferFunction: " << this->Current.SeparateTransferFunction << "\n";
+  os << indent << "Shade: " << this->Current.Shade << "\n";
+}

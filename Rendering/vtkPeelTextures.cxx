@@ -1,0 +1,159 @@
+#include "vtkPeelTextures.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkTextureObject.h"
+
+#include <algorithm>
+#include <vector>
+
+vtkStandardNewMacro(vtkPeelTextures);
+
+namespace
+{
+// Entries of the peel transfer function table (the ray caster's own tables
+// use up to 1024 too).
+constexpr int TableSize = 1024;
+
+vtkSmartPointer<vtkTextureObject> MakeTexture(vtkOpenGLRenderWindow* window)
+{
+  auto texture = vtkSmartPointer<vtkTextureObject>::New();
+  texture->SetContext(window);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->SetWrapR(vtkTextureObject::ClampToEdge);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  return texture;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPeelTextures::vtkPeelTextures() = default;
+
+//------------------------------------------------------------------------------
+vtkPeelTextures::~vtkPeelTextures() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate)
+{
+  auto* values = peelTemplate
+    ? vtkFloatArray::SafeDownCast(peelTemplate->GetPointData()->GetScalars())
+    : nullptr;
+  int dims[3] = { 0, 0, 0 };
+  if (peelTemplate)
+  {
+    peelTemplate->GetDimensions(dims);
+  }
+  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[1] < 2 ||
+    dims[2] < 2 || values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+  {
+    vtkErrorMacro("The peel template must be a grid of at least 2x2x2 points with 4-component "
+                  "float scalars (displacement, region).");
+    return false;
+  }
+  if (this->Template && this->Template->GetContext() != window)
+  {
+    this->Template->ReleaseGraphicsResources(this->Template->GetContext());
+    this->Template = nullptr;
+  }
+  if (this->Template && this->UploadedTemplate == peelTemplate &&
+    this->UploadedTemplateTime >= peelTemplate->GetMTime())
+  {
+    return true;
+  }
+  if (!this->Template)
+  {
+    this->Template = MakeTexture(window);
+  }
+  if (!this->Template->Create3DFromRaw(
+        dims[0], dims[1], dims[2], 4, VTK_FLOAT, values->GetPointer(0)))
+  {
+    vtkErrorMacro("Could not create the 3D float texture for the peel template ("
+      << dims[0] << "x" << dims[1] << "x" << dims[2] << "); this OpenGL lacks float 3D textures?");
+    this->Template = nullptr;
+    return false;
+  }
+  this->UploadedTemplate = peelTemplate;
+  this->UploadedTemplateTime = peelTemplate->GetMTime();
+  ++this->NumberOfTemplateUploads;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelTextures::UpdateTransferFunction(vtkOpenGLRenderWindow* window,
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, const double range[2])
+{
+  if (!color || !opacity)
+  {
+    return false;
+  }
+  if (this->TransferFunction && this->TransferFunction->GetContext() != window)
+  {
+    this->TransferFunction->ReleaseGraphicsResources(this->TransferFunction->GetContext());
+    this->TransferFunction = nullptr;
+  }
+  const vtkMTimeType time = std::max(color->GetMTime(), opacity->GetMTime());
+  if (this->TransferFunction && time <= this->UploadedTransferTime &&
+    range[0] == this->UploadedRange[0] && range[1] == this->UploadedRange[1])
+  {
+    return true;
+  }
+  std::vector<float> table(4 * TableSize);
+  for (int i = 0; i < TableSize; ++i)
+  {
+    const double v = range[0] + (range[1] - range[0]) * i / (TableSize - 1);
+    double rgb[3];
+    color->GetColor(v, rgb);
+    table[4 * i + 0] = static_cast<float>(rgb[0]);
+    table[4 * i + 1] = static_cast<float>(rgb[1]);
+    table[4 * i + 2] = static_cast<float>(rgb[2]);
+    table[4 * i + 3] = static_cast<float>(opacity->GetValue(v));
+  }
+  if (!this->TransferFunction)
+  {
+    this->TransferFunction = MakeTexture(window);
+  }
+  if (!this->TransferFunction->Create2DFromRaw(TableSize, 1, 4, VTK_FLOAT, table.data()))
+  {
+    vtkErrorMacro("Could not create the peel transfer function texture.");
+    this->TransferFunction = nullptr;
+    return false;
+  }
+  this->UploadedTransferTime = time;
+  this->UploadedRange[0] = range[0];
+  this->UploadedRange[1] = range[1];
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Template)
+  {
+    this->Template->ReleaseGraphicsResources(window);
+    this->Template = nullptr;
+  }
+  if (this->TransferFunction)
+  {
+    this->TransferFunction->ReleaseGraphicsResources(window);
+    this->TransferFunction = nullptr;
+  }
+  this->UploadedTemplate = nullptr;
+  this->UploadedTemplateTime = 0;
+  this->UploadedTransferTime = 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTextures::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Template: " << this->Template.Get() << "\n";
+  os << indent << "TransferFunction: " << this->TransferFunction.Get() << "\n";
+  os << indent << "NumberOfTemplateUploads: " << this->NumberOfTemplateUploads << "\n";
+}

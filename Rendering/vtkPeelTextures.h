@@ -1,0 +1,79 @@
+/**
+ * @class   vtkPeelTextures
+ * @brief   the GPU textures of a peel: template and peel transfer function
+ *
+ * vtkPeelTextures owns the 3D texture that holds a peel template (RGBA32F:
+ * displacement and region, linear filtering for D; the shader reads the
+ * region with texelFetch, so it is never blended) and the 2D table of the
+ * separate transfer function for peeled material (colour and unit-distance
+ * opacity over the volume's scalar range). Each is uploaded only when its
+ * source changed, so animating the angle costs one template upload per
+ * frame and nothing else.
+ *
+ * This is a private helper of vtkPeelVolumeMapper.
+ *
+ * @sa
+ * vtkPeelVolumeMapper vtkTextureObject
+ */
+
+#ifndef vtkPeelTextures_h
+#define vtkPeelTextures_h
+
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+class vtkColorTransferFunction;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
+class vtkTextureObject;
+class vtkWindow;
+
+class vtkPeelTextures : public vtkObject
+{
+public:
+  static vtkPeelTextures* New();
+  vtkTypeMacro(vtkPeelTextures, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Uploads the template (4-component float point data) if it changed since
+   * the last upload. Returns false, with an error, if it cannot be used.
+   */
+  bool UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate);
+
+  /**
+   * Uploads the peel transfer function table over the given scalar range if
+   * the functions or the range changed. A missing function takes the
+   * volume's (color or opacity) in its place.
+   */
+  bool UpdateTransferFunction(vtkOpenGLRenderWindow* window, vtkColorTransferFunction* color,
+    vtkPiecewiseFunction* opacity, const double range[2]);
+
+  vtkTextureObject* GetTemplateTexture() { return this->Template; }
+  vtkTextureObject* GetTransferFunctionTexture() { return this->TransferFunction; }
+
+  /// How many times a template was uploaded (for tests and benchmarks).
+  vtkGetMacro(NumberOfTemplateUploads, vtkIdType);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+protected:
+  vtkPeelTextures();
+  ~vtkPeelTextures() override;
+
+private:
+  vtkPeelTextures(const vtkPeelTextures&) = delete;
+  void operator=(const vtkPeelTextures&) = delete;
+
+  vtkSmartPointer<vtkTextureObject> Template;
+  vtkSmartPointer<vtkTextureObject> TransferFunction;
+  vtkImageData* UploadedTemplate = nullptr; // identity only, never dereferenced
+  vtkMTimeType UploadedTemplateTime = 0;
+  vtkMTimeType UploadedTransferTime = 0;
+  double UploadedRange[2] = { 0.0, 0.0 };
+  vtkIdType NumberOfTemplateUploads = 0;
+};
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPeelTextures.h

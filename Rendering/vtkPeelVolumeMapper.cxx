@@ -1,0 +1,433 @@
+#include "vtkPeelVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPeel.h"
+#include "vtkPeelShaderInjector.h"
+#include "vtkPeelTextures.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
+#include "vtkTextureObject.h"
+#include "vtkUniforms.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkVolumeInputHelper.h"
+#include "vtkVolumeTexture.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPeelVolumeMapper);
+vtkCxxSetObjectMacro(vtkPeelVolumeMapper, Peel, vtkPeel);
+vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledColor, vtkColorTransferFunction);
+vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledScalarOpacity, vtkPiecewiseFunction);
+
+namespace
+{
+// Custom matrix uniforms are uploaded row by row with transpose = GL_FALSE,
+// so GLSL sees the transpose of what is stored: store the transpose.
+void SetMatrixUniform(vtkUniforms* uniforms, const char* name, vtkMatrix4x4* m)
+{
+  float values[16];
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      values[4 * c + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+  uniforms->SetUniformMatrix4x4(name, values);
+}
+
+// Axis-aligned box of 8 points (x fastest, as vtkVolumeTexture orders them).
+void BoxCorners(const double bounds[6], double corners[24])
+{
+  for (int i = 0; i < 8; ++i)
+  {
+    corners[3 * i + 0] = bounds[(i & 1) ? 1 : 0];
+    corners[3 * i + 1] = bounds[(i & 2) ? 3 : 2];
+    corners[3 * i + 2] = bounds[(i & 4) ? 5 : 4];
+  }
+}
+
+void CornerBounds(const double corners[24], double bounds[6])
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = VTK_DOUBLE_MAX;
+    bounds[2 * axis + 1] = -VTK_DOUBLE_MAX;
+    for (int i = 0; i < 8; ++i)
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], corners[3 * i + axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], corners[3 * i + axis]);
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPeelVolumeMapper::vtkPeelVolumeMapper()
+  : Peel(nullptr)
+  , PeelEnabled(true)
+  , PeeledColor(nullptr)
+  , PeeledScalarOpacity(nullptr)
+  , EmptyValue(std::nan(""))
+  , NumberOfShaderBuilds(0)
+  , PeelBounds{ 0, 0, 0, 0, 0, 0 }
+  , OriginalGeometry{}
+  , InstalledGeometry{}
+  , ShaderUpdated(false)
+{
+  // The ray caster fires UpdateShaderEvent on every render that reuses its
+  // shader, and not on the render that builds it: that counts the builds.
+  vtkNew<vtkCallbackCommand> onShaderUpdate;
+  onShaderUpdate->SetClientData(this);
+  onShaderUpdate->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<vtkPeelVolumeMapper*>(self)->ShaderUpdated = true;
+  });
+  this->ShaderObserver = this->AddObserver(vtkCommand::UpdateShaderEvent, onShaderUpdate);
+}
+
+//------------------------------------------------------------------------------
+vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
+{
+  this->SetPeel(nullptr);
+  this->SetPeeledColor(nullptr);
+  this->SetPeeledScalarOpacity(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPeelVolumeMapper::GetNumberOfTemplateUploads()
+{
+  return this->Textures->GetNumberOfTemplateUploads();
+}
+
+//------------------------------------------------------------------------------
+double* vtkPeelVolumeMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  if (!this->Peel || !this->PeelEnabled || !bounds)
+  {
+    return bounds;
+  }
+  std::copy(bounds, bounds + 6, this->PeelBounds);
+  double box[6];
+  if (this->Peel->GetOrientationMode() == vtkPeel::Fixed)
+  {
+    this->Peel->GetTemplateBounds(box);
+  }
+  else
+  {
+    // The view-dependent box turns about the normal as the camera moves:
+    // bound it by the sphere around its centre that holds every turn.
+    const double* p = this->Peel->GetSurfacePoint();
+    const double* n = this->Peel->GetNormal();
+    const double* s = this->Peel->GetHalfExtents();
+    const double d = this->Peel->GetDepth();
+    const double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double c = p[axis] - d * n[axis];
+      box[2 * axis] = c - radius;
+      box[2 * axis + 1] = c + radius;
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
+    {
+      this->PeelBounds[2 * axis] = std::min(this->PeelBounds[2 * axis], box[2 * axis]);
+      this->PeelBounds[2 * axis + 1] = std::max(this->PeelBounds[2 * axis + 1], box[2 * axis + 1]);
+    }
+  }
+  return this->PeelBounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
+{
+  std::string problem;
+  vtkDataSet* input = this->GetInput();
+  int cellFlag = 0;
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+                                : nullptr;
+  if (!vtkImageData::SafeDownCast(input))
+  {
+    problem = "the input is not a vtkImageData";
+  }
+  else if (!scalars)
+  {
+    problem = "the input has no scalars";
+  }
+  else if (scalars->GetNumberOfComponents() != 1)
+  {
+    problem = "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components and the peel needs one";
+  }
+  else if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    problem = "only composite blending is supported";
+  }
+  else if (this->GetUseDepthPass() || this->GetRenderToImage())
+  {
+    problem = "the depth pass and render-to-image modes are not supported";
+  }
+  else if (vol->GetProperty() && vol->GetProperty()->GetTransferFunctionMode() !=
+             vtkVolumeProperty::TF_1D)
+  {
+    problem = "only 1D transfer functions are supported";
+  }
+  else if (vol->GetProperty() && vol->GetProperty()->HasGradientOpacity())
+  {
+    problem = "gradient opacity is not supported";
+  }
+  if (problem.empty())
+  {
+    this->LastWarning.clear();
+    return true;
+  }
+  if (problem != this->LastWarning)
+  {
+    vtkWarningMacro("Rendering without the peel: " << problem << ".");
+    this->LastWarning = problem;
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window || !this->PreLoadData(ren, vol))
+  {
+    return false;
+  }
+  auto input = this->AssembledInputs.find(0);
+  if (input == this->AssembledInputs.end() || !input->second.Texture)
+  {
+    return false;
+  }
+  vtkVolumeTexture* texture = input->second.Texture;
+  vtkVolumeTexture::VolumeBlock* block = texture->GetCurrentBlock();
+  const auto& partitions = texture->GetPartitions();
+  if (!block || partitions[0] * partitions[1] * partitions[2] != 1)
+  {
+    if (this->LastWarning != "partitions")
+    {
+      vtkWarningMacro("Rendering without the peel: partitioned volumes are not supported.");
+      this->LastWarning = "partitions";
+    }
+    return false;
+  }
+  // The proxy box is the volume's unless we enlarged it on an earlier
+  // render (the ray caster rewrites it whenever it uploads the volume).
+  if (!std::equal(block->VolumeGeometry, block->VolumeGeometry + 24, this->InstalledGeometry))
+  {
+    std::copy(block->VolumeGeometry, block->VolumeGeometry + 24, this->OriginalGeometry);
+  }
+
+  // The view vector in data space: from the surface point to the eye, or
+  // minus the direction of projection for a parallel camera.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> worldToData;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
+  double view[3];
+  {
+    const double* dop = camera->GetDirectionOfProjection();
+    const double dir[4] = { -dop[0], -dop[1], -dop[2], 0.0 };
+    double dirData[4];
+    worldToData->MultiplyPoint(dir, dirData);
+    const double* position = camera->GetPosition();
+    const double eye[4] = { position[0], position[1], position[2], 1.0 };
+    double eyeData[4];
+    worldToData->MultiplyPoint(eye, eyeData);
+    const double* p0 = this->Peel->GetSurfacePoint();
+    double toEye[3] = { eyeData[0] / eyeData[3] - p0[0], eyeData[1] / eyeData[3] - p0[1],
+      eyeData[2] / eyeData[3] - p0[2] };
+    const double length = std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
+    const double dirLength =
+      std::sqrt(dirData[0] * dirData[0] + dirData[1] * dirData[1] + dirData[2] * dirData[2]);
+    const bool useDirection = camera->GetParallelProjection() || !(length > 0.0);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      view[axis] = useDirection ? dirData[axis] / dirLength : toEye[axis] / length;
+    }
+  }
+  if (!this->Peel->UpdateTemplateMatrix(view))
+  {
+    if (this->LastWarning != "matrix")
+    {
+      vtkErrorMacro("Rendering without the peel: its template matrix is not finite and "
+                    "invertible (check the normal, half extents and fixed matrix).");
+      this->LastWarning = "matrix";
+    }
+    return false;
+  }
+  if (!this->Textures->UpdateTemplate(window, this->Peel->GetTemplate()))
+  {
+    return false;
+  }
+
+  vtkPeelShaderInjector::Configuration configuration;
+  configuration.Shade = vol->GetProperty()->GetShade(0) != 0;
+  configuration.SeparateTransferFunction =
+    this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
+  const double range[2] = { texture->ScalarRange[0][0], texture->ScalarRange[0][1] };
+  if (configuration.SeparateTransferFunction)
+  {
+    vtkColorTransferFunction* color =
+      this->PeeledColor ? this->PeeledColor : vol->GetProperty()->GetRGBTransferFunction(0);
+    vtkPiecewiseFunction* opacity = this->PeeledScalarOpacity
+      ? this->PeeledScalarOpacity
+      : vol->GetProperty()->GetScalarOpacity(0);
+    if (!this->Textures->UpdateTransferFunction(window, color, opacity, range))
+    {
+      return false;
+    }
+  }
+
+  // Frames: texture coordinates (what the shader marches in) <-> data space
+  // <-> template space.
+  vtkNew<vtkMatrix4x4> pointToCell;
+  vtkMatrix4x4::Invert(texture->CellToPointMatrix, pointToCell);
+  vtkNew<vtkMatrix4x4> texToData;
+  vtkMatrix4x4::Multiply4x4(block->TextureToDataset, pointToCell, texToData);
+  vtkNew<vtkMatrix4x4> dataToTex;
+  vtkMatrix4x4::Invert(texToData, dataToTex);
+  vtkMatrix4x4* templateToData = this->Peel->GetTemplateMatrix();
+  vtkNew<vtkMatrix4x4> dataToTemplate;
+  vtkMatrix4x4::Invert(templateToData, dataToTemplate);
+  vtkNew<vtkMatrix4x4> texToTemplate;
+  vtkMatrix4x4::Multiply4x4(dataToTemplate, texToData, texToTemplate);
+  vtkNew<vtkMatrix4x4> templateToTex;
+  vtkMatrix4x4::Multiply4x4(dataToTex, templateToData, templateToTex);
+
+  // The proxy box: union of the volume's box and the template's.
+  double unionBounds[6], templateBounds[6];
+  CornerBounds(this->OriginalGeometry, unionBounds);
+  this->Peel->GetTemplateBounds(templateBounds);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    unionBounds[2 * axis] = std::min(unionBounds[2 * axis], templateBounds[2 * axis]);
+    unionBounds[2 * axis + 1] = std::max(unionBounds[2 * axis + 1], templateBounds[2 * axis + 1]);
+  }
+  double corners[24];
+  BoxCorners(unionBounds, corners);
+  if (!std::equal(corners, corners + 24, block->VolumeGeometry))
+  {
+    std::copy(corners, corners + 24, block->VolumeGeometry);
+    // Tells the ray caster to rebuild its proxy polydata from the geometry.
+    texture->UploadTime.Modified();
+  }
+  std::copy(corners, corners + 24, this->InstalledGeometry);
+  float rayBoxMin[3] = { VTK_FLOAT_MAX, VTK_FLOAT_MAX, VTK_FLOAT_MAX };
+  float rayBoxMax[3] = { -VTK_FLOAT_MAX, -VTK_FLOAT_MAX, -VTK_FLOAT_MAX };
+  for (int i = 0; i < 8; ++i)
+  {
+    const double p[4] = { corners[3 * i], corners[3 * i + 1], corners[3 * i + 2], 1.0 };
+    double t[4];
+    dataToTex->MultiplyPoint(p, t);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      rayBoxMin[axis] = std::min(rayBoxMin[axis], static_cast<float>(t[axis]));
+      rayBoxMax[axis] = std::max(rayBoxMax[axis], static_cast<float>(t[axis]));
+    }
+  }
+
+  // The raw texture value that reads as the empty value after the ray
+  // caster's scale and bias (which map the scalar range to [0, 1]).
+  const double empty = std::isnan(this->EmptyValue) ? range[0] : this->EmptyValue;
+  const double normalised = range[1] > range[0] ? (empty - range[0]) / (range[1] - range[0]) : 0.0;
+  const float emptyRaw = static_cast<float>((normalised - texture->Bias[0]) / texture->Scale[0]);
+
+  vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
+  this->Injector->Install(shaderProperty, configuration);
+  vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
+  SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
+  SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
+  uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
+  uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
+  uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
+
+  // Activated textures keep their units until deactivated after the render.
+  vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
+  templateTexture->Activate();
+  uniforms->SetUniformi("in_peelTemplate", templateTexture->GetTextureUnit());
+  if (configuration.SeparateTransferFunction)
+  {
+    vtkTextureObject* transfer = this->Textures->GetTransferFunctionTexture();
+    transfer->Activate();
+    uniforms->SetUniformi("in_peelTransferFunction", transfer->GetTextureUnit());
+    uniforms->SetUniformf("in_peelOpacityUnitDistance",
+      static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
+  const bool peel =
+    this->Peel && this->PeelEnabled && this->CanPeel(vol) && this->PreparePeel(ren, vol);
+  if (!peel && this->Injector->IsInstalled())
+  {
+    // Back to the stock shader and the volume's own proxy box.
+    this->Injector->Remove();
+    auto input = this->AssembledInputs.find(0);
+    if (input != this->AssembledInputs.end() && input->second.Texture)
+    {
+      vtkVolumeTexture::VolumeBlock* block = input->second.Texture->GetCurrentBlock();
+      if (block &&
+        std::equal(block->VolumeGeometry, block->VolumeGeometry + 24, this->InstalledGeometry))
+      {
+        std::copy(this->OriginalGeometry, this->OriginalGeometry + 24, block->VolumeGeometry);
+        input->second.Texture->UploadTime.Modified();
+      }
+    }
+  }
+
+  this->ShaderUpdated = false;
+  this->Superclass::GPURender(ren, vol);
+  if (!this->ShaderUpdated)
+  {
+    ++this->NumberOfShaderBuilds;
+  }
+
+  if (peel)
+  {
+    this->Textures->GetTemplateTexture()->Deactivate();
+    if (this->Textures->GetTransferFunctionTexture() &&
+      (this->PeeledColor || this->PeeledScalarOpacity))
+    {
+      this->Textures->GetTransferFunctionTexture()->Deactivate();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Textures->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "PeelEnabled: " << (this->PeelEnabled ? "On" : "Off") << "\n";
+  os << indent << "PeeledColor: " << this->PeeledColor << "\n";
+  os << indent << "PeeledScalarOpacity: " << this->PeeledScalarOpacity << "\n";
+  os << indent << "EmptyValue: " << this->EmptyValue << "\n";
+  os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
+}

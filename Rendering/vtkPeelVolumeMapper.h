@@ -1,0 +1,138 @@
+/**
+ * @class   vtkPeelVolumeMapper
+ * @brief   GPU ray caster that renders view-dependent peel-aways
+ *
+ * vtkPeelVolumeMapper is a vtkOpenGLGPUVolumeRayCastMapper that renders a
+ * volume with a peel (vtkPeel) cut and folded away: the outer layers are
+ * lifted like a flap of skin that stays visible next to the opening and, in
+ * the peel's ViewDependent mode, always bends away from the viewer.
+ *
+ * It injects the template-aware sampling function of DESIGN.md §3.3 into
+ * VTK's ray caster through the volume's shader property: every volume fetch,
+ * including the central differences of the gradient, goes through the peel
+ * template, so cut surfaces are shaded by their own normals. Rays run through
+ * the union of the volume box and the template box (flap material rotated
+ * outside the volume is drawn) and skip the empty gap between the two.
+ * Angle, placement and orientation are uniforms and texture uploads:
+ * changing them never rebuilds the shader. Without a peel, or with
+ * PeelEnabled off, the shader is the stock one, byte for byte.
+ *
+ * Supported: single-component scalars on vtkImageData, composite blending.
+ * Other inputs render without the peel, with a warning.
+ *
+ * @sa
+ * vtkPeel vtkPeelDeformFilter vtkOpenGLGPUVolumeRayCastMapper
+ */
+
+#ifndef vtkPeelVolumeMapper_h
+#define vtkPeelVolumeMapper_h
+
+#include "PeelAwayRenderingModule.h" // For export macro
+#include "vtkNew.h"                  // For vtkNew
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+
+class vtkColorTransferFunction;
+class vtkPeel;
+class vtkPeelShaderInjector;
+class vtkPeelTextures;
+class vtkPiecewiseFunction;
+
+class PEELAWAYRENDERING_EXPORT vtkPeelVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkPeelVolumeMapper* New();
+  vtkTypeMacro(vtkPeelVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The peel to render. Default none (the stock ray caster).
+   */
+  virtual void SetPeel(vtkPeel* peel);
+  vtkGetObjectMacro(Peel, vtkPeel);
+  ///@}
+
+  ///@{
+  /**
+   * Switch the peel on and off without removing it. Default on.
+   */
+  vtkSetMacro(PeelEnabled, bool);
+  vtkGetMacro(PeelEnabled, bool);
+  vtkBooleanMacro(PeelEnabled, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Optional colour and scalar opacity for material shown through the
+   * template (the flap), as in the thesis's Fig. 5.2. When only one is set,
+   * the volume property's other function is used with it. Default none: the
+   * flap uses the volume property's functions and the shader has no extra
+   * lookup.
+   */
+  virtual void SetPeeledColor(vtkColorTransferFunction* color);
+  vtkGetObjectMacro(PeeledColor, vtkColorTransferFunction);
+  virtual void SetPeeledScalarOpacity(vtkPiecewiseFunction* opacity);
+  vtkGetObjectMacro(PeeledScalarOpacity, vtkPiecewiseFunction);
+  ///@}
+
+  ///@{
+  /**
+   * What empty space (the cut, and everything outside the volume) reads as
+   * for gradients; it is always fully transparent. NaN (the default) means
+   * the minimum of the input's scalar range.
+   */
+  vtkSetMacro(EmptyValue, double);
+  vtkGetMacro(EmptyValue, double);
+  ///@}
+
+  /**
+   * Bounds of the input grown by a view-independent bound of the peel's
+   * template box, so that the renderer's clipping range holds the flap.
+   */
+  double* GetBounds() override;
+  using vtkOpenGLGPUVolumeRayCastMapper::GetBounds;
+
+  /**
+   * How many renders rebuilt the ray-casting shader (for tests and
+   * benchmarks: animating a peel must not rebuild it).
+   */
+  vtkGetMacro(NumberOfShaderBuilds, vtkIdType);
+
+  /// How many times a peel template was uploaded to the GPU.
+  vtkIdType GetNumberOfTemplateUploads();
+
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkPeelVolumeMapper();
+  ~vtkPeelVolumeMapper() override;
+
+  /// Whether this render can use the peel; warns (once per reason) if not.
+  bool CanPeel(vtkVolume* vol);
+
+  /// Prepares textures and uniforms for one render; false: render stock.
+  bool PreparePeel(vtkRenderer* ren, vtkVolume* vol);
+
+  vtkPeel* Peel;
+  bool PeelEnabled;
+  vtkColorTransferFunction* PeeledColor;
+  vtkPiecewiseFunction* PeeledScalarOpacity;
+  double EmptyValue;
+  vtkIdType NumberOfShaderBuilds;
+
+private:
+  vtkPeelVolumeMapper(const vtkPeelVolumeMapper&) = delete;
+  void operator=(const vtkPeelVolumeMapper&) = delete;
+
+  vtkNew<vtkPeelShaderInjector> Injector;
+  vtkNew<vtkPeelTextures> Textures;
+  double PeelBounds[6];
+  double OriginalGeometry[24];
+  double InstalledGeometry[24];
+  bool ShaderUpdated;
+  unsigned long ShaderObserver;
+  std::string LastWarning;
+};
+
+#endif
