@@ -1,5 +1,12 @@
-# GL tests: run under Xvfb (Debian's VTK is built for X only).
-vtk_add_test_cxx(PeelAwayRenderingCxxTests no_valid_tests
+# GL tests: run under Xvfb (Debian's VTK is built for X only). Image
+# baselines are in ../Data/Baseline; thresholds are vtkTesting's thresholded
+# error (0.05 here, against VTK's default of 0.15).
+vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
+  TestPeelVolumeMapperClipping.cxx
+  TestPeelVolumeMapperOutside.cxx
+  TestPeelVolumeMapperPeeledTransferFunction.cxx
+  TestPeelVolumeMapperViews.cxx)
+vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeelVolumeMapperStock.cxx)
-vtk_test_cxx_executable(PeelAwayRenderingCxxTests no_valid_tests RENDERING_FACTORY)
+vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)

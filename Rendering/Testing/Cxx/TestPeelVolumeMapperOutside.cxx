@@ -1,0 +1,79 @@
+// A peel whose flap rotates outside the volume's bounds: the flap is still
+// drawn (the rays run through the template box too). The phantom fills its
+// box tightly at the top, and a flap longer (x half extent) than the cut is
+// deep stands above the surface when lifted to 100 degrees: above the
+// volume's box. Pixels where the stock mapper shows only background must show
+// the flap.
+#include "PeelTestScene.h"
+
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPeelVolumeMapper.h"
+#include "vtkRegressionTestImage.h"
+
+int TestPeelVolumeMapperOutside(int argc, char* argv[])
+{
+  auto phantom = vtkSmartPointer<vtkPeelPhantomSource>::New();
+  phantom->SetDimensions(96, 96, 96);
+  phantom->SetRelativeRadii(0.8, 0.8, 0.97);
+  phantom->Update();
+  vtkNew<vtkPeel> peel;
+  const double direction[3] = { 0.0, 0.0, 1.0 };
+  peeltest::PlaceOnSurface(peel, phantom, direction, 0.3);
+  peel->SetAngle(100.0);
+
+  vtkNew<vtkPeelVolumeMapper> mapper;
+  mapper->SetInputConnection(phantom->GetOutputPort(0));
+  mapper->SetPeel(peel);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(0.5);
+  auto volume = peeltest::MakeVolume(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(300, 300);
+  window->AddRenderer(renderer);
+  peeltest::LookAt(renderer, phantom, 0.0, 15.0);
+  renderer->GetActiveCamera()->Zoom(0.8);
+  auto peeled = peeltest::Grab(window);
+
+  // The same view with the stock mapper.
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
+  stockMapper->SetInputConnection(phantom->GetOutputPort(0));
+  stockMapper->SetAutoAdjustSampleDistances(0);
+  stockMapper->SetSampleDistance(0.5);
+  auto stockVolume = peeltest::MakeVolume(stockMapper);
+  renderer->RemoveVolume(volume);
+  renderer->AddVolume(stockVolume);
+  auto stock = peeltest::Grab(window);
+  renderer->RemoveVolume(stockVolume);
+  renderer->AddVolume(volume);
+
+  // Pixels covered by the peeled render but background in the stock one:
+  // the flap outside the volume.
+  const unsigned char background[3] = { 26, 26, 38 };
+  vtkIdType outside = 0;
+  auto* a = vtkUnsignedCharArray::SafeDownCast(peeled->GetPointData()->GetScalars());
+  auto* b = vtkUnsignedCharArray::SafeDownCast(stock->GetPointData()->GetScalars());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const bool stockBackground = std::abs(b->GetValue(3 * i) - background[0]) <= 1 &&
+      std::abs(b->GetValue(3 * i + 1) - background[1]) <= 1 &&
+      std::abs(b->GetValue(3 * i + 2) - background[2]) <= 1;
+    const bool peelBackground = std::abs(a->GetValue(3 * i) - background[0]) <= 1 &&
+      std::abs(a->GetValue(3 * i + 1) - background[1]) <= 1 &&
+      std::abs(a->GetValue(3 * i + 2) - background[2]) <= 1;
+    outside += stockBackground && !peelBackground;
+  }
+  std::cout << "flap pixels outside the stock silhouette: " << outside << "\n";
+  int failures = 0;
+  if (outside < 300)
+  {
+    std::cerr << "FAILED: the flap outside the volume is not drawn\n";
+    ++failures;
+  }
+  window->Render();
+  const int result = vtkRegressionTestImageThreshold(window, 0.05);
+  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+}

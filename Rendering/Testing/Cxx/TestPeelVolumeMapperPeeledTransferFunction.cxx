@@ -1,0 +1,67 @@
+// Material shown through the template uses its own colour (thesis Fig. 5.2):
+// the flap is drawn in blue tones while the rest keeps the phantom preset.
+// The flap's pixels must be bluer than the same pixels without the separate
+// function.
+#include "PeelTestScene.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkPeelVolumeMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRegressionTestImage.h"
+
+int TestPeelVolumeMapperPeeledTransferFunction(int argc, char* argv[])
+{
+  auto phantom = peeltest::MakePhantom(96);
+  vtkNew<vtkPeel> peel;
+  const double direction[3] = { 0.0, -0.5, 1.0 };
+  peeltest::PlaceOnSurface(peel, phantom, direction, 0.5);
+  peel->SetAngle(120.0);
+
+  vtkNew<vtkPeelVolumeMapper> mapper;
+  mapper->SetInputConnection(phantom->GetOutputPort(0));
+  mapper->SetPeel(peel);
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(0.5);
+  auto volume = peeltest::MakeVolume(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(300, 300);
+  window->AddRenderer(renderer);
+  peeltest::LookAt(renderer, phantom, 20.0, 25.0);
+  auto plain = peeltest::Grab(window);
+
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkPeelTransferFunctionPresets::FillPhantomPeeled(color, opacity);
+  mapper->SetPeeledColor(color);
+  mapper->SetPeeledScalarOpacity(opacity);
+  auto tinted = peeltest::Grab(window);
+
+  // Pixels that changed must have become bluer (the flap), and there must be
+  // enough of them.
+  auto* a = vtkUnsignedCharArray::SafeDownCast(plain->GetPointData()->GetScalars());
+  auto* b = vtkUnsignedCharArray::SafeDownCast(tinted->GetPointData()->GetScalars());
+  vtkIdType changed = 0, bluer = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const int dr = b->GetValue(3 * i) - a->GetValue(3 * i);
+    const int db = b->GetValue(3 * i + 2) - a->GetValue(3 * i + 2);
+    if (std::abs(dr) + std::abs(db) > 8)
+    {
+      ++changed;
+      bluer += db > dr;
+    }
+  }
+  std::cout << "changed pixels " << changed << ", bluer " << bluer << "\n";
+  int failures = 0;
+  if (changed < 500 || bluer < 0.95 * changed)
+  {
+    std::cerr << "FAILED: the flap does not use the separate transfer function\n";
+    ++failures;
+  }
+  const int result = vtkRegressionTestImageThreshold(window, 0.05);
+  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
