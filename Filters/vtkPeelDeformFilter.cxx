@@ -41,7 +41,6 @@ glm::dmat4 ToGlm(vtkMatrix4x4* m)
 // false outside the image's (closed) extent.
 struct VolumeInterpolator
 {
-  const vtkDataArray* Scalars;
   std::vector<double> Values;
   int Extent[6];
   glm::dvec3 Origin;
@@ -105,6 +104,8 @@ struct OutputWorker
   glm::dmat4 TemplateToData;
   vtkPeelMath::TemplateGrid Grid;
   double EmptyValue;
+  glm::dvec3 Origin;
+  glm::dvec3 Spacing;
   float* Out;
   int Extent[6];
 
@@ -120,8 +121,7 @@ struct OutputWorker
       float* out = this->Out + row * nx;
       for (int i = this->Extent[0]; i <= this->Extent[1]; ++i, ++out)
       {
-        const glm::dvec3 p =
-          this->Volume->Origin + glm::dvec3(i, j, k) * this->Volume->Spacing;
+        const glm::dvec3 p = this->Origin + glm::dvec3(i, j, k) * this->Spacing;
         double value = this->EmptyValue;
         if (this->HasPeel)
         {
@@ -144,6 +144,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   : Peel(nullptr)
   , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
+  , Subdivision(1)
 {
 }
 
@@ -188,6 +189,9 @@ int vtkPeelDeformFilter::RequestInformation(
         << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
       return 0;
     }
+    spacing[axis] /= this->Subdivision;
+    extent[2 * axis] *= this->Subdivision;
+    extent[2 * axis + 1] *= this->Subdivision;
   }
   if (this->Peel && vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->Peel->GetTemplateMatrix())))
   {
@@ -246,7 +250,6 @@ int vtkPeelDeformFilter::RequestData(
   }
 
   VolumeInterpolator volume;
-  volume.Scalars = scalars;
   input->GetExtent(volume.Extent);
   double origin[3], spacing[3];
   input->GetOrigin(origin);
@@ -273,7 +276,8 @@ int vtkPeelDeformFilter::RequestData(
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   output->SetExtent(extent);
   output->SetOrigin(origin);
-  output->SetSpacing(spacing);
+  output->SetSpacing(spacing[0] / this->Subdivision, spacing[1] / this->Subdivision,
+    spacing[2] / this->Subdivision);
   vtkNew<vtkFloatArray> values;
   values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
   values->SetNumberOfTuples(output->GetNumberOfPoints());
@@ -281,6 +285,8 @@ int vtkPeelDeformFilter::RequestData(
 
   OutputWorker worker;
   worker.Volume = &volume;
+  worker.Origin = volume.Origin;
+  worker.Spacing = volume.Spacing / static_cast<double>(this->Subdivision);
   worker.Opacity = this->ScalarOpacity;
   worker.EmptyValue = empty;
   worker.Out = values->GetPointer(0);
@@ -329,4 +335,5 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Peel: " << this->Peel << "\n";
   os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
+  os << indent << "Subdivision: " << this->Subdivision << "\n";
 }

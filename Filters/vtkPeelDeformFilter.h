@@ -11,8 +11,8 @@
  * trilinear interpolation of the input's first scalar component; f outside
  * the input is empty. Empty points get the EmptyValue.
  *
- * The output lies on the input's lattice (same origin and spacing) with an
- * extent grown to hold the template box, so flap material rotated outside
+ * The output lies on the input's lattice (same origin and spacing, or a
+ * finer one with Subdivision) with an extent grown to hold the template box, so flap material rotated outside
  * the input's bounds is kept. The output scalars are float, named like the
  * input's. The matrix used is the peel's current one (GetTemplateMatrix):
  * the last view-dependent matrix, or the fixed matrix.
@@ -68,6 +68,17 @@ public:
   vtkGetObjectMacro(ScalarOpacity, vtkPiecewiseFunction);
   ///@}
 
+  ///@{
+  /**
+   * Points of the output per input voxel edge: the output spacing is the
+   * input's divided by this, on the same origin. Finer outputs approach the
+   * GPU's per-sample evaluation (cut surfaces need not fall on input voxels).
+   * Default 1; clamped to [1, 8].
+   */
+  vtkSetClampMacro(Subdivision, int, 1, 8);
+  vtkGetMacro(Subdivision, int);
+  ///@}
+
   /// The modification time includes the peel, its matrix and the opacity.
   vtkMTimeType GetMTime() override;
 
@@ -82,6 +93,7 @@ protected:
   vtkPeel* Peel;
   vtkPiecewiseFunction* ScalarOpacity;
   double EmptyValue;
+  int Subdivision;
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

@@ -8,5 +8,6 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestPeelVolumeMapperDeformReference.cxx
   TestPeelVolumeMapperStock.cxx)
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)

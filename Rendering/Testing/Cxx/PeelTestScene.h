@@ -118,6 +118,7 @@ struct Difference
   double RMSE = 0.0;        // over all channels, 8-bit units
   int Max = 0;              // largest channel difference
   double DiffFraction = 0.; // pixels with any difference
+  double BlockRMSE = 0.0;   // RMSE of the 8x8-block means: where things are
   bool Valid = false;
 };
 
@@ -149,6 +150,33 @@ inline Difference Compare(vtkImageData* a, vtkImageData* b)
   }
   d.RMSE = std::sqrt(sum / (double(pixels) * nc));
   d.DiffFraction = double(differing) / pixels;
+  int dims[3];
+  a->GetDimensions(dims);
+  const int block = 8;
+  double blockSum = 0.0;
+  int blocks = 0;
+  for (int by = 0; by + block <= dims[1]; by += block)
+  {
+    for (int bx = 0; bx + block <= dims[0]; bx += block)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        double mean = 0.0;
+        for (int y = by; y < by + block; ++y)
+        {
+          for (int x = bx; x < bx + block; ++x)
+          {
+            const vtkIdType i = (x + static_cast<vtkIdType>(y) * dims[0]) * nc + c;
+            mean += int(pa->GetValue(i)) - int(pb->GetValue(i));
+          }
+        }
+        mean /= block * block;
+        blockSum += mean * mean;
+        ++blocks;
+      }
+    }
+  }
+  d.BlockRMSE = blocks ? std::sqrt(blockSum / blocks) : 0.0;
   d.Valid = true;
   return d;
 }
