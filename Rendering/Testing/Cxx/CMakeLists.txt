@@ -8,6 +8,8 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperDeformReference.cxx
-  TestPeelVolumeMapperStock.cxx)
+  TestPeelVolumeMapperStock.cxx
+  TestPeelVolumeMapperUserShader.cxx)
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)

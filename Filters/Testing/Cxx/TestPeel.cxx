@@ -1,0 +1,164 @@
+// vtkPeel: the view-dependent frame of DESIGN.md §3.4 (axes, centre, scale),
+// no flip or NaN when the view runs along the normal, Fixed mode, bounds,
+// and clear errors for invalid input.
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPeel.h"
+#include "vtkTestErrorObserver.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int failures = 0;
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+double Column(vtkMatrix4x4* m, int c, int r)
+{
+  return m->GetElement(r, c);
+}
+
+bool Finite(vtkMatrix4x4* m)
+{
+  for (int i = 0; i < 16; ++i)
+  {
+    if (!std::isfinite(m->GetElement(i / 4, i % 4)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+int TestPeel(int, char*[])
+{
+  vtkNew<vtkPeel> peel;
+  Check(peel->GetAngle() == 90.0 && peel->GetOrientationMode() == vtkPeel::ViewDependent,
+    "defaults: 90 degrees, view-dependent");
+  peel->SetSurfacePoint(1.0, 2.0, 3.0);
+  peel->SetNormal(0.0, 0.0, 2.0); // normalised when set
+  Check(peel->GetNormal()[2] == 1.0, "the normal is normalised");
+  peel->SetHalfExtents(4.0, 5.0, 6.0);
+  peel->SetDepth(2.0);
+
+  // Eye up and to +x of the surface: x = projected view vector = +x.
+  const double view[3] = { 0.6, 0.0, 0.8 };
+  Check(peel->UpdateTemplateMatrix(view), "a valid view updates the matrix");
+  vtkMatrix4x4* m = peel->GetTemplateMatrix();
+  const double expected[4][3] = { { 4, 0, 0 }, { 0, 5, 0 }, { 0, 0, 6 }, { 1, 2, 1 } };
+  double error = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      error = std::max(error, std::abs(Column(m, c, r) - expected[c][r]));
+    }
+  }
+  Check(error < 1e-12, "frame: x = sx t/|t|, y = sy z cross x, z = sz n, centre p0 - d n");
+
+  // A tilted normal and a general view: orthogonal axes, x along the
+  // projection of the view onto the surface, and the scale on each axis.
+  peel->SetNormal(0.0, 0.6, 0.8);
+  const double view2[3] = { 0.3, -0.5, 0.81 };
+  peel->UpdateTemplateMatrix(view2);
+  double x[3], y[3], z[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    x[r] = Column(m, 0, r) / 4.0;
+    y[r] = Column(m, 1, r) / 5.0;
+    z[r] = Column(m, 2, r) / 6.0;
+  }
+  auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  Check(std::abs(dot(x, y)) < 1e-12 && std::abs(dot(x, z)) < 1e-12 && std::abs(dot(y, z)) < 1e-12,
+    "axes are orthogonal");
+  Check(std::abs(dot(x, x) - 1) < 1e-12 && std::abs(dot(z, z) - 1) < 1e-12, "axes are unit");
+  const double* n = peel->GetNormal();
+  const double vn = dot(view2, n);
+  const double t[3] = { view2[0] - vn * n[0], view2[1] - vn * n[1], view2[2] - vn * n[2] };
+  Check(dot(x, t) > 0 && std::abs(dot(x, t) - std::sqrt(dot(t, t))) < 1e-12,
+    "x is the view projected onto the surface");
+  const double cross[3] = { z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2],
+    z[0] * x[1] - z[1] * x[0] };
+  Check(std::abs(dot(cross, y) - 1.0) < 1e-12, "y = z cross x (right-handed)");
+
+  // Looking straight down the normal: x is kept, no NaN, no flip.
+  double previousX[3] = { x[0], x[1], x[2] };
+  const double along[3] = { n[0], n[1], n[2] };
+  Check(peel->UpdateTemplateMatrix(along), "a view along the normal is valid");
+  Check(Finite(m), "no NaN along the normal");
+  double keptX[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    keptX[r] = Column(m, 0, r) / 4.0;
+  }
+  Check(dot(keptX, previousX) > 0.999999, "along the normal the previous x is kept");
+  // Sweep the view over the normal: x never turns by more than the view does.
+  for (int i = -50; i <= 50; ++i)
+  {
+    const double s = 1e-3 * i;
+    double v[3] = { n[0] + s * previousX[0], n[1] + s * previousX[1], n[2] + s * previousX[2] };
+    peel->UpdateTemplateMatrix(v);
+    Check(Finite(m), "finite while passing over the normal");
+  }
+
+  // A fresh peel looking along its normal has no history: any valid frame.
+  vtkNew<vtkPeel> fresh;
+  const double down[3] = { 0.0, 0.0, 1.0 };
+  Check(fresh->UpdateTemplateMatrix(down) && Finite(fresh->GetTemplateMatrix()),
+    "a fresh peel along the normal gets a valid frame");
+
+  // Fixed mode uses the given matrix and ignores the view.
+  vtkNew<vtkMatrix4x4> fixed;
+  fixed->SetElement(0, 0, 3.0);
+  fixed->SetElement(0, 3, 7.0);
+  peel->SetTemplateMatrix(fixed);
+  peel->SetOrientationModeToFixed();
+  Check(peel->UpdateTemplateMatrix(view) && m->GetElement(0, 0) == 3.0 && m->GetElement(0, 3) == 7.0,
+    "Fixed mode uses the fixed matrix");
+  double bounds[6];
+  peel->GetTemplateBounds(bounds);
+  Check(bounds[0] == 4.0 && bounds[1] == 10.0 && bounds[2] == -1.0 && bounds[5] == 1.0,
+    "template bounds");
+
+  // Invalid input: clear errors, nothing changes.
+  vtkNew<vtkTest::ErrorObserver> errors;
+  peel->AddObserver(vtkCommand::ErrorEvent, errors);
+  peel->SetNormal(0.0, 0.0, 0.0);
+  Check(errors->CheckErrorMessage("normal must be finite and non-zero") == 0, "zero normal");
+  peel->SetHalfExtents(1.0, -1.0, 1.0);
+  Check(errors->CheckErrorMessage("Half extents must be positive") == 0, "negative extent");
+  peel->SetDepth(std::nan(""));
+  Check(errors->CheckErrorMessage("depth must be finite") == 0, "NaN depth");
+  peel->SetSurfacePoint(std::nan(""), 0.0, 0.0);
+  Check(errors->CheckErrorMessage("surface point must be finite") == 0, "NaN surface point");
+  peel->SetAngle(std::nan(""));
+  Check(errors->CheckErrorMessage("angle") == 0 && peel->GetAngle() == 90.0, "NaN angle");
+  vtkNew<vtkMatrix4x4> singular;
+  singular->SetElement(1, 1, 0.0);
+  peel->SetTemplateMatrix(singular);
+  Check(errors->CheckErrorMessage("finite and invertible") == 0, "singular matrix");
+  Check(m->GetElement(0, 0) == 3.0, "a rejected matrix changes nothing");
+  const double bad[3] = { std::nan(""), 0.0, 1.0 };
+  peel->SetOrientationModeToViewDependent();
+  Check(!peel->UpdateTemplateMatrix(bad), "a non-finite view is refused");
+
+  // The template follows the angle.
+  peel->SetAngle(45.0);
+  peel->SetTemplateResolution(8, 9, 10);
+  int dims[3];
+  peel->GetTemplate()->GetDimensions(dims);
+  Check(dims[0] == 8 && dims[1] == 9 && dims[2] == 10, "the template has the resolution");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

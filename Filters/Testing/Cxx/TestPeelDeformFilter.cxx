@@ -1,0 +1,180 @@
+// vtkPeelDeformFilter applies the sampling rules of DESIGN.md §3.3 on the
+// CPU. On a linear volume f = x + 2y + 3z (trilinear interpolation is exact)
+// with a fixed axis-aligned peel at 90 degrees, chosen output points have
+// exactly known values in each region; the output grows to hold the box; the
+// input is never modified; bad input gives clear errors.
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPeel.h"
+#include "vtkPeelDeformFilter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkTestErrorObserver.h"
+
+#include <cmath>
+#include <cstdint>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int failures = 0;
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+
+double F(double x, double y, double z)
+{
+  return x + 2.0 * y + 3.0 * z;
+}
+
+vtkNew<vtkImageData> LinearVolume(int n)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("f");
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  for (vtkIdType id = 0; id < values->GetNumberOfTuples(); ++id)
+  {
+    double p[3];
+    image->GetPoint(id, p);
+    values->SetValue(id, static_cast<float>(F(p[0], p[1], p[2])));
+  }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+uint64_t Hash(vtkDataArray* a)
+{
+  uint64_t h = 1469598103934665603ull;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    const double v = a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents());
+    h = (h ^ static_cast<uint64_t>(std::llround(v * 1024.0))) * 1099511628211ull;
+  }
+  return h;
+}
+
+double At(vtkImageData* image, int i, int j, int k)
+{
+  return image->GetScalarComponentAsDouble(i, j, k, 0);
+}
+
+void PlaceFixed(vtkPeel* peel, double cx, double cy, double cz, double s)
+{
+  vtkNew<vtkMatrix4x4> m;
+  for (int i = 0; i < 3; ++i)
+  {
+    m->SetElement(i, i, s);
+  }
+  m->SetElement(0, 3, cx);
+  m->SetElement(1, 3, cy);
+  m->SetElement(2, 3, cz);
+  peel->SetTemplateMatrix(m);
+  peel->SetOrientationModeToFixed();
+  const double any[3] = { 0.0, 0.0, 1.0 };
+  peel->UpdateTemplateMatrix(any);
+}
+}
+
+int TestPeelDeformFilter(int, char*[])
+{
+  auto input = LinearVolume(21);
+  const uint64_t before = Hash(input->GetPointData()->GetScalars());
+
+  vtkNew<vtkPeel> peel;
+  peel->SetAngle(90.0);
+  PlaceFixed(peel, 10.0, 10.0, 10.0, 4.0);
+  vtkNew<vtkPeelDeformFilter> deform;
+  deform->SetInputData(input);
+  deform->SetPeel(peel);
+  deform->Update();
+  vtkImageData* out = deform->GetOutput();
+
+  // Template point u' = (p - c) / 4; at 90 degrees its source is (z, y, -x).
+  // u' = (0.5, 0, 0.5): vacated -> empty (the input's minimum, 0).
+  Check(At(out, 12, 10, 12) == 0.0, "region 2 (the cut) is empty");
+  // u' = (-0.5, 0.25, 0.5): flap over untouched -> f at c + 4 (0.5, 0.25, 0.5).
+  Check(std::abs(At(out, 8, 11, 12) - F(12, 11, 12)) < 1e-4, "region 3 reads the flap");
+  // u' = (0.5, 0, -0.5): below the cut -> untouched.
+  Check(std::abs(At(out, 12, 10, 8) - F(12, 10, 8)) < 1e-4, "region 0 is untouched");
+  // Outside the box: untouched.
+  Check(std::abs(At(out, 2, 3, 4) - F(2, 3, 4)) < 1e-4, "outside the box is untouched");
+
+  // Region 3 with an opacity function: where the flap would be invisible,
+  // what lies below shows.
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(F(12, 11, 12) + 1.0, 0.0);
+  opacity->AddPoint(F(12, 11, 12) + 2.0, 1.0);
+  deform->SetScalarOpacity(opacity);
+  deform->Update();
+  Check(std::abs(At(deform->GetOutput(), 8, 11, 12) - F(8, 11, 12)) < 1e-4,
+    "region 3: an invisible flap leaves the material below");
+  deform->SetScalarOpacity(nullptr);
+
+  // A small angle keeps flap material where it was (region 1), displaced.
+  peel->SetAngle(20.0);
+  deform->Update();
+  {
+    // u' = (0.5, 0, 0.5): source R^-1 u' = (0.5 c + 0.5 s, 0, -0.5 s + 0.5 c).
+    const double c = std::cos(20.0 * 3.14159265358979323846 / 180.0);
+    const double s = std::sin(20.0 * 3.14159265358979323846 / 180.0);
+    const double sx = 10.0 + 4.0 * (0.5 * c + 0.5 * s), sz = 10.0 + 4.0 * (-0.5 * s + 0.5 * c);
+    Check(std::abs(At(deform->GetOutput(), 12, 10, 12) - F(sx, 10, sz)) < 1e-3,
+      "region 1 reads the rotated source");
+  }
+  peel->SetAngle(90.0);
+
+  // The empty value is configurable.
+  deform->SetEmptyValue(-7.0);
+  deform->Update();
+  Check(At(deform->GetOutput(), 12, 10, 12) == -7.0, "the empty value is used");
+  deform->SetEmptyValue(std::nan(""));
+
+  // A box that sticks out of the volume grows the output's extent, and the
+  // flap rotated outside the volume is kept.
+  PlaceFixed(peel, 18.0, 10.0, 17.0, 4.0);
+  deform->Update();
+  int extent[6];
+  deform->GetOutput()->GetExtent(extent);
+  Check(extent[0] == 0 && extent[1] == 22 && extent[5] == 21, "the extent holds the box");
+  // u' = (-0.5, 0, 0.25) -> p (16, 10, 18), source (0.25, 0, 0.5) -> (19, 10, 19):
+  // flap material from inside the volume.
+  Check(std::abs(At(deform->GetOutput(), 16, 10, 18) - F(19, 10, 19)) < 1e-4,
+    "flap material is read from inside the volume");
+  // u' = (-0.5, 0, 1) -> p (16, 10, 21), outside the input; its source
+  // (1, 0, 0.5) -> (22, 10, 19) is outside too: empty.
+  Check(At(deform->GetOutput(), 16, 10, 21) == 0.0, "outside the volume is empty");
+
+  Check(Hash(input->GetPointData()->GetScalars()) == before, "the input is not modified");
+
+  // Bad input.
+  vtkNew<vtkTest::ErrorObserver> errors;
+  vtkNew<vtkPeelDeformFilter> bad;
+  bad->AddObserver(vtkCommand::ErrorEvent, errors);
+  bad->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<vtkImageData> vectors;
+  vectors->SetDimensions(4, 4, 4);
+  vectors->AllocateScalars(VTK_FLOAT, 3);
+  bad->SetInputData(vectors);
+  bad->SetPeel(peel);
+  bad->Update();
+  Check(errors->CheckErrorMessage("components; the peel needs exactly one") == 0,
+    "multi-component input is an error");
+  vtkNew<vtkImageData> empty;
+  bad->SetInputData(empty);
+  bad->Update();
+  Check(errors->CheckErrorMessage("no point scalars") == 0, "an empty image is an error");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
