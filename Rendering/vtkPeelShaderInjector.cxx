@@ -25,7 +25,8 @@ vtkPeelShaderInjector::~vtkPeelShaderInjector()
 std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configuration& c)
 {
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
-    "in_peelEmptyRaw", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelTemplate" };
+    "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
+    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelTemplate" };
   if (c.SeparateTransferFunction)
   {
     names.emplace_back("in_peelTransferFunction");
@@ -61,9 +62,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     std::string(vtkPeelRayInit) + "  /// For all samples along the ray", false });
 
   // Every volume fetch goes through the template-aware sampling function:
-  // the main sample and the central differences of computeGradient().
+  // the main sample, and the central differences of the lighting gradient.
   r.push_back({ "texture3D(in_volume[0], g_dataPos)", false, "peelSampleVolume(g_dataPos)", true });
-  r.push_back({ "texture3D(volume,", false, "peelSampleGradient(", true });
+  r.push_back({ "computeGradient(g_dataPos, component, in_volume[0], 0)", false,
+    "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true });
   r.push_back({ "g_srcColor.a = computeOpacity(scalar);", false,
     "g_srcColor.a = peelComputeOpacity(scalar);", true });
   if (c.SeparateTransferFunction)
@@ -113,6 +115,11 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
     {
       float identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
       uniforms->SetUniformMatrix4x4(name.c_str(), identity);
+    }
+    else if (name == "in_peelInverseRotation" || name == "in_peelGradientTransform")
+    {
+      float identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+      uniforms->SetUniformMatrix3x3(name.c_str(), identity);
     }
     else if (name == "in_peelRayBoxMin" || name == "in_peelRayBoxMax")
     {

@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPeel.h"
+#include "vtkPeelMath.h"
 #include "vtkPeelShaderInjector.h"
 #include "vtkPeelTextures.h"
 #include "vtkPiecewiseFunction.h"
@@ -355,6 +356,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
   SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
   uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
+  this->SetGradientUniforms(uniforms, dataToTemplate);
   uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
 
@@ -371,6 +373,72 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
       static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate)
+{
+  // How far (template units, max norm) the gradient's fetches reach: one
+  // voxel along each axis, plus half a template texel's diagonal so that the
+  // nearest-point region of every neighbour equals the exact one.
+  double spacing[3];
+  vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
+  double voxel = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      voxel = std::max(voxel, std::abs(dataToTemplate->GetElement(r, axis) * spacing[axis]));
+    }
+  }
+  const int* res = this->Peel->GetTemplateResolution();
+  double texel = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double h = 2.0 / (res[axis] - 1);
+    texel += h * h;
+  }
+  const double reach = std::sqrt(3.0) * voxel + 0.5 * std::sqrt(texel) + 1e-4;
+  uniforms->SetUniformf("in_peelGradientReach", static_cast<float>(std::min(reach, 1e6)));
+  // Template work is done where the gradient's fetches can reach the box.
+  uniforms->SetUniformf("in_peelNearMargin", static_cast<float>(std::min(2.0 * reach, 1e6)));
+
+  // R^-1 in template space, and the transform of the flap's gradients:
+  // J^T with J = M R^-1 M^-1 (3x3 parts) the source map's Jacobian in data
+  // space, where the ray caster's gradients live.
+  const auto angle = vtkPeelMath::AngleFromDegrees<double>(this->Peel->GetAngle());
+  const double inverse[3][3] = { { angle.Cos, 0.0, angle.Sin }, { 0.0, 1.0, 0.0 },
+    { -angle.Sin, 0.0, angle.Cos } };
+  vtkMatrix4x4* templateToData = this->Peel->GetTemplateMatrix();
+  double jacobian[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      double sum = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          sum += templateToData->GetElement(r, i) * inverse[i][j] * dataToTemplate->GetElement(j, c);
+        }
+      }
+      jacobian[r][c] = sum;
+    }
+  }
+  // Custom matrices reach GLSL transposed: store R^-1 transposed, and J as
+  // it is (GLSL then holds J^T).
+  float rotation[9], transform[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rotation[3 * c + r] = static_cast<float>(inverse[r][c]);
+      transform[3 * r + c] = static_cast<float>(jacobian[r][c]);
+    }
+  }
+  uniforms->SetUniformMatrix3x3("in_peelInverseRotation", rotation);
+  uniforms->SetUniformMatrix3x3("in_peelGradientTransform", transform);
 }
 
 //------------------------------------------------------------------------------

@@ -35,7 +35,9 @@ class vtkColorTransferFunction;
 class vtkPeel;
 class vtkPeelShaderInjector;
 class vtkPeelTextures;
+class vtkMatrix4x4;
 class vtkPiecewiseFunction;
+class vtkUniforms;
 
 class PEELAWAYRENDERING_EXPORT vtkPeelVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
@@ -113,6 +115,9 @@ protected:
 
   /// Prepares textures and uniforms for one render; false: render stock.
   bool PreparePeel(vtkRenderer* ren, vtkVolume* vol);
+
+  /// Uniforms of the gradient's fast path and the template neighbourhood.
+  void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate);
 
   vtkPeel* Peel;
   bool PeelEnabled;

@@ -1,14 +1,29 @@
 //PeelAway fills: appended after the ray caster's "vec3 g_terminatePos;"
 // (raw template, before every VTK:: tag is substituted). Forward
-// declarations, so that computeGradient() and the main loop can call the
-// template-aware sampling functions defined further down.
+// declarations, so that computeLighting() and the main loop can call the
+// template-aware functions defined further down.
 
 // Where the last main sample came from: 0 direct, 1 displaced (flap), 2 empty.
 int g_peelSource = 0;
 
-// Ray interval through the union box that holds no material (in steps, as
-// g_currentT counts them); (-1, -1) when there is none.
+// Per-ray intervals in steps, as g_currentT counts them (set by the ray
+// initialisation): the volume box, the template box grown by the gradient's
+// reach ("near": only there is template work done), the gap between the
+// volume and the template box that holds no material ((-1, -1) if none), and
+// the last step that can hold material.
+vec2 g_peelVolumeSpan = vec2(0.0);
+vec2 g_peelNearSpan = vec2(-1.0);
 vec2 g_peelGap = vec2(-1.0);
+float g_peelEnd = 0.0;
+// What the current main sample found, for the gradient's six fetches:
+// whether it is near the template box; whether its neighbourhood (the
+// gradient's reach) lies inside one region away from every region boundary,
+// so that the neighbours need no template lookups ("fast"); that region; and
+// its source position.
+bool g_peelNear = false;
+bool g_peelFast = false;
+int g_peelFastRegion = 0;
+vec3 g_peelSourcePos = vec3(0.0);
 
 vec4 peelSampleVolume(vec3 texPos);
-vec4 peelSampleGradient(vec3 texPos);
+vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index);

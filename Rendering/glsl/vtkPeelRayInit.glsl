@@ -1,14 +1,19 @@
 //PeelAway fills: inserted before the ray caster's "/// For all samples
 // along the ray" in castRay() (raw template), after clipping and the depth
 // test have set the ray's start. The proxy box is the union of the volume
-// and template boxes; this moves the start to the first box the ray meets
-// (on the stock mapper's sample lattice),
-// records the gap between the two boxes for vtkPeelRaySkip.glsl, and ends
-// rays that meet neither box.
+// and template boxes. Per ray, this computes where the ray meets the volume
+// box, the template box and its neighbourhood (so that the loop does
+// template work only there), moves the start to the first box the ray meets
+// (on the stock mapper's sample lattice), records the gap between the boxes
+// for vtkPeelRaySkip.glsl, and ends rays that meet neither box.
   {
+    vec3 rayOriginTemplate = (in_peelTexToTemplate * vec4(g_dataPos, 1.0)).xyz;
+    vec3 rayStepTemplate = (in_peelTexToTemplate * vec4(g_dirStep, 0.0)).xyz;
     vec2 volumeSpan = peelRayBox(g_dataPos, g_dirStep, in_texMin[0], in_texMax[0]);
-    vec2 templateSpan = peelRayBox((in_peelTexToTemplate * vec4(g_dataPos, 1.0)).xyz,
-      (in_peelTexToTemplate * vec4(g_dirStep, 0.0)).xyz, vec3(-1.0), vec3(1.0));
+    vec2 templateSpan = peelRayBox(rayOriginTemplate, rayStepTemplate, vec3(-1.0), vec3(1.0));
+    vec3 near = vec3(1.0 + in_peelNearMargin);
+    g_peelNearSpan = peelRayBox(rayOriginTemplate, rayStepTemplate, -near, near);
+    g_peelVolumeSpan = volumeSpan;
     bool hitsVolume = volumeSpan.x <= volumeSpan.y && volumeSpan.y >= 0.0;
     bool hitsTemplate = templateSpan.x <= templateSpan.y && templateSpan.y >= 0.0;
     if (!hitsVolume && !hitsTemplate)
@@ -19,6 +24,8 @@
     {
       float first = hitsVolume ? (hitsTemplate ? min(volumeSpan.x, templateSpan.x) : volumeSpan.x)
                                : templateSpan.x;
+      g_peelEnd = hitsVolume ? (hitsTemplate ? max(volumeSpan.y, templateSpan.y) : volumeSpan.y)
+                             : templateSpan.y;
       // Sample where the stock ray caster would: on the lattice that starts
       // at the volume's entry (when the ray starts outside the volume), so
       // that an untouched region renders exactly as without the peel.

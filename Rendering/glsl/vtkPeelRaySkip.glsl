@@ -1,6 +1,11 @@
 //PeelAway fills: appended after "++g_currentT;" in the ray caster's
-// VTK::Terminate::Impl code. Jumps over the empty gap between the volume
-// box and the template box in whole steps, so samples stay on the lattice.
+// VTK::Terminate::Impl code. Ends the ray after the last box, and jumps over
+// the empty gap between the volume box and the template box in whole steps,
+// so that samples stay on the lattice.
+    if (g_currentT > g_peelEnd + 1.0)
+    {
+      break;
+    }
     if (g_currentT > g_peelGap.x && g_currentT < g_peelGap.y)
     {
       float jump = floor(g_peelGap.y - g_currentT);

@@ -1,8 +1,8 @@
 //PeelAway fills: inserted before the ray caster's "uniform float in_scale;"
 // (raw template), after all declarations. The template-aware sampling
 // function f'(p) of DESIGN.md §3.3, in the volume's texture coordinates. It
-// replaces texture3D(in_volume[0], g_dataPos) and the six texture3D(volume, ...)
-// fetches of computeGradient(), so gradients see the peel too.
+// replaces texture3D(in_volume[0], g_dataPos), and computeLighting's call of
+// computeGradient() by one whose central differences see the peel too.
 
 // in_peelTemplate (sampler3D) and the matrices are custom uniforms of the
 // volume's shader property, declared at VTK::CustomUniforms::Dec.
@@ -35,52 +35,143 @@ bool peelFlapVisible(vec4 raw)
 #endif
 }
 
-// f'(p) and where it came from (0 direct, 1 displaced, 2 empty).
-vec4 peelSample(vec3 texPos, out int source)
+float peelMaxAbs(vec3 v)
 {
-  bool outside = peelOutsideVolume(texPos);
-  source = outside ? 2 : 0;
+  vec3 a = abs(v);
+  return max(max(a.x, a.y), a.z);
+}
+
+// Distance (template units) from u and its exact source s = R^-1 u to the
+// nearest plane where the region can change: the hinge planes x = 0 and
+// z = 0 and the box's faces, for both. Conservative: not every such plane
+// is a boundary everywhere.
+float peelBoundaryDistance(vec3 u, vec3 s)
+{
+  float du = min(min(abs(u.x), abs(u.z)), 1.0 - peelMaxAbs(u));
+  float ds = min(min(abs(s.x), abs(s.z)), 1.0 - peelMaxAbs(s));
+  return min(du, ds);
+}
+
+// f'(p) and where it came from (0 direct, 1 displaced, 2 empty). With
+// mainSample, also records for the gradient whether its neighbours can skip
+// the template (see g_peelFast). Written with one fetch site for the direct
+// value and one for the displaced value: rasterisers that run every branch
+// under a mask (llvmpipe) pay for each site.
+vec4 peelSample(vec3 texPos, out int source, bool mainSample)
+{
   vec3 u = (in_peelTexToTemplate * vec4(texPos, 1.0)).xyz;
-  if (any(greaterThan(abs(u), vec3(1.0))))
+  float outsideBox = peelMaxAbs(u) - 1.0;
+  int region = 0;
+  vec3 sourcePos = texPos;
+  if (outsideBox <= 0.0)
   {
-    return peelFetchVolume(texPos);
+    // Point-centred template grid: D interpolated, the region from the
+    // nearest point (categories are never blended).
+    vec3 n = vec3(textureSize(in_peelTemplate, 0));
+    vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
+    region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
+    if (region == 1 || region == 3)
+    {
+      vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
+      sourcePos = (in_peelTemplateToTex * vec4(u + d, 1.0)).xyz;
+    }
   }
-  // Point-centred template grid: D interpolated, the region from the nearest
-  // point (categories are never blended).
-  vec3 n = vec3(textureSize(in_peelTemplate, 0));
-  vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
-  int region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
-  if (region == 0)
+  if (mainSample)
   {
-    return peelFetchVolume(texPos);
+    g_peelFast = outsideBox > 0.0
+      ? outsideBox > in_peelGradientReach
+      : peelBoundaryDistance(u, in_peelInverseRotation * u) > in_peelGradientReach;
+    g_peelFastRegion = region;
+    g_peelSourcePos = sourcePos;
   }
+  bool displacedValid = !peelOutsideVolume(sourcePos);
+  vec4 displaced = displacedValid ? texture3D(in_volume[0], sourcePos) : vec4(in_peelEmptyRaw);
+  // Region 3: the flap only where it is visible, else what lies below.
+  bool useDisplaced =
+    region == 1 || (region == 3 && displacedValid && peelFlapVisible(displaced));
   if (region == 2)
   {
     source = 2;
     return vec4(in_peelEmptyRaw);
   }
-  vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
-  vec3 sourcePos = (in_peelTemplateToTex * vec4(u + d, 1.0)).xyz;
-  bool sourceOutside = peelOutsideVolume(sourcePos);
-  vec4 displaced = peelFetchVolume(sourcePos);
-  if (region == 3 && (sourceOutside || !peelFlapVisible(displaced)))
+  if (useDisplaced)
   {
-    // Region 3: the flap only where it is visible, else what lies below.
-    return peelFetchVolume(texPos);
+    source = displacedValid ? 1 : 2;
+    return displaced;
   }
-  source = sourceOutside ? 2 : 1;
-  return displaced;
+  bool outside = peelOutsideVolume(texPos);
+  source = outside ? 2 : 0;
+  // Regions 0 and 3-underneath: the direct value (sourcePos == texPos when
+  // the region is 0, so the fetch above already holds it).
+  return (region == 0) ? displaced : peelFetchVolume(texPos);
 }
 
+// The main sample. Away from the template box it is the stock fetch (empty
+// outside the volume), decided from the ray intervals with two compares.
+// (The template work is in a loop for the reason given at
+// peelComputeGradient.)
 vec4 peelSampleVolume(vec3 texPos)
 {
-  return peelSample(texPos, g_peelSource);
+  g_peelNear = g_currentT >= g_peelNearSpan.x && g_currentT <= g_peelNearSpan.y;
+  int templateWork = g_peelNear ? 1 : 0;
+  for (int k = 0; k < templateWork; ++k)
+  {
+    return peelSample(texPos, g_peelSource, true);
+  }
+  if (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y)
+  {
+    g_peelSource = 2;
+    return vec4(in_peelEmptyRaw);
+  }
+  g_peelSource = 0;
+  return texture3D(in_volume[0], texPos);
 }
 
-vec4 peelSampleGradient(vec3 texPos)
+// Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the
+// template it is the stock gradient. Inside one region away from its
+// boundaries it needs no template lookups: untouched material has the stock
+// gradient; the flap is f(S(p)) with the rigid source map S, whose gradient
+// is J^T grad f(S(p)) (J = dS/dp, constant for a rigid peel): the stock
+// gradient at the source, transformed. Near boundaries (cut surfaces, the
+// box's faces) the six central differences take the full rule, so cut
+// surfaces are shaded by their own normals.
+//
+// The full rule runs in a loop whose trip count is zero where it is not
+// needed: some rasterisers (llvmpipe) execute both sides of an if under a
+// mask, but leave a loop when no lane is left in it.
+vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
 {
-  int source;
-  return peelSample(texPos, source);
+  bool full = g_peelNear && !g_peelFast;
+  bool transformed = g_peelNear && g_peelFast &&
+    (g_peelFastRegion == 1 || (g_peelFastRegion == 3 && g_peelSource == 1));
+  vec3 g1 = vec3(0.0);
+  vec3 g2 = vec3(0.0);
+  int fullFetches = full ? 6 : 0;
+  for (int k = 0; k < fullFetches; ++k)
+  {
+    int axis = k - 3 * (k / 3);
+    vec3 offset = vec3(0.0);
+    offset[axis] = in_cellStep[index][axis];
+    int source;
+    float value = peelSample(k < 3 ? texPos + offset : texPos - offset, source, false)[c];
+    if (k < 3)
+    {
+      g1[axis] = value;
+    }
+    else
+    {
+      g2[axis] = value;
+    }
+  }
+  if (full)
+  {
+    // As computeGradient: scale and bias, then differences over the spacing.
+    g1 = g1 * in_volume_scale[index][c] + in_volume_bias[index][c];
+    g2 = g2 * in_volume_scale[index][c] + in_volume_bias[index][c];
+    return vec4((g1 - g2) / in_cellSpacing[index], -1.0);
+  }
+  vec4 gradient = computeGradient(transformed ? g_peelSourcePos : texPos, c, volume, index);
+  return transformed ? vec4(in_peelGradientTransform * gradient.xyz, gradient.w) : gradient;
 }
 
 // Entry and exit (in steps of dir from origin) of the box [lo, hi]; empty

@@ -1,0 +1,174 @@
+// Frame time of vtkPeelVolumeMapper against the stock
+// vtkOpenGLGPUVolumeRayCastMapper, in the same process and window.
+//
+// Usage: BenchPeelVolumeMapper [voxels=256] [pixels=512] [frames=21]
+//
+// The thesis's configuration: a 256^3 phantom at 512x512, shading on, a
+// peel with half extents 0.6/0.5/0.6 of the volume's half size, sample
+// distance 0.5 voxel. Both mappers render the same camera path (a slow orbit)
+// and the median frame time of each is reported with their ratio. Frames
+// alternate between the two mappers (both volumes stay in the renderer; one
+// is visible at a time) so that drifts in machine load hit both.
+// Needs an X display (run it under xvfb-run where there is none).
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPeel.h"
+#include "vtkPeelDeformFilter.h"
+#include "vtkPeelPhantomSource.h"
+#include "vtkPeelTransferFunctionPresets.h"
+#include "vtkPeelVolumeMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const int voxels = argc > 1 ? std::max(8, std::atoi(argv[1])) : 256;
+  const int pixels = argc > 2 ? std::max(64, std::atoi(argv[2])) : 512;
+  const int frames = argc > 3 ? std::max(3, std::atoi(argv[3])) : 21;
+
+  vtkNew<vtkPeelPhantomSource> phantom;
+  phantom->SetDimensions(voxels, voxels, voxels);
+  phantom->Update();
+  double c[3], a[3];
+  phantom->GetOuterEllipsoid(c, a);
+  const double half = (voxels - 1) / 2.0;
+
+  vtkNew<vtkPeel> peel;
+  peel->SetSurfacePoint(c[0], c[1] - 0.35 * a[1], c[2] + 0.93 * a[2]);
+  peel->SetNormal(0.0, -0.45, 1.0);
+  peel->SetHalfExtents(0.6 * half, 0.5 * half, 0.6 * half);
+  peel->SetDepth(0.4 * half);
+  peel->SetAngle(110.0);
+
+  vtkNew<vtkVolumeProperty> property;
+  vtkPeelTransferFunctionPresets::ApplyPhantom(property);
+
+  // Four configurations on one camera path:
+  //  0 stock mapper, original volume (the unit);
+  //  1 peel mapper, peel at angle 0 (template work, nothing opened);
+  //  2 peel mapper, peel at 110 degrees (the peeled scene);
+  //  3 stock mapper on the CPU-deformed volume (the same peeled scene without
+  //    template-aware sampling: what the peeled image costs by itself).
+  vtkNew<vtkPeel> closedPeel;
+  closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
+  closedPeel->SetNormal(peel->GetNormal());
+  closedPeel->SetHalfExtents(peel->GetHalfExtents());
+  closedPeel->SetDepth(peel->GetDepth());
+  closedPeel->SetAngle(0.0);
+  vtkNew<vtkPeel> fixedPeel; // the CPU reference needs a fixed matrix
+  vtkNew<vtkPeelDeformFilter> deform;
+  deform->SetInputConnection(phantom->GetOutputPort(0));
+  deform->SetPeel(fixedPeel);
+  deform->SetScalarOpacity(property->GetScalarOpacity());
+
+  const int count = 4;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
+  vtkNew<vtkPeelVolumeMapper> closedMapper;
+  closedMapper->SetPeel(closedPeel);
+  vtkNew<vtkPeelVolumeMapper> peelMapper;
+  peelMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> deformedMapper;
+  vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
+    deformedMapper };
+  const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
+    "peel mapper, angle 110", "stock mapper, CPU-peeled volume" };
+  vtkNew<vtkVolume> volumes[count];
+  for (int m = 0; m < count; ++m)
+  {
+    mappers[m]->SetInputConnection(
+      m == 3 ? deform->GetOutputPort() : phantom->GetOutputPort(0));
+    mappers[m]->SetAutoAdjustSampleDistances(0);
+    mappers[m]->SetSampleDistance(0.5);
+    volumes[m]->SetMapper(mappers[m]);
+    volumes[m]->SetProperty(property);
+  }
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(pixels, pixels);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0], c[1] - 3.0 * voxels, c[2] + 2.0 * voxels);
+  camera->SetViewUp(0, 0, 1);
+  for (int m = 0; m < count; ++m)
+  {
+    renderer->AddVolume(volumes[m]);
+  }
+  auto show = [&](int m) {
+    for (int other = 0; other < count; ++other)
+    {
+      volumes[other]->SetVisibility(other == m);
+    }
+  };
+  show(0);
+  renderer->ResetCamera();
+  camera->Zoom(1.3);
+
+  // Warm up all (shader builds and uploads are not frame time). The CPU
+  // reference follows the view-dependent peel of the previous frame.
+  show(2);
+  window->Render();
+  fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
+  fixedPeel->SetOrientationModeToFixed();
+  fixedPeel->SetAngle(peel->GetAngle());
+  for (int m = 0; m < count; ++m)
+  {
+    show(m);
+    window->Render();
+    window->Render();
+  }
+
+  std::vector<double> times[count];
+  for (int f = 0; f < frames; ++f)
+  {
+    for (int m = 0; m < count; ++m)
+    {
+      show(m);
+      if (m == 3)
+      {
+        // Deform outside the timed frame: only its rendering is measured.
+        fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
+        deform->Update();
+      }
+      const double start = vtkTimerLog::GetUniversalTime();
+      window->Render();
+      times[m].push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - start));
+    }
+    camera->Azimuth(1.0); // a slow orbit: the peel follows the view
+  }
+  std::printf("%d^3 phantom, %dx%d, %d frames each, shading on, sample distance 0.5\n", voxels,
+    pixels, pixels, frames);
+  const double unit = Median(times[0]);
+  for (int m = 0; m < count; ++m)
+  {
+    const double median = Median(times[m]);
+    std::printf("%-34s median %9.2f ms  ratio %.3f\n", names[m], median, median / unit);
+  }
+  std::printf("peel at 110 vs the same peeled scene by the stock mapper: %.3f\n",
+    Median(times[2]) / Median(times[3]));
+  std::printf("shader builds (peel mapper, warm-up included): %lld\n",
+    static_cast<long long>(peelMapper->GetNumberOfShaderBuilds()));
+  return 0;
+}
