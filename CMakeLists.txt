@@ -128,4 +128,16 @@ if (BUILD_TESTING)
       "-DPYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
       -P "${CMAKE_SOURCE_DIR}/Testing/InstallTree.cmake")
   set_tests_properties(PeelAway-InstallTree PROPERTIES TIMEOUT 600)
+  if (PEELAWAY_WRAP_PYTHON)
+    # The README's main job: the Python example renders a peeled phantom.
+    add_test(NAME PeelAway-ExampleRenderPeel
+      COMMAND "${CMAKE_COMMAND}" -E env
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "${PEELAWAY_PYTHON_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
+        --dimensions 64 --size 200 200
+        --output "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/ExampleRenderPeel.png")
+    set_tests_properties(PeelAway-ExampleRenderPeel PROPERTIES
+      PASS_REGULAR_EXPRESSION "wrote .*ExampleRenderPeel.png"
+      FAIL_REGULAR_EXPRESSION "warning|error|Error")
+  endif ()
 endif ()

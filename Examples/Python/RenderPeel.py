@@ -1,59 +1,76 @@
 #!/usr/bin/env python3
-"""Render a volume offscreen to a PNG: the PeelAway main job.
+"""Render a peeled volume offscreen to a PNG: the PeelAway main job.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
         Examples/Python/RenderPeel.py --output peel.png
 
 With no --input it renders the embedded default data, the procedural
-phantom of vtkPeelPhantomSource. Needs an X display (Debian's VTK is built
-for X only): run it under xvfb-run on a machine without one.
+phantom of vtkPeelPhantomSource; --input takes a NIfTI volume (for example
+Debian's mricron-data /usr/share/mricron/templates/ch2.nii.gz). The peel is
+placed as a click at the centre of the image would place it: on the first
+visible surface under that pixel, with the surface normal there, bending
+away from the viewer. Needs an X display (Debian's VTK is built for X only):
+run it under xvfb-run on a machine without one.
 """
 
 import argparse
 import os
 import sys
 
-import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL factory overrides)
-import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+import peelaway  # loads VTK's OpenGL rendering modules too
 from vtkmodules.vtkIOImage import vtkNIFTIImageReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
-    vtkColorTransferFunction,
     vtkRenderer,
     vtkRenderWindow,
     vtkVolume,
     vtkVolumeProperty,
     vtkWindowToImageFilter,
 )
-from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
-
-import peelaway
-
-
-def phantom_transfer_functions():
-    """Colour and opacity that show the phantom's skin as a surface."""
-    color = vtkColorTransferFunction()
-    for value, rgb in [(0, (0, 0, 0)), (70, (0.9, 0.8, 0.3)), (90, (0.6, 0.6, 0.6)),
-                       (120, (0.8, 0.25, 0.2)), (180, (0.95, 0.7, 0.6)),
-                       (200, (0.2, 0.8, 0.3)), (250, (1.0, 1.0, 0.95))]:
-        color.AddRGBPoint(value, *rgb)
-    opacity = vtkPiecewiseFunction()
-    for value, alpha in [(0, 0.0), (40, 0.0), (70, 0.02), (90, 0.01), (120, 0.15),
-                         (170, 0.6), (200, 0.9), (250, 0.95), (255, 0.95)]:
-        opacity.AddPoint(value, alpha)
-    return color, opacity
+from vtkmodules.vtkRenderingVolume import vtkVolumePicker
 
 
 def read_volume(path):
-    if not os.path.exists(path):
+    """A NIfTI volume, or a clear error."""
+    if not os.path.isfile(path):
         raise SystemExit(f"error: input file not found: {path}")
     reader = vtkNIFTIImageReader()
+    if not reader.CanReadFile(path):
+        raise SystemExit(f"error: not a NIfTI file VTK can read: {path}")
     reader.SetFileName(path)
     reader.Update()
     image = reader.GetOutput()
-    if image.GetNumberOfPoints() == 0 or image.GetPointData().GetScalars() is None:
+    scalars = image.GetPointData().GetScalars()
+    if image.GetNumberOfPoints() == 0 or scalars is None:
         raise SystemExit(f"error: could not read a volume from {path}")
+    if scalars.GetNumberOfComponents() != 1:
+        raise SystemExit(f"error: {path} has {scalars.GetNumberOfComponents()} components; "
+                         "the peel needs a scalar volume")
     return image
+
+
+def place_peel_at_centre(renderer, window, volume, peel, depth_fraction, size_fraction):
+    """Places the peel on the first visible surface under the image centre."""
+    picker = vtkVolumePicker()
+    picker.SetVolumeOpacityIsovalue(0.3)
+    picker.PickFromListOn()
+    picker.AddPickList(volume)
+    width, height = window.GetSize()
+    if not picker.Pick(width / 2.0, height / 2.0, 0.0, renderer):
+        return False
+    point = picker.GetPickPosition()
+    normal = list(picker.GetPickNormal())
+    eye = renderer.GetActiveCamera().GetPosition()
+    # The normal must point out of the material, toward the viewer's side.
+    if sum(n * (e - p) for n, e, p in zip(normal, eye, point)) < 0:
+        normal = [-n for n in normal]
+    bounds = volume.GetMapper().GetInput().GetBounds()
+    half = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]) / 2.0
+    peel.SetSurfacePoint(point)
+    peel.SetNormal(normal)
+    peel.SetHalfExtents(0.6 * size_fraction * half, 0.5 * size_fraction * half,
+                        0.6 * size_fraction * half)
+    peel.SetDepth(depth_fraction * half)
+    return True
 
 
 def main(argv=None):
@@ -63,40 +80,31 @@ def main(argv=None):
     parser.add_argument("--size", type=int, nargs=2, default=(512, 512), metavar=("W", "H"))
     parser.add_argument("--dimensions", type=int, default=128,
                         help="phantom voxels per axis (default 128)")
+    parser.add_argument("--angle", type=float, default=110.0, help="peel angle in degrees")
+    parser.add_argument("--depth", type=float, default=0.4,
+                        help="cut depth as a fraction of the volume's half size")
+    parser.add_argument("--peel-size", type=float, default=1.0,
+                        help="scale of the thesis's half extents (0.6, 0.5, 0.6)")
+    parser.add_argument("--no-peel", action="store_true", help="render without the peel")
     args = parser.parse_args(argv)
 
+    prop = vtkVolumeProperty()
     if args.input:
         volume_data = read_volume(args.input)
         low, high = volume_data.GetScalarRange()
-        color, opacity = phantom_transfer_functions()
-        scale = (high - low) / 255.0 if high > low else 1.0
-        if scale != 1.0 or low != 0.0:
-            # Stretch the phantom preset over the input's range.
-            color = vtkColorTransferFunction()
-            opacity = vtkPiecewiseFunction()
-            base_color, base_opacity = phantom_transfer_functions()
-            for i in range(base_color.GetSize()):
-                node = [0.0] * 6
-                base_color.GetNodeValue(i, node)
-                color.AddRGBPoint(low + node[0] * scale, *node[1:4])
-            for i in range(base_opacity.GetSize()):
-                node = [0.0] * 4
-                base_opacity.GetNodeValue(i, node)
-                opacity.AddPoint(low + node[0] * scale, node[1])
+        peelaway.vtkPeelTransferFunctionPresets.ApplyMRI(prop, low, high)
     else:
         phantom = peelaway.vtkPeelPhantomSource()
         phantom.SetDimensions(args.dimensions, args.dimensions, args.dimensions)
         phantom.Update()
         volume_data = phantom.GetDensityOutput()
-        color, opacity = phantom_transfer_functions()
+        peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
 
-    mapper = vtkOpenGLGPUVolumeRayCastMapper()
+    mapper = peelaway.vtkPeelVolumeMapper()
     mapper.SetInputData(volume_data)
-    prop = vtkVolumeProperty()
-    prop.SetColor(color)
-    prop.SetScalarOpacity(opacity)
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOn()
+    mapper.SetAutoAdjustSampleDistances(0)
+    spacing = volume_data.GetSpacing()
+    mapper.SetSampleDistance(0.5 * min(spacing))
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -105,13 +113,15 @@ def main(argv=None):
     renderer.AddVolume(volume)
     renderer.SetBackground(0.1, 0.1, 0.15)
     camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 0, 1)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 1, 0)
+    center = volume_data.GetCenter()
+    camera.SetFocalPoint(center)
+    camera.SetPosition(center[0], center[1] - 1.0, center[2])
+    camera.SetViewUp(0, 0, 1)
     renderer.ResetCamera()
-    camera.Azimuth(30)
-    camera.Elevation(20)
+    camera.Azimuth(25)
+    camera.Elevation(30)
     camera.OrthogonalizeViewUp()
+    camera.Zoom(1.3)
     renderer.ResetCameraClippingRange()
 
     window = vtkRenderWindow()
@@ -119,6 +129,16 @@ def main(argv=None):
     window.SetSize(*args.size)
     window.AddRenderer(renderer)
     window.Render()
+
+    if not args.no_peel:
+        peel = peelaway.vtkPeel()
+        peel.SetAngle(args.angle)
+        if place_peel_at_centre(renderer, window, volume, peel, args.depth, args.peel_size):
+            mapper.SetPeel(peel)
+            window.Render()
+        else:
+            print("warning: no surface under the image centre; rendering without a peel",
+                  file=sys.stderr)
 
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)

@@ -6,7 +6,7 @@
 // cut on its grid and the ray caster interpolates across it (a one-voxel ramp
 // from tissue to empty whose intermediate values take other tissues' colours).
 // The CPU output is therefore computed on a twice finer grid (Subdivision 2).
-// Measured on llvmpipe at 256x256: RMSE 8.2 to 8.9, block RMSE (8x8 means)
+// Measured on llvmpipe at 256x256: RMSE 8.0 to 8.9, block RMSE (8x8 means)
 // 4.2 to 4.5. The bounds are the largest measured values plus 20%; a
 // negative control (the CPU peel 30 degrees off) must exceed them.
 #include "PeelTestScene.h"

@@ -1,0 +1,3 @@
+vtk_add_test_python(
+  NO_DATA NO_VALID NO_OUTPUT
+  TestPeelVolumeMapper.py)
