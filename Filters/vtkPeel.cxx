@@ -152,8 +152,8 @@ void vtkPeel::SetHalfExtents(double sx, double sy, double sz)
 {
   if (!AllFinite(sx, sy, sz) || !(sx > 0.0) || !(sy > 0.0) || !(sz > 0.0))
   {
-    vtkErrorMacro("Half extents must be positive and finite; got (" << sx << ", " << sy << ", "
-                                                                    << sz << ").");
+    vtkErrorMacro(
+      "Half extents must be positive and finite; got (" << sx << ", " << sy << ", " << sz << ").");
     return;
   }
   if (sx != this->HalfExtents[0] || sy != this->HalfExtents[1] || sz != this->HalfExtents[2])

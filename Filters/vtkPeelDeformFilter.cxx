@@ -88,7 +88,8 @@ struct VolumeInterpolator
       if (w != 0.0)
       {
         value += w *
-          this->Values[idx[0] + static_cast<size_t>(n[0]) * (idx[1] + static_cast<size_t>(n[1]) * idx[2])];
+          this->Values[idx[0] +
+            static_cast<size_t>(n[0]) * (idx[1] + static_cast<size_t>(n[1]) * idx[2])];
       }
     }
     return true;
@@ -204,8 +205,8 @@ int vtkPeelDeformFilter::RequestInformation(
       const double hi = std::ceil((bounds[2 * axis + 1] - origin[axis]) / spacing[axis]);
       // Keep the grown extent sane for absurd boxes: at most 4096 points
       // beyond the input on each side.
-      extent[2 * axis] = static_cast<int>(std::max(
-        std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
+      extent[2 * axis] = static_cast<int>(
+        std::max(std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
       extent[2 * axis + 1] = static_cast<int>(std::min(
         std::max(hi, static_cast<double>(extent[2 * axis + 1])), extent[2 * axis + 1] + 4096.0));
     }
@@ -276,8 +277,8 @@ int vtkPeelDeformFilter::RequestData(
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   output->SetExtent(extent);
   output->SetOrigin(origin);
-  output->SetSpacing(spacing[0] / this->Subdivision, spacing[1] / this->Subdivision,
-    spacing[2] / this->Subdivision);
+  output->SetSpacing(
+    spacing[0] / this->Subdivision, spacing[1] / this->Subdivision, spacing[2] / this->Subdivision);
   vtkNew<vtkFloatArray> values;
   values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
   values->SetNumberOfTuples(output->GetNumberOfPoints());

@@ -145,7 +145,6 @@ TemplateSample<T> EvaluateRigidPeel(
   return sample;
 }
 
-
 /**
  * The view-dependent frame of an explore-mode peel (DESIGN.md §3.4).
  * surfacePoint p0 and outward unit normal n are in data space, viewVector is
@@ -175,9 +174,9 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
     // No usable history: any direction perpendicular to the normal, chosen
     // from the coordinate axis least aligned with it.
     const glm::dvec3 a = glm::abs(z);
-    const glm::dvec3 e = (a.x <= a.y && a.x <= a.z) ? glm::dvec3(1, 0, 0)
-                                                    : (a.y <= a.z ? glm::dvec3(0, 1, 0)
-                                                                  : glm::dvec3(0, 0, 1));
+    const glm::dvec3 e = (a.x <= a.y && a.x <= a.z)
+      ? glm::dvec3(1, 0, 0)
+      : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
     t = e - glm::dot(e, z) * z;
   }
   const glm::dvec3 x = glm::normalize(t);
@@ -267,14 +266,16 @@ struct TemplateGrid
 inline void FetchTemplate(
   const TemplateGrid& grid, const glm::dvec3& u, glm::dvec3& displacement, int& region)
 {
-  const glm::dvec3 g = glm::clamp(
-    TemplateGridIndex(u, grid.Size), glm::dvec3(0.0), glm::dvec3(grid.Size - 1));
+  const glm::dvec3 g =
+    glm::clamp(TemplateGridIndex(u, grid.Size), glm::dvec3(0.0), glm::dvec3(grid.Size - 1));
   const glm::ivec3 i0 = glm::min(glm::ivec3(glm::floor(g)), grid.Size - 2);
   const glm::dvec3 f = g - glm::dvec3(i0);
-  auto at = [&](int i, int j, int k) {
+  auto at = [&](int i, int j, int k)
+  {
     return grid.Values +
-      4 * (static_cast<long long>(i) +
-            grid.Size.x * (static_cast<long long>(j) + static_cast<long long>(grid.Size.y) * k));
+      4 *
+      (static_cast<long long>(i) +
+        grid.Size.x * (static_cast<long long>(j) + static_cast<long long>(grid.Size.y) * k));
   };
   displacement = glm::dvec3(0.0);
   for (int corner = 0; corner < 8; ++corner)
@@ -284,7 +285,8 @@ inline void FetchTemplate(
     const float* v = at(i0.x + di, i0.y + dj, i0.z + dk);
     displacement += w * glm::dvec3(v[0], v[1], v[2]);
   }
-  const glm::ivec3 nearest = glm::clamp(glm::ivec3(glm::floor(g + 0.5)), glm::ivec3(0), grid.Size - 1);
+  const glm::ivec3 nearest =
+    glm::clamp(glm::ivec3(glm::floor(g + 0.5)), glm::ivec3(0), grid.Size - 1);
   region = static_cast<int>(at(nearest.x, nearest.y, nearest.z)[3] + 0.5f);
 }
 
@@ -302,7 +304,8 @@ double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
   SampleSource kind = SampleSource::Direct;
   double value = emptyValue;
   // f outside the volume is empty.
-  auto read = [&](const glm::dvec3& q, SampleSource as) {
+  auto read = [&](const glm::dvec3& q, SampleSource as)
+  {
     double v;
     if (volume(q, v))
     {

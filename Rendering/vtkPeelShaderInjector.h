@@ -41,8 +41,7 @@ public:
     bool Shade = false;
     bool operator==(const Configuration& o) const
     {
-      return this->SeparateTransferFunction == o.SeparateTransferFunction &&
-        this->Shade == o.Shade;
+      return this->SeparateTransferFunction == o.SeparateTransferFunction && this->Shade == o.Shade;
     }
   };
 

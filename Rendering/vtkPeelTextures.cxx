@@ -51,7 +51,8 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
     peelTemplate->GetDimensions(dims);
   }
   if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[1] < 2 ||
-    dims[2] < 2 || values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+    dims[2] < 2 ||
+    values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
   {
     vtkErrorMacro("The peel template must be a grid of at least 2x2x2 points with 4-component "
                   "float scalars (displacement, region).");

@@ -25,8 +25,7 @@ const ColorNode PhantomColors[] = { { 0, 0, 0, 0 }, { 70, 0.9, 0.8, 0.3 }, { 90,
   { 120, 0.8, 0.25, 0.2 }, { 180, 0.95, 0.7, 0.6 }, { 200, 0.2, 0.8, 0.3 },
   { 250, 1.0, 1.0, 0.95 } };
 const ColorNode PeeledColors[] = { { 0, 0, 0, 0 }, { 70, 0.3, 0.8, 0.9 }, { 90, 0.5, 0.6, 0.8 },
-  { 120, 0.2, 0.4, 0.9 }, { 180, 0.4, 0.7, 1.0 }, { 200, 0.2, 0.9, 0.8 },
-  { 250, 0.9, 0.95, 1.0 } };
+  { 120, 0.2, 0.4, 0.9 }, { 180, 0.4, 0.7, 1.0 }, { 200, 0.2, 0.9, 0.8 }, { 250, 0.9, 0.95, 1.0 } };
 const OpacityNode PhantomOpacity[] = { { 0, 0.0 }, { 40, 0.0 }, { 70, 0.02 }, { 90, 0.01 },
   { 120, 0.15 }, { 170, 0.6 }, { 200, 0.9 }, { 250, 0.95 }, { 255, 0.95 } };
 
@@ -52,8 +51,8 @@ void Fill(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity,
   }
 }
 
-void Apply(vtkVolumeProperty* property, vtkColorTransferFunction* color,
-  vtkPiecewiseFunction* opacity)
+void Apply(
+  vtkVolumeProperty* property, vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity)
 {
   property->SetColor(color);
   property->SetScalarOpacity(opacity);

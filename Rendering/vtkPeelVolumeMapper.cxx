@@ -19,8 +19,8 @@
 #include "vtkTextureObject.h"
 #include "vtkUniforms.h"
 #include "vtkVolume.h"
-#include "vtkVolumeProperty.h"
 #include "vtkVolumeInputHelper.h"
+#include "vtkVolumeProperty.h"
 #include "vtkVolumeTexture.h"
 
 #include <algorithm>
@@ -91,9 +91,8 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   // shader, and not on the render that builds it: that counts the builds.
   vtkNew<vtkCallbackCommand> onShaderUpdate;
   onShaderUpdate->SetClientData(this);
-  onShaderUpdate->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<vtkPeelVolumeMapper*>(self)->ShaderUpdated = true;
-  });
+  onShaderUpdate->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<vtkPeelVolumeMapper*>(self)->ShaderUpdated = true; });
   this->ShaderObserver = this->AddObserver(vtkCommand::UpdateShaderEvent, onShaderUpdate);
 }
 
@@ -182,8 +181,8 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   {
     problem = "the depth pass and render-to-image modes are not supported";
   }
-  else if (vol->GetProperty() && vol->GetProperty()->GetTransferFunctionMode() !=
-             vtkVolumeProperty::TF_1D)
+  else if (vol->GetProperty() &&
+    vol->GetProperty()->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
   {
     problem = "only 1D transfer functions are supported";
   }
@@ -254,7 +253,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     const double* p0 = this->Peel->GetSurfacePoint();
     double toEye[3] = { eyeData[0] / eyeData[3] - p0[0], eyeData[1] / eyeData[3] - p0[1],
       eyeData[2] / eyeData[3] - p0[2] };
-    const double length = std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
+    const double length =
+      std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
     const double dirLength =
       std::sqrt(dirData[0] * dirData[0] + dirData[1] * dirData[1] + dirData[2] * dirData[2]);
     const bool useDirection = camera->GetParallelProjection() || !(length > 0.0);
@@ -420,7 +420,8 @@ void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x
       {
         for (int j = 0; j < 3; ++j)
         {
-          sum += templateToData->GetElement(r, i) * inverse[i][j] * dataToTemplate->GetElement(j, c);
+          sum +=
+            templateToData->GetElement(r, i) * inverse[i][j] * dataToTemplate->GetElement(j, c);
         }
       }
       jacobian[r][c] = sum;

@@ -11,9 +11,9 @@
 // is visible at a time) so that drifts in machine load hit both.
 // Needs an X display (run it under xvfb-run where there is none).
 #include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
-#include "vtkMatrix4x4.h"
 #include "vtkPeel.h"
 #include "vtkPeelDeformFilter.h"
 #include "vtkPeelPhantomSource.h"
@@ -94,8 +94,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolume> volumes[count];
   for (int m = 0; m < count; ++m)
   {
-    mappers[m]->SetInputConnection(
-      m == 3 ? deform->GetOutputPort() : phantom->GetOutputPort(0));
+    mappers[m]->SetInputConnection(m == 3 ? deform->GetOutputPort() : phantom->GetOutputPort(0));
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
@@ -116,7 +115,8 @@ int main(int argc, char* argv[])
   {
     renderer->AddVolume(volumes[m]);
   }
-  auto show = [&](int m) {
+  auto show = [&](int m)
+  {
     for (int other = 0; other < count; ++other)
     {
       volumes[other]->SetVisibility(other == m);

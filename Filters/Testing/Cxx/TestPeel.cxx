@@ -80,7 +80,8 @@ int TestPeel(int, char*[])
     y[r] = Column(m, 1, r) / 5.0;
     z[r] = Column(m, 2, r) / 6.0;
   }
-  auto dot = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto dot = [](const double* a, const double* b)
+  { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   Check(std::abs(dot(x, y)) < 1e-12 && std::abs(dot(x, z)) < 1e-12 && std::abs(dot(y, z)) < 1e-12,
     "axes are orthogonal");
   Check(std::abs(dot(x, x) - 1) < 1e-12 && std::abs(dot(z, z) - 1) < 1e-12, "axes are unit");
@@ -125,7 +126,8 @@ int TestPeel(int, char*[])
   fixed->SetElement(0, 3, 7.0);
   peel->SetTemplateMatrix(fixed);
   peel->SetOrientationModeToFixed();
-  Check(peel->UpdateTemplateMatrix(view) && m->GetElement(0, 0) == 3.0 && m->GetElement(0, 3) == 7.0,
+  Check(
+    peel->UpdateTemplateMatrix(view) && m->GetElement(0, 0) == 3.0 && m->GetElement(0, 3) == 7.0,
     "Fixed mode uses the fixed matrix");
   double bounds[6];
   peel->GetTemplateBounds(bounds);

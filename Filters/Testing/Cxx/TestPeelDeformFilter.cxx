@@ -59,7 +59,8 @@ uint64_t Hash(vtkDataArray* a)
   uint64_t h = 1469598103934665603ull;
   for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
   {
-    const double v = a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents());
+    const double v =
+      a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents());
     h = (h ^ static_cast<uint64_t>(std::llround(v * 1024.0))) * 1099511628211ull;
   }
   return h;

@@ -52,8 +52,8 @@ inline void PlaceOnSurface(
   {
     v /= nl;
   }
-  const double an = std::sqrt(
-    a[0] * a[0] * n[0] * n[0] + a[1] * a[1] * n[1] * n[1] + a[2] * a[2] * n[2] * n[2]);
+  const double an =
+    std::sqrt(a[0] * a[0] * n[0] * n[0] + a[1] * a[1] * n[1] * n[1] + a[2] * a[2] * n[2] * n[2]);
   double p[3];
   double normal[3];
   for (int i = 0; i < 3; ++i)

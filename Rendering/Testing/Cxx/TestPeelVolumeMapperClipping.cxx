@@ -36,5 +36,5 @@ int TestPeelVolumeMapperClipping(int argc, char* argv[])
   peeltest::LookAt(renderer, phantom, 35.0, 35.0);
   window->Render();
   return vtkRegressionTestImageThreshold(window, 0.05) != vtkTesting::FAILED ? EXIT_SUCCESS
-                                                                              : EXIT_FAILURE;
+                                                                             : EXIT_FAILURE;
 }

@@ -62,8 +62,8 @@ int TestPeelVolumeMapperDeformReference(int, char*[])
     auto cpu = peeltest::Grab(window);
     const auto d = peeltest::Compare(gpu, cpu);
     std::cout << "angle " << angle << ": GPU vs CPU RMSE " << d.RMSE << ", max " << d.Max
-              << ", block RMSE " << d.BlockRMSE << ", differing pixels "
-              << 100.0 * d.DiffFraction << "%\n";
+              << ", block RMSE " << d.BlockRMSE << ", differing pixels " << 100.0 * d.DiffFraction
+              << "%\n";
     if (!d.Valid || d.RMSE > RMSEBound || d.BlockRMSE > BlockRMSEBound)
     {
       std::cerr << "FAILED: the GPU peel differs from the CPU reference\n";

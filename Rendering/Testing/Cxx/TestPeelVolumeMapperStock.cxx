@@ -39,10 +39,12 @@ struct ShaderRecorder
   ShaderRecorder()
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      auto* program = static_cast<vtkShaderProgram*>(data);
-      static_cast<ShaderRecorder*>(self)->Source = program->GetFragmentShader()->GetSource();
-    });
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* data)
+      {
+        auto* program = static_cast<vtkShaderProgram*>(data);
+        static_cast<ShaderRecorder*>(self)->Source = program->GetFragmentShader()->GetSource();
+      });
   }
 };
 
