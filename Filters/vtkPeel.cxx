@@ -4,6 +4,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeelMath.h"
+#include "vtkPeelMatrix.h"
 #include "vtkPeelTemplateSource.h"
 
 #include <algorithm>
@@ -13,30 +14,8 @@ vtkStandardNewMacro(vtkPeel);
 
 namespace
 {
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c);
-    }
-  }
-  return g;
-}
-
-void FromGlm(const glm::dmat4& g, vtkMatrix4x4* m)
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      m->SetElement(r, c, g[c][r]);
-    }
-  }
-}
-
+using vtkPeelMatrix::FromGlm;
+using vtkPeelMatrix::ToGlm;
 bool AllFinite(double x, double y, double z)
 {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);

@@ -9,6 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
 #include "vtkPeelMath.h"
+#include "vtkPeelMatrix.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -24,19 +25,7 @@ vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 
 namespace
 {
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c);
-    }
-  }
-  return g;
-}
-
+using vtkPeelMatrix::ToGlm;
 // Trilinear interpolation of one scalar component on an image's points;
 // false outside the image's (closed) extent.
 struct VolumeInterpolator

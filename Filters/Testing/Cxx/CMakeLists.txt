@@ -6,3 +6,5 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelPhantomSource.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
+# Shared test helpers (PeelTestCheck.h).
+target_include_directories(PeelAwayFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

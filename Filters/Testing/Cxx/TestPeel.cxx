@@ -1,6 +1,7 @@
 // vtkPeel: the view-dependent frame of DESIGN.md §3.4 (axes, centre, scale),
 // no flip or NaN when the view runs along the normal, Fixed mode, bounds,
 // and clear errors for invalid input.
+#include "PeelTestCheck.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -14,15 +15,7 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 
 double Column(vtkMatrix4x4* m, int c, int r)
 {
@@ -162,5 +155,5 @@ int TestPeel(int, char*[])
   int dims[3];
   peel->GetTemplate()->GetDimensions(dims);
   Check(dims[0] == 8 && dims[1] == 9 && dims[2] == 10, "the template has the resolution");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

@@ -3,6 +3,7 @@
 // with a fixed axis-aligned peel at 90 degrees, chosen output points have
 // exactly known values in each region; the output grows to hold the box; the
 // input is never modified; bad input gives clear errors.
+#include "PeelTestCheck.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
@@ -22,15 +23,7 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 
 double F(double x, double y, double z)
 {
@@ -177,5 +170,5 @@ int TestPeelDeformFilter(int, char*[])
   bad->SetInputData(empty);
   bad->Update();
   Check(errors->CheckErrorMessage("no point scalars") == 0, "an empty image is an error");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

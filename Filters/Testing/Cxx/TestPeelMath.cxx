@@ -1,6 +1,7 @@
 // Unit tests of the VTK-free peel math (vtkPeelMath.h): exact trigonometry at
 // quadrant angles, the hinge rotation and its inverse, and the region rules
 // of DESIGN.md §3.2 at hand-picked points.
+#include "PeelTestCheck.h"
 #include "vtkPeelMath.h"
 
 #include <cmath>
@@ -8,16 +9,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 
 bool Near(const glm::dvec3& a, const glm::dvec3& b, double tol)
 {
@@ -99,5 +91,5 @@ int TestPeelMath(int, char*[])
   Check(sf.Area == sd.Area && glm::length(glm::dvec3(sf.Displacement) - sd.Displacement) < 1e-6,
     "float matches double");
 
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

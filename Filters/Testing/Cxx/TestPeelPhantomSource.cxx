@@ -1,6 +1,7 @@
 // vtkPeelPhantomSource: geometry of both outputs, exact surfaces (50% density
 // crossing on the analytic outer surface), labels of the layers and the
 // feature, anisotropic spacing, one-voxel axes and invalid spacing.
+#include "PeelTestCheck.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -14,17 +15,8 @@
 
 namespace
 {
-int failures = 0;
+using peeltest::Check;
 int crossingsChecked = 0;
-
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
 
 // Checks one phantom configuration.
 void CheckPhantom(int nx, int ny, int nz, double sx, double sy, double sz)
@@ -142,5 +134,5 @@ int TestPeelPhantomSource(int, char*[])
   Check(errors->CheckErrorMessage("Spacing must be positive") == 0, "NaN spacing is an error");
   const double* s = phantom->GetSpacing();
   Check(s[0] == 1.0 && s[1] == 1.0 && s[2] == 1.0, "invalid spacing keeps the old one");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

@@ -1,6 +1,7 @@
 // vtkPeelTemplateSource against a direct evaluation of DESIGN.md §3.2 at
 // every grid point, for several angles and resolutions (including non-cubic
 // ones), plus geometry, clamping, thesis regions and streaming.
+#include "PeelTestCheck.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -16,12 +17,10 @@
 
 namespace
 {
-int failures = 0;
-
+using peeltest::Check;
 void Fail(const char* what)
 {
-  std::cerr << "FAILED: " << what << "\n";
-  ++failures;
+  peeltest::Check(false, what);
 }
 
 // Region of a point, written out from the specification's words.
@@ -274,5 +273,5 @@ int TestPeelTemplateSource(int, char*[])
   CheckZeroAngle();
   CheckClamping();
   CheckStreaming();
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

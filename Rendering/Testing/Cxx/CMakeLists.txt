@@ -13,3 +13,5 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)
+# Shared test helpers (PeelTestCheck.h).
+target_include_directories(PeelAwayRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

@@ -6,9 +6,11 @@
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeel.h"
 #include "vtkPeelPhantomSource.h"
 #include "vtkPeelTransferFunctionPresets.h"
+#include "vtkPeelVolumeMapper.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -78,6 +80,48 @@ inline vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper)
   volume->SetMapper(mapper);
   return volume;
 }
+
+/// Feeds a ray caster the phantom with a fixed sample distance of half a
+/// voxel (no automatic adjustment, so images are reproducible).
+inline void ConfigureMapper(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkAlgorithm* source)
+{
+  mapper->SetInputConnection(source->GetOutputPort(0));
+  mapper->SetAutoAdjustSampleDistances(0);
+  mapper->SetSampleDistance(0.5);
+}
+
+/// An offscreen window with one renderer on the test background.
+inline void ConfigureWindow(vtkRenderWindow* window, vtkRenderer* renderer, int w, int h)
+{
+  renderer->SetBackground(0.1, 0.1, 0.15);
+  window->SetOffScreenRendering(1);
+  window->SetSize(w, h);
+  window->AddRenderer(renderer);
+}
+
+/**
+ * The common test scene: a phantom, a peel, the peel mapper rendering it,
+ * its volume, a renderer and an offscreen window.
+ */
+struct Scene
+{
+  vtkSmartPointer<vtkPeelPhantomSource> Phantom;
+  vtkNew<vtkPeel> Peel;
+  vtkNew<vtkPeelVolumeMapper> Mapper;
+  vtkSmartPointer<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  Scene(vtkPeelPhantomSource* phantom, int width, int height)
+    : Phantom(phantom)
+  {
+    ConfigureMapper(this->Mapper, phantom);
+    this->Mapper->SetPeel(this->Peel);
+    this->Volume = MakeVolume(this->Mapper);
+    this->Renderer->AddVolume(this->Volume);
+    ConfigureWindow(this->Window, this->Renderer, width, height);
+  }
+};
 
 /// Looks at the phantom's centre from the given azimuth and elevation
 /// (degrees) about its +z axis, up = +z.

@@ -3,6 +3,7 @@
 // the template matrix build the shader once. Each angle change uploads one
 // template and nothing else does. A scene whose features change (a separate
 // peel transfer function) rebuilds exactly once more.
+#include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
 #include "vtkColorTransferFunction.h"
@@ -14,34 +15,19 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 }
 
 int TestPeelVolumeMapperAnimation(int, char*[])
 {
-  auto phantom = peeltest::MakePhantom(48);
-  vtkNew<vtkPeel> peel;
+  peeltest::Scene scene(peeltest::MakePhantom(48), 128, 128);
+  vtkPeel* peel = scene.Peel;
+  vtkPeelVolumeMapper* mapper = scene.Mapper;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
   const double up[3] = { 0.0, 0.0, 1.0 };
-  peeltest::PlaceOnSurface(peel, phantom, up, 0.5);
-  vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
-  mapper->SetPeel(peel);
-  auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(128, 128);
-  window->AddRenderer(renderer);
-  peeltest::LookAt(renderer, phantom, 0.0, 30.0);
+  peeltest::PlaceOnSurface(peel, scene.Phantom, up, 0.5);
+  peeltest::LookAt(renderer, scene.Phantom, 0.0, 30.0);
 
   window->Render();
   Check(mapper->GetNumberOfShaderBuilds() == 1, "the first frame builds the shader");
@@ -105,5 +91,5 @@ int TestPeelVolumeMapperAnimation(int, char*[])
   color->AddRGBPoint(100.0, 1.0, 0.0, 0.0); // editing the function is a texture upload
   window->Render();
   Check(mapper->GetNumberOfShaderBuilds() == 2, "a new feature rebuilds exactly once");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

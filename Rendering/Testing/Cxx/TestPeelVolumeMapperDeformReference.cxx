@@ -17,24 +17,14 @@
 
 int TestPeelVolumeMapperDeformReference(int, char*[])
 {
-  auto phantom = peeltest::MakePhantom(80);
-  vtkNew<vtkPeel> peel;
+  peeltest::Scene scene(peeltest::MakePhantom(80), 256, 256);
+  vtkPeelPhantomSource* phantom = scene.Phantom;
+  vtkPeel* peel = scene.Peel;
   const double direction[3] = { 0.2, -0.6, 1.0 };
   peeltest::PlaceOnSurface(peel, phantom, direction, 0.5);
-
-  vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
-  mapper->SetPeel(peel);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
-  auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.1, 0.1, 0.15);
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(256, 256);
-  window->AddRenderer(renderer);
+  vtkVolume* volume = scene.Volume;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
   peeltest::LookAt(renderer, phantom, 15.0, 30.0);
 
   vtkNew<vtkPeelDeformFilter> deform;
@@ -43,9 +33,7 @@ int TestPeelVolumeMapperDeformReference(int, char*[])
   deform->SetScalarOpacity(volume->GetProperty()->GetScalarOpacity());
   deform->SetSubdivision(2);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
-  stockMapper->SetInputConnection(deform->GetOutputPort());
-  stockMapper->SetAutoAdjustSampleDistances(0);
-  stockMapper->SetSampleDistance(0.5);
+  peeltest::ConfigureMapper(stockMapper, deform);
   auto stockVolume = peeltest::MakeVolume(stockMapper);
 
   int failures = 0;

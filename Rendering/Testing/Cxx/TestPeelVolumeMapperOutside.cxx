@@ -16,33 +16,20 @@ int TestPeelVolumeMapperOutside(int argc, char* argv[])
   phantom->SetDimensions(96, 96, 96);
   phantom->SetRelativeRadii(0.8, 0.8, 0.97);
   phantom->Update();
-  vtkNew<vtkPeel> peel;
+  peeltest::Scene scene(phantom, 300, 300);
   const double direction[3] = { 0.0, 0.0, 1.0 };
-  peeltest::PlaceOnSurface(peel, phantom, direction, 0.3);
-  peel->SetAngle(100.0);
-
-  vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
-  mapper->SetPeel(peel);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
-  auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.1, 0.1, 0.15);
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
+  peeltest::PlaceOnSurface(scene.Peel, phantom, direction, 0.3);
+  scene.Peel->SetAngle(100.0);
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
+  vtkVolume* volume = scene.Volume;
   peeltest::LookAt(renderer, phantom, 0.0, 15.0);
   renderer->GetActiveCamera()->Zoom(0.8);
   auto peeled = peeltest::Grab(window);
 
   // The same view with the stock mapper.
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
-  stockMapper->SetInputConnection(phantom->GetOutputPort(0));
-  stockMapper->SetAutoAdjustSampleDistances(0);
-  stockMapper->SetSampleDistance(0.5);
+  peeltest::ConfigureMapper(stockMapper, phantom);
   auto stockVolume = peeltest::MakeVolume(stockMapper);
   renderer->RemoveVolume(volume);
   renderer->AddVolume(stockVolume);

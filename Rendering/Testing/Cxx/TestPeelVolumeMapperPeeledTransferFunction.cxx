@@ -11,26 +11,13 @@
 
 int TestPeelVolumeMapperPeeledTransferFunction(int argc, char* argv[])
 {
-  auto phantom = peeltest::MakePhantom(96);
-  vtkNew<vtkPeel> peel;
+  peeltest::Scene scene(peeltest::MakePhantom(96), 300, 300);
   const double direction[3] = { 0.0, -0.5, 1.0 };
-  peeltest::PlaceOnSurface(peel, phantom, direction, 0.5);
-  peel->SetAngle(120.0);
-
-  vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
-  mapper->SetPeel(peel);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
-  auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.1, 0.1, 0.15);
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(300, 300);
-  window->AddRenderer(renderer);
-  peeltest::LookAt(renderer, phantom, 20.0, 25.0);
+  peeltest::PlaceOnSurface(scene.Peel, scene.Phantom, direction, 0.5);
+  scene.Peel->SetAngle(120.0);
+  vtkPeelVolumeMapper* mapper = scene.Mapper;
+  vtkRenderWindow* window = scene.Window;
+  peeltest::LookAt(scene.Renderer, scene.Phantom, 20.0, 25.0);
   auto plain = peeltest::Grab(window);
 
   vtkNew<vtkColorTransferFunction> color;

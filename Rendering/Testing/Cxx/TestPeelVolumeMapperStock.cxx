@@ -3,6 +3,7 @@
 //    same image, pixel for pixel;
 //  - a peel at angle 0: the same image up to rounding;
 //  - a peel switched on and off again: back to the stock shader exactly.
+#include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -19,16 +20,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 
 // Records the fragment shader a mapper draws with (UpdateShaderEvent fires
 // on renders that reuse the shader, with the program as call data).
@@ -57,16 +49,11 @@ struct Pipeline
 
   Pipeline(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkPeelPhantomSource* phantom)
   {
-    mapper->SetInputConnection(phantom->GetOutputPort(0));
-    mapper->SetAutoAdjustSampleDistances(0);
-    mapper->SetSampleDistance(0.5);
+    peeltest::ConfigureMapper(mapper, phantom);
     mapper->AddObserver(vtkCommand::UpdateShaderEvent, this->Recorder.Command);
     this->Volume = peeltest::MakeVolume(mapper);
     this->Renderer->AddVolume(this->Volume);
-    this->Renderer->SetBackground(0.1, 0.1, 0.15);
-    this->Window->SetOffScreenRendering(1);
-    this->Window->SetSize(256, 256);
-    this->Window->AddRenderer(this->Renderer);
+    peeltest::ConfigureWindow(this->Window, this->Renderer, 256, 256);
     peeltest::LookAt(this->Renderer, phantom, 30.0, 35.0);
   }
 
@@ -131,5 +118,5 @@ int TestPeelVolumeMapperStock(int, char*[])
   Check(peeled.Volume->GetShaderProperty()->GetFragmentCustomUniforms()->GetNumberOfUniforms() == 0,
     "peel removed: no custom uniforms left behind");
 
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

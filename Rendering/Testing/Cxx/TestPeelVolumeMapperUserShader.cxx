@@ -1,6 +1,7 @@
 // A user's own shader replacement and custom uniform on the same volume keep
 // working with the peel on, after it is switched off, and after the peel is
 // removed: the mapper removes only its own keys.
+#include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
 #include "vtkPeelVolumeMapper.h"
@@ -11,15 +12,7 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::cerr << "FAILED: " << what << "\n";
-    ++failures;
-  }
-}
+using peeltest::Check;
 
 // Mean of the blue channel over the foreground.
 double BlueShare(vtkImageData* image)
@@ -37,21 +30,16 @@ double BlueShare(vtkImageData* image)
 
 int TestPeelVolumeMapperUserShader(int, char*[])
 {
-  auto phantom = peeltest::MakePhantom(48);
+  peeltest::Scene scene(peeltest::MakePhantom(48), 128, 128);
+  vtkPeelVolumeMapper* mapper = scene.Mapper;
+  mapper->SetPeel(nullptr);
   vtkNew<vtkPeel> peel;
   const double up[3] = { 0.0, 0.0, 1.0 };
-  peeltest::PlaceOnSurface(peel, phantom, up, 0.5);
-  vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
-  auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.0, 0.0, 0.0);
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(128, 128);
-  window->AddRenderer(renderer);
-  peeltest::LookAt(renderer, phantom, 0.0, 30.0);
+  peeltest::PlaceOnSurface(peel, scene.Phantom, up, 0.5);
+  vtkVolume* volume = scene.Volume;
+  vtkRenderWindow* window = scene.Window;
+  scene.Renderer->SetBackground(0.0, 0.0, 0.0);
+  peeltest::LookAt(scene.Renderer, scene.Phantom, 0.0, 30.0);
 
   // The user's replacement: paint the final colour's blue channel with a
   // uniform of theirs.
@@ -81,5 +69,5 @@ int TestPeelVolumeMapperUserShader(int, char*[])
     "the user's uniform is kept");
   Check(shader->GetFragmentCustomUniforms()->GetNumberOfUniforms() == 1,
     "only the user's uniform is left");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return peeltest::Result();
 }

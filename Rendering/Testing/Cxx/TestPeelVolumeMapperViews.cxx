@@ -17,10 +17,8 @@ int TestPeelVolumeMapperViews(int argc, char* argv[])
   peel->SetAngle(110.0);
 
   vtkNew<vtkPeelVolumeMapper> mapper;
-  mapper->SetInputConnection(phantom->GetOutputPort(0));
+  peeltest::ConfigureMapper(mapper, phantom);
   mapper->SetPeel(peel);
-  mapper->SetAutoAdjustSampleDistances(0);
-  mapper->SetSampleDistance(0.5);
   auto volume = peeltest::MakeVolume(mapper);
 
   vtkNew<vtkRenderWindow> window;
