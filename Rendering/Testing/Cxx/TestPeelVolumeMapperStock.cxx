@@ -104,6 +104,35 @@ int TestPeelVolumeMapperStock(int, char*[])
   // Measured on llvmpipe: max 1, 0.012% of the pixels differ.
   Check(d.Valid && d.Max <= 1 && d.DiffFraction < 0.001, "angle 0: the stock image up to rounding");
 
+  // The camera inside the volume and the template box (the near plane cuts
+  // both): still the stock image at angle 0.
+  vtkNew<vtkCamera> saved;
+  saved->DeepCopy(stock.Renderer->GetActiveCamera());
+  for (Pipeline* p : { &stock, &peeled })
+  {
+    vtkCamera* camera = p->Renderer->GetActiveCamera();
+    camera->SetPosition(peel->GetSurfacePoint());
+    camera->SetFocalPoint(phantom->GetDensityOutput()->GetCenter());
+    camera->SetViewAngle(60.0);
+    p->Renderer->ResetCameraClippingRange();
+  }
+  auto stockInside = stock.Render();
+  auto inside = peeled.Render();
+  d = peeltest::Compare(stockInside, inside);
+  std::cout << "camera inside, angle 0: RMSE " << d.RMSE << ", max " << d.Max
+            << ", differing pixels " << 100.0 * d.DiffFraction << "%\n";
+  Check(d.Valid && d.Max <= 1 && d.DiffFraction < 0.001,
+    "camera inside the box, angle 0: the stock image up to rounding");
+  peel->SetAngle(120.0);
+  inside = peeled.Render();
+  const unsigned char background[3] = { 26, 26, 38 };
+  Check(peeltest::CountForeground(inside, background) > 1000,
+    "camera inside the box, open peel: the inside is drawn");
+  for (Pipeline* p : { &stock, &peeled })
+  {
+    p->Renderer->GetActiveCamera()->DeepCopy(saved);
+  }
+
   // An open peel changes the image; switching it off restores the stock
   // shader and image exactly.
   peel->SetAngle(90.0);
