@@ -24,6 +24,11 @@ bool g_peelNear = false;
 bool g_peelFast = false;
 int g_peelFastRegion = 0;
 vec3 g_peelSourcePos = vec3(0.0);
+// The gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
+// evaluated with the main sample where the full rule is needed.
+vec3 g_peelForward = vec3(0.0);
+vec3 g_peelBackward = vec3(0.0);
 
 vec4 peelSampleVolume(vec3 texPos);
+float peelComputeOpacity(vec4 scalar);
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index);

@@ -41,15 +41,21 @@ float peelMaxAbs(vec3 v)
   return max(max(a.x, a.y), a.z);
 }
 
-// Distance (template units) from u and its exact source s = R^-1 u to the
-// nearest plane where the region can change: the hinge planes x = 0 and
-// z = 0 and the box's faces, for both. Conservative: not every such plane
-// is a boundary everywhere.
+// Signed distance (template units, max norm; negative inside) to the flap
+// region F = { |u| <= 1, u.x > 0, u.z > 0 }: exact inside, a lower bound
+// outside, so |peelFlapDistance| never overstates the distance to F's
+// boundary.
+float peelFlapDistance(vec3 u)
+{
+  return max(max(-u.x, -u.z), peelMaxAbs(u) - 1.0);
+}
+
+// Distance from u to the nearest place where the region can change: the
+// boundary of F for u itself and for its exact source s = R^-1 u (the
+// regions are decided by "u in F" and "s in F").
 float peelBoundaryDistance(vec3 u, vec3 s)
 {
-  float du = min(min(abs(u.x), abs(u.z)), 1.0 - peelMaxAbs(u));
-  float ds = min(min(abs(s.x), abs(s.z)), 1.0 - peelMaxAbs(s));
-  return min(du, ds);
+  return min(abs(peelFlapDistance(u)), abs(peelFlapDistance(s)));
 }
 
 // f'(p) and where it came from (0 direct, 1 displaced, 2 empty). With
@@ -108,15 +114,48 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
 
 // The main sample. Away from the template box it is the stock fetch (empty
 // outside the volume), decided from the ray intervals with two compares.
-// (The template work is in a loop for the reason given at
-// peelComputeGradient.)
+// Near the box, one loop evaluates the main sample and, where lighting will
+// need them (an opaque sample near a region boundary), the gradient's six
+// neighbours by the full rule. One loop with one call site: rasterisers that
+// run both sides of every branch under a mask (llvmpipe) then pay for one
+// template evaluation per sample, and for seven only where a neighbour needs
+// them.
 vec4 peelSampleVolume(vec3 texPos)
 {
   g_peelNear = g_currentT >= g_peelNearSpan.x && g_currentT <= g_peelNearSpan.y;
-  int templateWork = g_peelNear ? 1 : 0;
-  for (int k = 0; k < templateWork; ++k)
+  vec4 result = vec4(in_peelEmptyRaw);
+  int evaluations = g_peelNear ? 1 : 0;
+  for (int k = 0; k < evaluations; ++k)
   {
-    return peelSample(texPos, g_peelSource, true);
+    int axis = (k + 2) - 3 * ((k + 2) / 3); // k = 1, 2, 3 -> x, y, z; 4, 5, 6 -> x, y, z
+    vec3 offset = vec3(0.0);
+    offset[axis] = k == 0 ? 0.0 : (k <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]);
+    int source;
+    vec4 value = peelSample(texPos + offset, source, k == 0);
+    if (k == 0)
+    {
+      result = value;
+      g_peelSource = source;
+#ifdef PEEL_SHADE
+      float scaled = value.r * in_volume_scale[0].r + in_volume_bias[0].r;
+      if (!g_peelFast && peelComputeOpacity(vec4(scaled)) > 0.0)
+      {
+        evaluations = 7;
+      }
+#endif
+    }
+    else if (k <= 3)
+    {
+      g_peelForward[axis] = value.r;
+    }
+    else
+    {
+      g_peelBackward[axis] = value.r;
+    }
+  }
+  if (g_peelNear)
+  {
+    return result;
   }
   if (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y)
   {
@@ -133,43 +172,19 @@ vec4 peelSampleVolume(vec3 texPos)
 // gradient; the flap is f(S(p)) with the rigid source map S, whose gradient
 // is J^T grad f(S(p)) (J = dS/dp, constant for a rigid peel): the stock
 // gradient at the source, transformed. Near boundaries (cut surfaces, the
-// box's faces) the six central differences take the full rule, so cut
-// surfaces are shaded by their own normals.
-//
-// The full rule runs in a loop whose trip count is zero where it is not
-// needed: some rasterisers (llvmpipe) execute both sides of an if under a
-// mask, but leave a loop when no lane is left in it.
+// box's faces) the central differences of the full rule, evaluated with the
+// main sample, so cut surfaces are shaded by their own normals.
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
 {
-  bool full = g_peelNear && !g_peelFast;
-  bool transformed = g_peelNear && g_peelFast &&
-    (g_peelFastRegion == 1 || (g_peelFastRegion == 3 && g_peelSource == 1));
-  vec3 g1 = vec3(0.0);
-  vec3 g2 = vec3(0.0);
-  int fullFetches = full ? 6 : 0;
-  for (int k = 0; k < fullFetches; ++k)
-  {
-    int axis = k - 3 * (k / 3);
-    vec3 offset = vec3(0.0);
-    offset[axis] = in_cellStep[index][axis];
-    int source;
-    float value = peelSample(k < 3 ? texPos + offset : texPos - offset, source, false)[c];
-    if (k < 3)
-    {
-      g1[axis] = value;
-    }
-    else
-    {
-      g2[axis] = value;
-    }
-  }
-  if (full)
+  if (g_peelNear && !g_peelFast)
   {
     // As computeGradient: scale and bias, then differences over the spacing.
-    g1 = g1 * in_volume_scale[index][c] + in_volume_bias[index][c];
-    g2 = g2 * in_volume_scale[index][c] + in_volume_bias[index][c];
+    vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
+    vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];
     return vec4((g1 - g2) / in_cellSpacing[index], -1.0);
   }
+  bool transformed = g_peelNear &&
+    (g_peelFastRegion == 1 || (g_peelFastRegion == 3 && g_peelSource == 1));
   vec4 gradient = computeGradient(transformed ? g_peelSourcePos : texPos, c, volume, index);
   return transformed ? vec4(in_peelGradientTransform * gradient.xyz, gradient.w) : gradient;
 }
