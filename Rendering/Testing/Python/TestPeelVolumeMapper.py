@@ -6,6 +6,7 @@ import math
 
 from vtkmodules.test import Testing
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkRenderingCore import (
     vtkRenderer,
     vtkRenderWindow,
@@ -73,6 +74,20 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         self.assertTrue(all(math.isfinite(e) for e in elements))
         # The flap folds away: x points toward the eye (here -y and +z).
         self.assertLess(matrix.GetElement(1, 0), 0.0)
+
+        # A moved and turned volume: the orientation follows the eye in the
+        # volume's data space (through the inverse prop matrix).
+        volume.SetOrientation(0, 0, 90)
+        volume.SetPosition(30, -20, 5)
+        window.Render()
+        inverse = vtkMatrix4x4()
+        vtkMatrix4x4.Invert(volume.GetMatrix(), inverse)
+        eye = inverse.MultiplyPoint(list(camera.GetPosition()) + [1.0])
+        point = peel.GetSurfacePoint()
+        toward = sum(matrix.GetElement(r, 0) * (eye[r] / eye[3] - point[r]) for r in range(3))
+        self.assertGreater(toward, 0.0, "the peel opens toward the eye in data space")
+        world_x = [matrix.GetElement(r, 0) for r in range(3)]
+        self.assertGreater(abs(world_x[0]), 1e-3, "turning the volume turns the peel")
 
         builds = mapper.GetNumberOfShaderBuilds()
         for angle in (20, 60, 140, 180):
