@@ -26,7 +26,8 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
 {
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
     "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
-    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelTemplate" };
+    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelVisibleRange",
+    "in_peelTemplate" };
   if (c.SeparateTransferFunction)
   {
     names.emplace_back("in_peelTransferFunction");
@@ -125,6 +126,11 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
     {
       const float zero[3] = { 0.f, 0.f, 0.f };
       uniforms->SetUniform3f(name.c_str(), zero);
+    }
+    else if (name == "in_peelVisibleRange")
+    {
+      const float all[2] = { 0.f, 1.f };
+      uniforms->SetUniform2f(name.c_str(), all);
     }
     else if (name == "in_peelTemplate" || name == "in_peelTransferFunction")
     {

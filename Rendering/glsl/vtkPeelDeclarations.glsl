@@ -30,5 +30,4 @@ vec3 g_peelForward = vec3(0.0);
 vec3 g_peelBackward = vec3(0.0);
 
 vec4 peelSampleVolume(vec3 texPos);
-float peelComputeOpacity(vec4 scalar);
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index);

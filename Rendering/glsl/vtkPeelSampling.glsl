@@ -137,8 +137,12 @@ vec4 peelSampleVolume(vec3 texPos)
       result = value;
       g_peelSource = source;
 #ifdef PEEL_SHADE
+      // Only samples that can be opaque are lit: in_peelVisibleRange bounds
+      // the scalars any transfer function in use gives opacity (cheaper
+      // than a lookup).
       float scaled = value.r * in_volume_scale[0].r + in_volume_bias[0].r;
-      if (!g_peelFast && peelComputeOpacity(vec4(scaled)) > 0.0)
+      if (!g_peelFast && source != 2 && scaled >= in_peelVisibleRange.x &&
+        scaled <= in_peelVisibleRange.y)
       {
         evaluations = 7;
       }
