@@ -116,6 +116,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , OriginalGeometry{}
   , InstalledGeometry{}
   , ShaderUpdated(false)
+  , Partitioned(false)
 {
   // The ray caster fires UpdateShaderEvent on every render that reuses its
   // shader, and not on the render that builds it: that counts the builds.
@@ -182,6 +183,13 @@ double* vtkPeelVolumeMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsigned short z)
+{
+  this->Partitioned = static_cast<int>(x) * y * z > 1;
+  this->Superclass::SetPartitions(x, y, z);
+}
+
+//------------------------------------------------------------------------------
 bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
 {
   std::string problem;
@@ -206,6 +214,10 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   else if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     problem = "only composite blending is supported";
+  }
+  else if (this->Partitioned)
+  {
+    problem = "partitioned volumes are not supported";
   }
   else if (this->GetUseDepthPass() || this->GetRenderToImage())
   {
@@ -248,14 +260,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   }
   vtkVolumeTexture* texture = input->second.Texture;
   vtkVolumeTexture::VolumeBlock* block = texture->GetCurrentBlock();
-  const auto& partitions = texture->GetPartitions();
-  if (!block || partitions[0] * partitions[1] * partitions[2] != 1)
+  if (!block)
   {
-    if (this->LastWarning != "partitions")
-    {
-      vtkWarningMacro("Rendering without the peel: partitioned volumes are not supported.");
-      this->LastWarning = "partitions";
-    }
     return false;
   }
   // The proxy box is the volume's unless we enlarged it on an earlier

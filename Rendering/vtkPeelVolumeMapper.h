@@ -103,6 +103,12 @@ public:
   /// How many times a peel template was uploaded to the GPU.
   vtkIdType GetNumberOfTemplateUploads();
 
+  /**
+   * As the superclass's (not virtual there). Partitioned volumes render
+   * without the peel, with a warning.
+   */
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -136,6 +142,7 @@ private:
   double OriginalGeometry[24];
   double InstalledGeometry[24];
   bool ShaderUpdated;
+  bool Partitioned;
   unsigned long ShaderObserver;
   std::string LastWarning;
 };

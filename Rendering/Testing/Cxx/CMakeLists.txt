@@ -10,6 +10,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperDeformReference.cxx
+  TestPeelVolumeMapperFallback.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)
