@@ -21,7 +21,7 @@ xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
 packages=(
   build-essential cmake git pkg-config
   libvtk9-dev python3-vtk9 vtk9 libglm-dev
-  python3-numpy
+  python3-dev python3-numpy
   xvfb xauth libgl1-mesa-dri mesa-utils
 )
 
