@@ -26,8 +26,8 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
 {
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
     "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
-    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelVisibleRange",
-    "in_peelTemplate" };
+    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelVisibleRange" };
+  names.emplace_back(c.Analytic ? "in_peelThesisRegions" : "in_peelTemplate");
   if (c.SeparateTransferFunction)
   {
     names.emplace_back("in_peelTransferFunction");
@@ -50,6 +50,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   if (c.Shade)
   {
     defines += "#define PEEL_SHADE\n";
+  }
+  if (c.Analytic)
+  {
+    defines += "#define PEEL_ANALYTIC\n";
   }
 
   std::vector<Replacement> r;
@@ -84,8 +88,11 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
 
   // Custom uniforms can only be scalars, vectors and matrices: samplers are
   // declared as int (their texture unit) and retyped here.
-  r.push_back(
-    { "uniform int in_peelTemplate;", false, "uniform sampler3D in_peelTemplate;", false });
+  if (!c.Analytic)
+  {
+    r.push_back(
+      { "uniform int in_peelTemplate;", false, "uniform sampler3D in_peelTemplate;", false });
+  }
   if (c.SeparateTransferFunction)
   {
     r.push_back({ "uniform int in_peelTransferFunction;", false,
@@ -180,4 +187,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Installed: " << (this->Installed ? "yes" : "no") << "\n";
   os << indent << "SeparateTransferFunction: " << this->Current.SeparateTransferFunction << "\n";
   os << indent << "Shade: " << this->Current.Shade << "\n";
+  os << indent << "Analytic: " << this->Current.Analytic << "\n";
 }

@@ -39,9 +39,11 @@ public:
   {
     bool SeparateTransferFunction = false;
     bool Shade = false;
+    bool Analytic = false;
     bool operator==(const Configuration& o) const
     {
-      return this->SeparateTransferFunction == o.SeparateTransferFunction && this->Shade == o.Shade;
+      return this->SeparateTransferFunction == o.SeparateTransferFunction &&
+        this->Shade == o.Shade && this->Analytic == o.Analytic;
     }
   };
 

@@ -111,12 +111,14 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , PeeledColor(nullptr)
   , PeeledScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
+  , SamplingMode(Template)
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , OriginalGeometry{}
   , InstalledGeometry{}
   , ShaderUpdated(false)
   , Partitioned(false)
+  , TemplateActive(false)
 {
   // The ray caster fires UpdateShaderEvent on every render that reuses its
   // shader, and not on the render that builds it: that counts the builds.
@@ -133,6 +135,12 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
   this->SetPeel(nullptr);
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPeelVolumeMapper::GetSamplingModeAsString()
+{
+  return this->SamplingMode == Analytic ? "Analytic" : "Template";
 }
 
 //------------------------------------------------------------------------------
@@ -309,12 +317,14 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     }
     return false;
   }
-  if (!this->Textures->UpdateTemplate(window, this->Peel->GetTemplate()))
+  const bool analytic = this->SamplingMode == Analytic;
+  if (!analytic && !this->Textures->UpdateTemplate(window, this->Peel->GetTemplate()))
   {
     return false;
   }
 
   vtkPeelShaderInjector::Configuration configuration;
+  configuration.Analytic = analytic;
   configuration.Shade = vol->GetProperty()->GetShade(0) != 0;
   configuration.SeparateTransferFunction =
     this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
@@ -410,9 +420,17 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
 
   // Activated textures keep their units until deactivated after the render.
-  vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
-  templateTexture->Activate();
-  uniforms->SetUniformi("in_peelTemplate", templateTexture->GetTextureUnit());
+  if (analytic)
+  {
+    uniforms->SetUniformf("in_peelThesisRegions", this->Peel->GetThesisRegions() ? 1.f : 0.f);
+  }
+  else
+  {
+    vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
+    templateTexture->Activate();
+    uniforms->SetUniformi("in_peelTemplate", templateTexture->GetTextureUnit());
+    this->TemplateActive = true;
+  }
   if (configuration.SeparateTransferFunction)
   {
     vtkTextureObject* transfer = this->Textures->GetTransferFunctionTexture();
@@ -520,9 +538,13 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     ++this->NumberOfShaderBuilds;
   }
 
-  if (peel)
+  if (this->TemplateActive)
   {
     this->Textures->GetTemplateTexture()->Deactivate();
+    this->TemplateActive = false;
+  }
+  if (peel)
+  {
     if (this->Textures->GetTransferFunctionTexture() &&
       (this->PeeledColor || this->PeeledScalarOpacity))
     {
@@ -547,5 +569,6 @@ void vtkPeelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PeeledColor: " << this->PeeledColor << "\n";
   os << indent << "PeeledScalarOpacity: " << this->PeeledScalarOpacity << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
+  os << indent << "SamplingMode: " << this->GetSamplingModeAsString() << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
 }

@@ -77,6 +77,27 @@ public:
   vtkGetObjectMacro(PeeledScalarOpacity, vtkPiecewiseFunction);
   ///@}
 
+  enum SamplingModes
+  {
+    Template = 0,
+    Analytic = 1
+  };
+
+  ///@{
+  /**
+   * How the peel is sampled. Template (the default, the general path) reads
+   * displacement and region from the peel's template texture; Analytic
+   * evaluates the rigid peel's exact inverse in the shader, with no texture
+   * (exact region boundaries, and the reference for the template's error).
+   * Changing the mode rebuilds the shader once.
+   */
+  vtkSetClampMacro(SamplingMode, int, Template, Analytic);
+  vtkGetMacro(SamplingMode, int);
+  void SetSamplingModeToTemplate() { this->SetSamplingMode(Template); }
+  void SetSamplingModeToAnalytic() { this->SetSamplingMode(Analytic); }
+  const char* GetSamplingModeAsString();
+  ///@}
+
   ///@{
   /**
    * What empty space (the cut, and everything outside the volume) reads as
@@ -130,6 +151,7 @@ protected:
   vtkColorTransferFunction* PeeledColor;
   vtkPiecewiseFunction* PeeledScalarOpacity;
   double EmptyValue;
+  int SamplingMode;
   vtkIdType NumberOfShaderBuilds;
 
 private:
@@ -143,6 +165,7 @@ private:
   double InstalledGeometry[24];
   bool ShaderUpdated;
   bool Partitioned;
+  bool TemplateActive;
   unsigned long ShaderObserver;
   std::string LastWarning;
 };

@@ -26,9 +26,14 @@
                                : templateSpan.x;
       g_peelEnd = hitsVolume ? (hitsTemplate ? max(volumeSpan.y, templateSpan.y) : volumeSpan.y)
                              : templateSpan.y;
-      // Sample where the stock ray caster would: on the lattice that starts
-      // at the volume's entry (when the ray starts outside the volume), so
-      // that an untouched region renders exactly as without the peel.
+      // Sample where the stock ray caster would, so that an untouched
+      // region renders as without the peel: when the ray meets the
+      // template box a step or more before the volume (volumeSpan.x > 0),
+      // on the lattice that starts at the volume's entry; otherwise from the
+      // rasterised start, as the stock ray does. (Measured: the stock image
+      // up to one 8-bit level in all but 0.01% of the pixels in
+      // TestPeelVolumeMapperStock; taking the volume's entry for
+      // volumeSpan.x in (-1, 0) too made it worse, 0.2% up to 10 levels.)
       float lattice = (hitsVolume && volumeSpan.x > 0.0) ? fract(volumeSpan.x) : 0.0;
       float jump = lattice + max(floor(first - lattice), 0.0);
       g_dataPos += jump * g_dirStep;

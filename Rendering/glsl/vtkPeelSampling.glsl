@@ -4,8 +4,10 @@
 // replaces texture3D(in_volume[0], g_dataPos), and computeLighting's call of
 // computeGradient() by one whose central differences see the peel too.
 
-// in_peelTemplate (sampler3D) and the matrices are custom uniforms of the
-// volume's shader property, declared at VTK::CustomUniforms::Dec.
+// in_peelTemplate (sampler3D; template mode only) and the matrices are
+// custom uniforms of the volume's shader property, declared at
+// VTK::CustomUniforms::Dec. PEEL_ANALYTIC selects the analytic mode: the
+// rigid peel's exact inverse instead of the template texture.
 
 bool peelOutsideVolume(vec3 texPos)
 {
@@ -71,6 +73,19 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
   vec3 sourcePos = texPos;
   if (outsideBox <= 0.0)
   {
+#ifdef PEEL_ANALYTIC
+    // The rigid peel's exact inverse, no texture: s = R^-1 u, and the
+    // regions of DESIGN.md section 3.2 decided at the sample itself.
+    vec3 s = in_peelInverseRotation * u;
+    bool targetInFlap = u.x > 0.0 && u.z > 0.0;
+    bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
+    region = sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
+                          : (targetInFlap ? 2 : 0);
+    if (region == 1 || region == 3)
+    {
+      sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
+    }
+#else
     // Point-centred template grid: D interpolated, the region from the
     // nearest point (categories are never blended).
     vec3 n = vec3(textureSize(in_peelTemplate, 0));
@@ -81,6 +96,7 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
       vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
       sourcePos = (in_peelTemplateToTex * vec4(u + d, 1.0)).xyz;
     }
+#endif
   }
   if (mainSample)
   {

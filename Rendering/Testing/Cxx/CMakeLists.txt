@@ -8,6 +8,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperDeformReference.cxx
   TestPeelVolumeMapperFallback.cxx
