@@ -67,7 +67,8 @@ int main(int argc, char* argv[])
   //  1 peel mapper, peel at angle 0 (template work, nothing opened);
   //  2 peel mapper, peel at 110 degrees (the peeled scene);
   //  3 stock mapper on the CPU-deformed volume (the same peeled scene without
-  //    template-aware sampling: what the peeled image costs by itself).
+  //    template-aware sampling: what the peeled image costs by itself);
+  //  4 peel mapper in Analytic mode at 110 degrees (no template texture).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -80,17 +81,21 @@ int main(int argc, char* argv[])
   deform->SetPeel(fixedPeel);
   deform->SetScalarOpacity(property->GetScalarOpacity());
 
-  const int count = 4;
+  const int count = 5;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
   vtkNew<vtkPeelVolumeMapper> peelMapper;
   peelMapper->SetPeel(peel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> deformedMapper;
+  vtkNew<vtkPeelVolumeMapper> analyticMapper;
+  analyticMapper->SetPeel(peel);
+  analyticMapper->SetSamplingModeToAnalytic();
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
-    deformedMapper };
+    deformedMapper, analyticMapper };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
-    "peel mapper, angle 110", "stock mapper, CPU-peeled volume" };
+    "peel mapper, angle 110", "stock mapper, CPU-peeled volume",
+    "peel mapper, analytic, angle 110" };
   vtkNew<vtkVolume> volumes[count];
   for (int m = 0; m < count; ++m)
   {
