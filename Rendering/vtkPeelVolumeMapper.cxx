@@ -279,34 +279,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     std::copy(block->VolumeGeometry, block->VolumeGeometry + 24, this->OriginalGeometry);
   }
 
-  // The view vector in data space: from the surface point to the eye, or
-  // minus the direction of projection for a parallel camera.
-  vtkCamera* camera = ren->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> worldToData;
-  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
   double view[3];
-  {
-    const double* dop = camera->GetDirectionOfProjection();
-    const double dir[4] = { -dop[0], -dop[1], -dop[2], 0.0 };
-    double dirData[4];
-    worldToData->MultiplyPoint(dir, dirData);
-    const double* position = camera->GetPosition();
-    const double eye[4] = { position[0], position[1], position[2], 1.0 };
-    double eyeData[4];
-    worldToData->MultiplyPoint(eye, eyeData);
-    const double* p0 = this->Peel->GetSurfacePoint();
-    double toEye[3] = { eyeData[0] / eyeData[3] - p0[0], eyeData[1] / eyeData[3] - p0[1],
-      eyeData[2] / eyeData[3] - p0[2] };
-    const double length =
-      std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
-    const double dirLength =
-      std::sqrt(dirData[0] * dirData[0] + dirData[1] * dirData[1] + dirData[2] * dirData[2]);
-    const bool useDirection = camera->GetParallelProjection() || !(length > 0.0);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      view[axis] = useDirection ? dirData[axis] / dirLength : toEye[axis] / length;
-    }
-  }
+  this->ComputeViewVector(ren, vol, view);
   if (!this->Peel->UpdateTemplateMatrix(view))
   {
     if (this->LastWarning != "matrix")
@@ -358,37 +332,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkMatrix4x4> templateToTex;
   vtkMatrix4x4::Multiply4x4(dataToTex, templateToData, templateToTex);
 
-  // The proxy box: union of the volume's box and the template's.
-  double unionBounds[6], templateBounds[6];
-  CornerBounds(this->OriginalGeometry, unionBounds);
-  this->Peel->GetTemplateBounds(templateBounds);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    unionBounds[2 * axis] = std::min(unionBounds[2 * axis], templateBounds[2 * axis]);
-    unionBounds[2 * axis + 1] = std::max(unionBounds[2 * axis + 1], templateBounds[2 * axis + 1]);
-  }
-  double corners[24];
-  BoxCorners(unionBounds, corners);
-  if (!std::equal(corners, corners + 24, block->VolumeGeometry))
-  {
-    std::copy(corners, corners + 24, block->VolumeGeometry);
-    // Tells the ray caster to rebuild its proxy polydata from the geometry.
-    texture->UploadTime.Modified();
-  }
-  std::copy(corners, corners + 24, this->InstalledGeometry);
-  float rayBoxMin[3] = { VTK_FLOAT_MAX, VTK_FLOAT_MAX, VTK_FLOAT_MAX };
-  float rayBoxMax[3] = { -VTK_FLOAT_MAX, -VTK_FLOAT_MAX, -VTK_FLOAT_MAX };
-  for (int i = 0; i < 8; ++i)
-  {
-    const double p[4] = { corners[3 * i], corners[3 * i + 1], corners[3 * i + 2], 1.0 };
-    double t[4];
-    dataToTex->MultiplyPoint(p, t);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      rayBoxMin[axis] = std::min(rayBoxMin[axis], static_cast<float>(t[axis]));
-      rayBoxMax[axis] = std::max(rayBoxMax[axis], static_cast<float>(t[axis]));
-    }
-  }
+  float rayBoxMin[3], rayBoxMax[3];
+  this->UpdateProxyBox(texture, block, dataToTex, rayBoxMin, rayBoxMax);
 
   // The raw texture value that reads as the empty value after the ray
   // caster's scale and bias (which map the scalar range to [0, 1]).
@@ -402,19 +347,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
   SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
   uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
-  {
-    // Where any transfer function in use can give opacity, in the ray
-    // caster's normalised scalar coordinates.
-    double visible[2], peeledVisible[2];
-    VisibleRange(vol->GetProperty()->GetScalarOpacity(0), visible);
-    VisibleRange(this->PeeledScalarOpacity, peeledVisible);
-    const double lo = std::min(visible[0], peeledVisible[0]);
-    const double hi = std::max(visible[1], peeledVisible[1]);
-    const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
-    const float normalised[2] = { static_cast<float>(std::max((lo - range[0]) / width, -1e30)),
-      static_cast<float>(std::min((hi - range[0]) / width, 1e30)) };
-    uniforms->SetUniform2f("in_peelVisibleRange", normalised);
-  }
+  this->SetVisibleRangeUniform(uniforms, vol, range);
   this->SetGradientUniforms(uniforms, dataToTemplate);
   uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
@@ -440,6 +373,91 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
       static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::ComputeViewVector(vtkRenderer* ren, vtkVolume* vol, double view[3])
+{
+  // From the surface point to the eye in data space, or minus the direction
+  // of projection for a parallel camera (or an eye on the surface point).
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> worldToData;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
+  const double* dop = camera->GetDirectionOfProjection();
+  const double dir[4] = { -dop[0], -dop[1], -dop[2], 0.0 };
+  double dirData[4];
+  worldToData->MultiplyPoint(dir, dirData);
+  const double* position = camera->GetPosition();
+  const double eye[4] = { position[0], position[1], position[2], 1.0 };
+  double eyeData[4];
+  worldToData->MultiplyPoint(eye, eyeData);
+  const double* p0 = this->Peel->GetSurfacePoint();
+  double toEye[3] = { eyeData[0] / eyeData[3] - p0[0], eyeData[1] / eyeData[3] - p0[1],
+    eyeData[2] / eyeData[3] - p0[2] };
+  const double length = std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
+  const double dirLength =
+    std::sqrt(dirData[0] * dirData[0] + dirData[1] * dirData[1] + dirData[2] * dirData[2]);
+  const bool useDirection = camera->GetParallelProjection() || !(length > 0.0);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    view[axis] = useDirection ? dirData[axis] / dirLength : toEye[axis] / length;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
+  vtkVolumeTexture::VolumeBlock* block, vtkMatrix4x4* dataToTex, float rayBoxMin[3],
+  float rayBoxMax[3])
+{
+  // The proxy box: union of the volume's box and the template's. The ray
+  // box is the same box in texture coordinates.
+  double unionBounds[6], templateBounds[6];
+  CornerBounds(this->OriginalGeometry, unionBounds);
+  this->Peel->GetTemplateBounds(templateBounds);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    unionBounds[2 * axis] = std::min(unionBounds[2 * axis], templateBounds[2 * axis]);
+    unionBounds[2 * axis + 1] = std::max(unionBounds[2 * axis + 1], templateBounds[2 * axis + 1]);
+  }
+  double corners[24];
+  BoxCorners(unionBounds, corners);
+  if (!std::equal(corners, corners + 24, block->VolumeGeometry))
+  {
+    std::copy(corners, corners + 24, block->VolumeGeometry);
+    // Tells the ray caster to rebuild its proxy polydata from the geometry.
+    texture->UploadTime.Modified();
+  }
+  std::copy(corners, corners + 24, this->InstalledGeometry);
+  std::fill(rayBoxMin, rayBoxMin + 3, VTK_FLOAT_MAX);
+  std::fill(rayBoxMax, rayBoxMax + 3, -VTK_FLOAT_MAX);
+  for (int i = 0; i < 8; ++i)
+  {
+    const double p[4] = { corners[3 * i], corners[3 * i + 1], corners[3 * i + 2], 1.0 };
+    double t[4];
+    dataToTex->MultiplyPoint(p, t);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      rayBoxMin[axis] = std::min(rayBoxMin[axis], static_cast<float>(t[axis]));
+      rayBoxMax[axis] = std::max(rayBoxMax[axis], static_cast<float>(t[axis]));
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetVisibleRangeUniform(
+  vtkUniforms* uniforms, vtkVolume* vol, const double range[2])
+{
+  // Where any transfer function in use can give opacity, in the ray
+  // caster's normalised scalar coordinates.
+  double visible[2], peeledVisible[2];
+  VisibleRange(vol->GetProperty()->GetScalarOpacity(0), visible);
+  VisibleRange(this->PeeledScalarOpacity, peeledVisible);
+  const double lo = std::min(visible[0], peeledVisible[0]);
+  const double hi = std::max(visible[1], peeledVisible[1]);
+  const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
+  const float normalised[2] = { static_cast<float>(std::max((lo - range[0]) / width, -1e30)),
+    static_cast<float>(std::min((hi - range[0]) / width, 1e30)) };
+  uniforms->SetUniform2f("in_peelVisibleRange", normalised);
 }
 
 //------------------------------------------------------------------------------

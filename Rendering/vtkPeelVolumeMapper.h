@@ -30,6 +30,7 @@
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkNew.h"                  // For vtkNew
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkVolumeTexture.h" // For vtkVolumeTexture::VolumeBlock
 
 class vtkColorTransferFunction;
 class vtkPeel;
@@ -142,6 +143,17 @@ protected:
 
   /// Prepares textures and uniforms for one render; false: render stock.
   bool PreparePeel(vtkRenderer* ren, vtkVolume* vol);
+
+  /// The unit view vector in the volume's data space (see vtkPeel).
+  void ComputeViewVector(vtkRenderer* ren, vtkVolume* vol, double view[3]);
+
+  /// Sets the proxy box to the union of the volume's and the template's
+  /// boxes; returns that box in texture coordinates.
+  void UpdateProxyBox(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
+    vtkMatrix4x4* dataToTex, float rayBoxMin[3], float rayBoxMax[3]);
+
+  /// The scalars any transfer function in use makes visible.
+  void SetVisibleRangeUniform(vtkUniforms* uniforms, vtkVolume* vol, const double range[2]);
 
   /// Uniforms of the gradient's fast path and the template neighbourhood.
   void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate);
