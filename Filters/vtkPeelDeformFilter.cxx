@@ -94,6 +94,8 @@ struct OutputWorker
   glm::dmat4 TemplateToData;
   vtkPeelMath::TemplateGrid Grid;
   double EmptyValue;
+  bool SmoothRegions;
+  bool ThesisRegions;
   glm::dvec3 Origin;
   glm::dvec3 Spacing;
   float* Out;
@@ -116,7 +118,8 @@ struct OutputWorker
         if (this->HasPeel)
         {
           value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
-            this->Grid, this->EmptyValue, *this->Volume, visible);
+            this->Grid, this->EmptyValue, *this->Volume, visible, nullptr, this->SmoothRegions,
+            this->ThesisRegions);
         }
         else if (!(*this->Volume)(p, value))
         {
@@ -135,6 +138,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , Subdivision(1)
+  , SmoothRegions(false)
 {
 }
 
@@ -279,6 +283,8 @@ int vtkPeelDeformFilter::RequestData(
   worker.Spacing = volume.Spacing / static_cast<double>(this->Subdivision);
   worker.Opacity = this->ScalarOpacity;
   worker.EmptyValue = empty;
+  worker.SmoothRegions = this->SmoothRegions;
+  worker.ThesisRegions = this->Peel && this->Peel->GetThesisRegions();
   worker.Out = values->GetPointer(0);
   std::copy(extent, extent + 6, worker.Extent);
   worker.HasPeel = false;
@@ -326,4 +332,5 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "Subdivision: " << this->Subdivision << "\n";
+  os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
 }

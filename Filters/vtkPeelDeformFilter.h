@@ -79,6 +79,17 @@ public:
   vtkGetMacro(Subdivision, int);
   ///@}
 
+  ///@{
+  /**
+   * Decide the regions from the interpolated source position instead of the
+   * template's nearest grid point, as vtkPeelVolumeMapper's SmoothRegions.
+   * Default off.
+   */
+  vtkSetMacro(SmoothRegions, bool);
+  vtkGetMacro(SmoothRegions, bool);
+  vtkBooleanMacro(SmoothRegions, bool);
+  ///@}
+
   /// The modification time includes the peel, its matrix and the opacity.
   vtkMTimeType GetMTime() override;
 
@@ -94,6 +105,7 @@ protected:
   vtkPiecewiseFunction* ScalarOpacity;
   double EmptyValue;
   int Subdivision;
+  bool SmoothRegions;
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

@@ -295,11 +295,14 @@ inline void FetchTemplate(
  * volume(p) returns f at data point p and whether p is inside the volume;
  * visible(value) says whether the transfer function gives value opacity
  * (region 3). Empty samples return emptyValue and set *source to Empty.
+ * With smoothRegions the region comes from the region tests on (u', u' + D)
+ * instead of the nearest grid point.
  */
 template <typename VolumeFetch, typename Visible>
 double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
   const glm::dmat4& templateToData, const TemplateGrid& grid, double emptyValue,
-  const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr)
+  const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr,
+  bool smoothRegions = false, bool thesisRegions = false)
 {
   SampleSource kind = SampleSource::Direct;
   double value = emptyValue;
@@ -325,6 +328,16 @@ double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
   {
     int region;
     FetchTemplate(grid, u, displacement, region);
+    if (smoothRegions)
+    {
+      // Regions from the interpolated source position: boundaries between
+      // texels, as the shader's smooth mode decides them.
+      region = Classify(u, u + displacement);
+      if (thesisRegions && region == FlapOver)
+      {
+        region = Flap;
+      }
+    }
     rule = SourceForRegion(region);
   }
   switch (rule)

@@ -27,7 +27,14 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
     "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
     "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelVisibleRange" };
-  names.emplace_back(c.Analytic ? "in_peelThesisRegions" : "in_peelTemplate");
+  if (!c.Analytic)
+  {
+    names.emplace_back("in_peelTemplate");
+  }
+  if (c.Analytic || c.SmoothRegions)
+  {
+    names.emplace_back("in_peelThesisRegions");
+  }
   if (c.SeparateTransferFunction)
   {
     names.emplace_back("in_peelTransferFunction");
@@ -54,6 +61,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   if (c.Analytic)
   {
     defines += "#define PEEL_ANALYTIC\n";
+  }
+  else if (c.SmoothRegions)
+  {
+    defines += "#define PEEL_SMOOTH_REGIONS\n";
   }
 
   std::vector<Replacement> r;
@@ -188,4 +199,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeparateTransferFunction: " << this->Current.SeparateTransferFunction << "\n";
   os << indent << "Shade: " << this->Current.Shade << "\n";
   os << indent << "Analytic: " << this->Current.Analytic << "\n";
+  os << indent << "SmoothRegions: " << this->Current.SmoothRegions << "\n";
 }

@@ -40,10 +40,12 @@ public:
     bool SeparateTransferFunction = false;
     bool Shade = false;
     bool Analytic = false;
+    bool SmoothRegions = false;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
-        this->Shade == o.Shade && this->Analytic == o.Analytic;
+        this->Shade == o.Shade && this->Analytic == o.Analytic &&
+        this->SmoothRegions == o.SmoothRegions;
     }
   };
 

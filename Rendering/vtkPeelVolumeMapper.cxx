@@ -112,6 +112,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , PeeledScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , SamplingMode(Template)
+  , SmoothRegions(false)
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , OriginalGeometry{}
@@ -299,6 +300,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
 
   vtkPeelShaderInjector::Configuration configuration;
   configuration.Analytic = analytic;
+  configuration.SmoothRegions = this->SmoothRegions && !analytic;
   configuration.Shade = vol->GetProperty()->GetShade(0) != 0;
   configuration.SeparateTransferFunction =
     this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
@@ -353,11 +355,11 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
 
   // Activated textures keep their units until deactivated after the render.
-  if (analytic)
+  if (analytic || configuration.SmoothRegions)
   {
     uniforms->SetUniformf("in_peelThesisRegions", this->Peel->GetThesisRegions() ? 1.f : 0.f);
   }
-  else
+  if (!analytic)
   {
     vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
     templateTexture->Activate();
@@ -588,5 +590,6 @@ void vtkPeelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PeeledScalarOpacity: " << this->PeeledScalarOpacity << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "SamplingMode: " << this->GetSamplingModeAsString() << "\n";
+  os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
 }

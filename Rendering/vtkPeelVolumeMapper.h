@@ -101,6 +101,18 @@ public:
 
   ///@{
   /**
+   * Template mode only: decide the regions from the interpolated source
+   * position (u, u + D) instead of the nearest grid point, so that cut
+   * surfaces fall between template texels and show no staircase. Default
+   * off (the thesis's binary mask). Changing it rebuilds the shader once.
+   */
+  vtkSetMacro(SmoothRegions, bool);
+  vtkGetMacro(SmoothRegions, bool);
+  vtkBooleanMacro(SmoothRegions, bool);
+  ///@}
+
+  ///@{
+  /**
    * What empty space (the cut, and everything outside the volume) reads as
    * for gradients; it is always fully transparent. NaN (the default) means
    * the minimum of the input's scalar range.
@@ -164,6 +176,7 @@ protected:
   vtkPiecewiseFunction* PeeledScalarOpacity;
   double EmptyValue;
   int SamplingMode;
+  bool SmoothRegions;
   vtkIdType NumberOfShaderBuilds;
 
 private:

@@ -7,7 +7,9 @@
 // in_peelTemplate (sampler3D; template mode only) and the matrices are
 // custom uniforms of the volume's shader property, declared at
 // VTK::CustomUniforms::Dec. PEEL_ANALYTIC selects the analytic mode: the
-// rigid peel's exact inverse instead of the template texture.
+// rigid peel's exact inverse instead of the template texture;
+// PEEL_SMOOTH_REGIONS decides the template's regions from the interpolated
+// source position instead of the nearest grid point.
 
 bool peelOutsideVolume(vec3 texPos)
 {
@@ -86,16 +88,33 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
       sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
     }
 #else
-    // Point-centred template grid: D interpolated, the region from the
-    // nearest point (categories are never blended).
+    // Point-centred template grid: D interpolated trilinearly.
     vec3 n = vec3(textureSize(in_peelTemplate, 0));
     vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
+#ifdef PEEL_SMOOTH_REGIONS
+    // Regions from the interpolated source position: the region tests of
+    // DESIGN.md section 3.2 on (u, u + D), so region boundaries fall between
+    // texels and cut surfaces have no staircase.
+    vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
+    vec3 s = u + d;
+    bool targetInFlap = u.x > 0.0 && u.z > 0.0;
+    bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
+    region = sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
+                          : (targetInFlap ? 2 : 0);
+    if (region == 1 || region == 3)
+    {
+      sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
+    }
+#else
+    // The thesis's binary mask: the region of the nearest grid point
+    // (categories are never blended).
     region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
     if (region == 1 || region == 3)
     {
       vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
       sourcePos = (in_peelTemplateToTex * vec4(u + d, 1.0)).xyz;
     }
+#endif
 #endif
   }
   if (mainSample)

@@ -151,6 +151,20 @@ int TestPeelDeformFilter(int, char*[])
   // (1, 0, 0.5) -> (22, 10, 19) is outside too: empty.
   Check(At(deform->GetOutput(), 16, 10, 21) == 0.0, "outside the volume is empty");
 
+  // Smooth regions: on a coarse 5^3 template, u' = (0.2, 0, 0.6) is in the
+  // flap and its source (0.6, 0, -0.2) is not (vacated, empty), but its
+  // nearest grid point (0, 0, 0.5) is untouched. The binary mask keeps the
+  // material; smooth regions cut it, as the exact peel does.
+  peel->SetTemplateResolution(5, 5, 5);
+  PlaceFixed(peel, 10.0, 10.0, 10.0, 5.0);
+  deform->Update();
+  Check(std::abs(At(deform->GetOutput(), 11, 10, 13) - F(11, 10, 13)) < 1e-4,
+    "binary regions: the nearest grid point decides");
+  deform->SmoothRegionsOn();
+  deform->Update();
+  Check(At(deform->GetOutput(), 11, 10, 13) == 0.0, "smooth regions: the exact region decides");
+  deform->SmoothRegionsOff();
+
   Check(Hash(input->GetPointData()->GetScalars()) == before, "the input is not modified");
 
   // Bad input.

@@ -1,8 +1,9 @@
 // The analytic sampling mode (the rigid peel's exact inverse in the shader,
 // no texture) against the template mode: at angle 0 both are the same image
 // up to rounding; open, the analytic peel differs from the 64^3 template
-// only where the template's nearest-point regions step (the cut surfaces);
-// switching modes rebuilds the shader once, animating it never.
+// only where the template's nearest-point regions step (the cut surfaces),
+// and with smooth regions hardly at all; switching modes rebuilds the shader
+// once, animating it never.
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
@@ -43,11 +44,23 @@ int TestPeelVolumeMapperAnalytic(int, char*[])
   d = peeltest::Compare(analytic, templated);
   std::cout << "template 64^3 vs analytic at 110 degrees: RMSE " << d.RMSE << ", max " << d.Max
             << ", block RMSE " << d.BlockRMSE << "\n";
-  // Measured on llvmpipe: RMSE 2.84, block RMSE 0.59 (the differences sit on
+  // Measured on llvmpipe: RMSE 2.89, block RMSE 0.60 (the differences sit on
   // the cut surfaces, where the template's regions step at its texels); the
   // bounds add 25%. An open peel is far from a closed one (RMSE > 10).
   Check(
     d.Valid && d.RMSE < 3.55 && d.BlockRMSE < 0.74, "the template agrees with the analytic peel");
+
+  // Smooth regions (tests on the interpolated source position): for the
+  // rigid peel, whose displacement is linear, the template then gives the
+  // analytic image up to rounding, cut surfaces included.
+  scene.Mapper->SmoothRegionsOn();
+  auto smooth = peeltest::Grab(scene.Window);
+  Check(scene.Mapper->GetNumberOfShaderBuilds() == builds + 2, "smooth regions rebuild once");
+  const auto s = peeltest::Compare(analytic, smooth);
+  std::cout << "smooth template 64^3 vs analytic at 110 degrees: RMSE " << s.RMSE << ", max "
+            << s.Max << ", differing pixels " << 100.0 * s.DiffFraction << "%\n";
+  Check(s.Valid && s.RMSE < 0.25 * d.RMSE, "smooth regions remove the template's staircase");
+
   const auto open = peeltest::Compare(closed, analytic);
   Check(open.RMSE > 10.0, "the open peel differs from the closed one");
   return peeltest::Result();
