@@ -86,6 +86,12 @@ def main(argv=None):
     parser.add_argument("--peel-size", type=float, default=1.0,
                         help="scale of the thesis's half extents (0.6, 0.5, 0.6)")
     parser.add_argument("--no-peel", action="store_true", help="render without the peel")
+    parser.add_argument("--smooth-regions", action="store_true",
+                        help="cut surfaces between template texels (no staircase)")
+    parser.add_argument("--analytic", action="store_true",
+                        help="sample the rigid peel's exact inverse (no template texture)")
+    parser.add_argument("--azimuth", type=float, default=25.0, help="camera azimuth, degrees")
+    parser.add_argument("--elevation", type=float, default=30.0, help="camera elevation, degrees")
     args = parser.parse_args(argv)
 
     prop = vtkVolumeProperty()
@@ -105,6 +111,9 @@ def main(argv=None):
     mapper.SetAutoAdjustSampleDistances(0)
     spacing = volume_data.GetSpacing()
     mapper.SetSampleDistance(0.5 * min(spacing))
+    mapper.SetSmoothRegions(args.smooth_regions)
+    if args.analytic:
+        mapper.SetSamplingModeToAnalytic()
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -118,8 +127,8 @@ def main(argv=None):
     camera.SetPosition(center[0], center[1] - 1.0, center[2])
     camera.SetViewUp(0, 0, 1)
     renderer.ResetCamera()
-    camera.Azimuth(25)
-    camera.Elevation(30)
+    camera.Azimuth(args.azimuth)
+    camera.Elevation(args.elevation)
     camera.OrthogonalizeViewUp()
     camera.Zoom(1.3)
     renderer.ResetCameraClippingRange()
