@@ -68,7 +68,8 @@ int main(int argc, char* argv[])
   //  2 peel mapper, peel at 110 degrees (the peeled scene);
   //  3 stock mapper on the CPU-deformed volume (the same peeled scene without
   //    template-aware sampling: what the peeled image costs by itself);
-  //  4 peel mapper in Analytic mode at 110 degrees (no template texture).
+  //  4 peel mapper in Analytic mode at 110 degrees (no template texture);
+  //  5 peel mapper with smooth regions at 110 degrees.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -81,7 +82,7 @@ int main(int argc, char* argv[])
   deform->SetPeel(fixedPeel);
   deform->SetScalarOpacity(property->GetScalarOpacity());
 
-  const int count = 5;
+  const int count = 6;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -91,11 +92,14 @@ int main(int argc, char* argv[])
   vtkNew<vtkPeelVolumeMapper> analyticMapper;
   analyticMapper->SetPeel(peel);
   analyticMapper->SetSamplingModeToAnalytic();
+  vtkNew<vtkPeelVolumeMapper> smoothMapper;
+  smoothMapper->SetPeel(peel);
+  smoothMapper->SmoothRegionsOn();
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
-    deformedMapper, analyticMapper };
+    deformedMapper, analyticMapper, smoothMapper };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
-    "peel mapper, angle 110", "stock mapper, CPU-peeled volume",
-    "peel mapper, analytic, angle 110" };
+    "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
+    "peel mapper, smooth regions, 110" };
   vtkNew<vtkVolume> volumes[count];
   for (int m = 0; m < count; ++m)
   {
