@@ -62,6 +62,19 @@ float peelBoundaryDistance(vec3 u, vec3 s)
   return min(abs(peelFlapDistance(u)), abs(peelFlapDistance(s)));
 }
 
+#if defined(PEEL_ANALYTIC) || defined(PEEL_SMOOTH_REGIONS)
+// The region of DESIGN.md section 3.2 for a point u in the box and its
+// source s, as vtkPeelMath::Classify (region 3 reads as 1 with the thesis's
+// regions).
+int peelRegion(vec3 u, vec3 s)
+{
+  bool targetInFlap = u.x > 0.0 && u.z > 0.0;
+  bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
+  return sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
+                      : (targetInFlap ? 2 : 0);
+}
+#endif
+
 // f'(p) and where it came from (0 direct, 1 displaced, 2 empty). With
 // mainSample, also records for the gradient whether its neighbours can skip
 // the template (see g_peelFast). Written with one fetch site for the direct
@@ -79,10 +92,7 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
     // The rigid peel's exact inverse, no texture: s = R^-1 u, and the
     // regions of DESIGN.md section 3.2 decided at the sample itself.
     vec3 s = in_peelInverseRotation * u;
-    bool targetInFlap = u.x > 0.0 && u.z > 0.0;
-    bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
-    region = sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
-                          : (targetInFlap ? 2 : 0);
+    region = peelRegion(u, s);
     if (region == 1 || region == 3)
     {
       sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
@@ -97,10 +107,7 @@ vec4 peelSample(vec3 texPos, out int source, bool mainSample)
     // texels and cut surfaces have no staircase.
     vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
     vec3 s = u + d;
-    bool targetInFlap = u.x > 0.0 && u.z > 0.0;
-    bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
-    region = sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
-                          : (targetInFlap ? 2 : 0);
+    region = peelRegion(u, s);
     if (region == 1 || region == 3)
     {
       sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
