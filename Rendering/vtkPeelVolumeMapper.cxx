@@ -466,8 +466,10 @@ void vtkPeelVolumeMapper::SetVisibleRangeUniform(
 void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate)
 {
   // How far (template units, max norm) the gradient's fetches reach: one
-  // voxel along each axis, plus half a template texel's diagonal so that the
-  // nearest-point region of every neighbour equals the exact one.
+  // voxel along each axis, plus half a template texel so that the
+  // nearest-point region of every neighbour equals the exact one; times
+  // sqrt(2) because the regions also test the source s = R^-1 u, and the
+  // rotation about the hinge can stretch a max-norm offset by that much.
   double spacing[3];
   vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
   double voxel = 0.0;
@@ -482,13 +484,12 @@ void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x
   double texel = 0.0;
   for (int axis = 0; axis < 3; ++axis)
   {
-    const double h = 2.0 / (res[axis] - 1);
-    texel += h * h;
+    texel = std::max(texel, 2.0 / (res[axis] - 1));
   }
-  const double reach = std::sqrt(3.0) * voxel + 0.5 * std::sqrt(texel) + 1e-4;
+  const double reach = std::sqrt(2.0) * (voxel + 0.5 * texel) + 1e-4;
   uniforms->SetUniformf("in_peelGradientReach", static_cast<float>(std::min(reach, 1e6)));
   // Template work is done where the gradient's fetches can reach the box.
-  uniforms->SetUniformf("in_peelNearMargin", static_cast<float>(std::min(2.0 * reach, 1e6)));
+  uniforms->SetUniformf("in_peelNearMargin", static_cast<float>(std::min(reach, 1e6)));
 
   // R^-1 in template space, and the transform of the flap's gradients:
   // J^T with J = M R^-1 M^-1 (3x3 parts) the source map's Jacobian in data
