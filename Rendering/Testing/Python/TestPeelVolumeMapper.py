@@ -33,6 +33,7 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         phantom = peelaway.vtkPeelPhantomSource()
         phantom.SetDimensions(48, 48, 48)
         phantom.Update()
+        original = vtk_to_numpy(phantom.GetDensityOutput().GetPointData().GetScalars()).copy()
         center, axes = [0.0] * 3, [0.0] * 3
         phantom.GetOuterEllipsoid(center, axes)
 
@@ -89,11 +90,26 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         world_x = [matrix.GetElement(r, 0) for r in range(3)]
         self.assertGreater(abs(world_x[0]), 1e-3, "turning the volume turns the peel")
 
+        # Parallel projection: the view vector is minus the direction of
+        # projection (in data space), not the direction to the eye.
+        camera.ParallelProjectionOn()
+        window.Render()
+        dop = camera.GetDirectionOfProjection()
+        view = inverse.MultiplyPoint([-dop[0], -dop[1], -dop[2], 0.0])
+        toward = sum(matrix.GetElement(r, 0) * view[r] for r in range(3))
+        self.assertGreater(toward, 0.0, "parallel projection: the peel opens toward the viewer")
+        camera.ParallelProjectionOff()
+
+
         builds = mapper.GetNumberOfShaderBuilds()
         for angle in (20, 60, 140, 180):
             peel.SetAngle(angle)
             window.Render()
         self.assertEqual(mapper.GetNumberOfShaderBuilds(), builds)
+
+        # Rendering never modified the input.
+        scalars = vtk_to_numpy(phantom.GetDensityOutput().GetPointData().GetScalars())
+        self.assertTrue((scalars == original).all(), "the input is not modified")
 
 
 if __name__ == "__main__":
