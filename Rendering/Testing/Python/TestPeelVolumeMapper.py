@@ -99,6 +99,7 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         toward = sum(matrix.GetElement(r, 0) * view[r] for r in range(3))
         self.assertGreater(toward, 0.0, "parallel projection: the peel opens toward the viewer")
         camera.ParallelProjectionOff()
+        window.Render()  # the projection type is part of the ray caster's shader
 
 
         builds = mapper.GetNumberOfShaderBuilds()
