@@ -95,7 +95,15 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   r.push_back({ "g_dataPos - in_texMin[0]", false, "g_dataPos - in_peelRayBoxMin", true });
   r.push_back({ "startPosTex, in_texMax[0]", false, "startPosTex, in_peelRayBoxMax", true });
   r.push_back({ "startPosTex, in_texMin[0]", false, "startPosTex, in_peelRayBoxMin", true });
-  r.push_back({ "++g_currentT;", false, std::string("++g_currentT;\n") + vtkPeelRaySkip, false });
+  // A sample that needs further evaluations holds the ray for as many
+  // iterations (g_peelAdvance = 0; 1 multiplies exactly, so rays away from
+  // the peel step as the stock rays do).
+  r.push_back(
+    { "g_dataPos += g_dirStep;", true, "g_dataPos += g_peelAdvance * g_dirStep;", false });
+  r.push_back({ "g_currentT >= g_terminatePointMax)", false,
+    "(g_currentT >= g_terminatePointMax && g_peelAdvance > 0.0))", false });
+  r.push_back({ "++g_currentT;", false,
+    std::string("g_currentT += g_peelAdvance;\n") + vtkPeelRaySkip, false });
 
   // Custom uniforms can only be scalars, vectors and matrices: samplers are
   // declared as int (their texture unit) and retyped here.

@@ -16,17 +16,6 @@ bool peelOutsideVolume(vec3 texPos)
   return any(lessThan(texPos, in_texMin[0])) || any(greaterThan(texPos, in_texMax[0]));
 }
 
-// f(p): the volume, empty outside it (clamp-to-edge would smear its border
-// over the enlarged box).
-vec4 peelFetchVolume(vec3 texPos)
-{
-  if (peelOutsideVolume(texPos))
-  {
-    return vec4(in_peelEmptyRaw);
-  }
-  return texture3D(in_volume[0], texPos);
-}
-
 // Region 3: is flap material visible, i.e. does the transfer function that
 // draws it give it opacity?
 bool peelFlapVisible(vec4 raw)
@@ -75,122 +64,117 @@ int peelRegion(vec3 u, vec3 s)
 }
 #endif
 
-// f'(p) and where it came from (0 direct, 1 displaced, 2 empty). With
-// mainSample, also records for the gradient whether its neighbours can skip
-// the template (see g_peelFast). Written with one fetch site for the direct
-// value and one for the displaced value: rasterisers that run every branch
-// under a mask (llvmpipe) pay for each site.
-vec4 peelSample(vec3 texPos, out int source, bool mainSample)
+// How the shader is written for speed. Rasterisers that run SIMD lanes
+// under masks (llvmpipe) execute the code behind a branch whether or not a
+// lane takes it, and (measured) a texture fetch behind a branch or inside an
+// inner loop slows the whole ray loop down even where it never runs. So the
+// ray loop holds one template evaluation and one volume fetch, in
+// straight-line code with positions chosen by selects. Samples that need
+// more evaluations (the gradient's six neighbours near a region boundary,
+// the region-3 value below an invisible flap) take further iterations of the
+// ray loop itself, which then does not advance: each lane of a group runs
+// its own sequence, and only lanes that need them pay for the extra steps.
+
+// The region of point texPos (0 untouched, 1 displaced, 2 empty, 3 flap or
+// what lies below, DESIGN.md section 3.2) and the position its value comes
+// from (texPos itself in regions 0 and 2). u is texPos in template space.
+int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
 {
-  vec3 u = (in_peelTexToTemplate * vec4(texPos, 1.0)).xyz;
-  float outsideBox = peelMaxAbs(u) - 1.0;
-  int region = 0;
-  vec3 sourcePos = texPos;
-  if (outsideBox <= 0.0)
-  {
+  bool inBox = peelMaxAbs(u) <= 1.0;
 #ifdef PEEL_ANALYTIC
-    // The rigid peel's exact inverse, no texture: s = R^-1 u, and the
-    // regions of DESIGN.md section 3.2 decided at the sample itself.
-    vec3 s = in_peelInverseRotation * u;
-    region = peelRegion(u, s);
-    if (region == 1 || region == 3)
-    {
-      sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
-    }
+  // The rigid peel's exact inverse, no texture: s = R^-1 u, and the
+  // regions decided at the sample itself.
+  vec3 s = in_peelInverseRotation * u;
+  int region = peelRegion(u, s);
 #else
-    // Point-centred template grid: D interpolated trilinearly.
-    vec3 n = vec3(textureSize(in_peelTemplate, 0));
-    vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
+  // Point-centred template grid: D interpolated trilinearly.
+  vec3 n = vec3(textureSize(in_peelTemplate, 0));
+  vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
+  vec3 s = u + texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
 #ifdef PEEL_SMOOTH_REGIONS
-    // Regions from the interpolated source position: the region tests of
-    // DESIGN.md section 3.2 on (u, u + D), so region boundaries fall between
-    // texels and cut surfaces have no staircase.
-    vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
-    vec3 s = u + d;
-    region = peelRegion(u, s);
-    if (region == 1 || region == 3)
-    {
-      sourcePos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
-    }
+  // Regions from the interpolated source position: the region tests on
+  // (u, u + D), so region boundaries fall between texels and cut surfaces
+  // have no staircase.
+  int region = peelRegion(u, s);
 #else
-    // The thesis's binary mask: the region of the nearest grid point
-    // (categories are never blended).
-    region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
-    if (region == 1 || region == 3)
-    {
-      vec3 d = texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
-      sourcePos = (in_peelTemplateToTex * vec4(u + d, 1.0)).xyz;
-    }
+  // The thesis's binary mask: the region of the nearest grid point
+  // (categories are never blended).
+  int region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
 #endif
 #endif
-  }
-  if (mainSample)
-  {
-    g_peelFast = outsideBox > 0.0
-      ? outsideBox > in_peelGradientReach
-      : peelBoundaryDistance(u, in_peelInverseRotation * u) > in_peelGradientReach;
-    g_peelFastRegion = region;
-    g_peelSourcePos = sourcePos;
-  }
-  bool displacedValid = !peelOutsideVolume(sourcePos);
-  vec4 displaced = displacedValid ? texture3D(in_volume[0], sourcePos) : vec4(in_peelEmptyRaw);
-  // Region 3: the flap only where it is visible, else what lies below.
-  bool useDisplaced =
-    region == 1 || (region == 3 && displacedValid && peelFlapVisible(displaced));
-  if (region == 2)
-  {
-    source = 2;
-    return vec4(in_peelEmptyRaw);
-  }
-  if (useDisplaced)
-  {
-    source = displacedValid ? 1 : 2;
-    return displaced;
-  }
-  bool outside = peelOutsideVolume(texPos);
-  source = outside ? 2 : 0;
-  // Regions 0 and 3-underneath: the direct value (sourcePos == texPos when
-  // the region is 0, so the fetch above already holds it).
-  return (region == 0) ? displaced : peelFetchVolume(texPos);
+  region = inBox ? region : 0;
+  bool displaced = region == 1 || region == 3;
+  sourcePos = displaced ? (in_peelTemplateToTex * vec4(s, 1.0)).xyz : texPos;
+  return region;
 }
 
-// The main sample. Away from the template box it is the stock fetch (empty
-// outside the volume), decided from the ray intervals with two compares.
-// Near the box, one loop evaluates the main sample and, where lighting will
-// need them (an opaque sample near a region boundary), the gradient's six
-// neighbours by the full rule. One loop with one call site: rasterisers that
-// run both sides of every branch under a mask (llvmpipe) then pay for one
-// template evaluation per sample, and for seven only where a neighbour needs
-// them.
+// One evaluation of the sampling function per iteration of the ray loop
+// (replaces the ray caster's volume fetch). Phase 0 evaluates the sample at
+// texPos; where lighting needs the full rule's central differences (an
+// opaque-capable sample near a region boundary), phases 1 to 6 evaluate its
+// neighbours +x, +y, +z, -x, -y, -z in the next six iterations. A region-3
+// point whose flap value is invisible is evaluated again, as region 0 (what
+// lies below), in the next iteration. Until the sample is complete the
+// iteration returns an empty value (nothing is composited) and
+// g_peelAdvance = 0 holds the ray where it is. Away from the template box
+// the evaluation is the stock fetch at texPos (empty outside the volume,
+// decided from the ray's interval as the stock ray's end is).
 vec4 peelSampleVolume(vec3 texPos)
 {
-  g_peelNear = g_currentT >= g_peelNearSpan.x && g_currentT <= g_peelNearSpan.y;
-  vec4 result = vec4(in_peelEmptyRaw);
-  int evaluations = g_peelNear ? 1 : 0;
-  for (int k = 0; k < evaluations; ++k)
+  int phase = g_peelPhase;
+  bool mainSample = phase == 0;
+  int neighbour = max(phase - 1, 0);
+  int axis = neighbour - 3 * (neighbour / 3);
+  vec3 offset = vec3(0.0);
+  offset[axis] = mainSample ? 0.0 : (phase <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]);
+  vec3 p = texPos + offset;
+
+  // The evaluation: region and source from the template near its box, then
+  // one fetch.
+  bool near = mainSample
+    ? g_currentT >= g_peelNearSpan.x && g_currentT <= g_peelNearSpan.y
+    : g_peelNear;
+  vec3 u = (in_peelTexToTemplate * vec4(p, 1.0)).xyz;
+  vec3 sourcePos;
+  int region = peelLocate(p, u, sourcePos);
+  bool templated = near && !g_peelRetry;
+  region = templated ? region : 0;
+  sourcePos = templated ? sourcePos : p;
+  bool outside = near ? peelOutsideVolume(sourcePos)
+                      : g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
+  vec4 value = texture3D(in_volume[0], sourcePos);
+  bool empty = outside || region == 2;
+  int source = empty ? 2 : (region == 0 ? 0 : 1);
+  value = empty ? vec4(in_peelEmptyRaw) : value;
+  // Region 3 shows the flap only where it is visible.
+  bool retry = region == 3 && (empty || !peelFlapVisible(value));
+
+  bool neighbours = false;
+  if (mainSample && !retry)
   {
-    int axis = (k + 2) - 3 * ((k + 2) / 3); // k = 1, 2, 3 -> x, y, z; 4, 5, 6 -> x, y, z
-    vec3 offset = vec3(0.0);
-    offset[axis] = k == 0 ? 0.0 : (k <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]);
-    int source;
-    vec4 value = peelSample(texPos + offset, source, k == 0);
-    if (k == 0)
-    {
-      result = value;
-      g_peelSource = source;
+    // Whether every neighbour of the gradient lies in this sample's region,
+    // away from the box's faces and the flap's boundaries.
+    float outsideBox = peelMaxAbs(u) - 1.0;
+    g_peelFast = !near ||
+      (outsideBox > 0.0 ? outsideBox > in_peelGradientReach
+                        : peelBoundaryDistance(u, in_peelInverseRotation * u) > in_peelGradientReach);
+    g_peelNear = near;
+    g_peelFastRegion = region;
+    g_peelSourcePos = sourcePos;
+    g_peelMainValue = value;
+    g_peelMainSource = source;
 #ifdef PEEL_SHADE
-      // Only samples that can be opaque are lit: in_peelVisibleRange bounds
-      // the scalars any transfer function in use gives opacity (cheaper
-      // than a lookup).
-      float scaled = value.r * in_volume_scale[0].r + in_volume_bias[0].r;
-      if (!g_peelFast && source != 2 && scaled >= in_peelVisibleRange.x &&
-        scaled <= in_peelVisibleRange.y)
-      {
-        evaluations = 7;
-      }
+    // Only samples that can be opaque are lit: in_peelVisibleRange bounds
+    // the scalars any transfer function in use gives opacity (cheaper than
+    // a lookup).
+    float scaled = value.r * in_volume_scale[0].r + in_volume_bias[0].r;
+    neighbours = !g_peelFast && source != 2 && scaled >= in_peelVisibleRange.x &&
+      scaled <= in_peelVisibleRange.y;
 #endif
-    }
-    else if (k <= 3)
+  }
+  if (!mainSample && !retry)
+  {
+    if (phase <= 3)
     {
       g_peelForward[axis] = value.r;
     }
@@ -199,17 +183,12 @@ vec4 peelSampleVolume(vec3 texPos)
       g_peelBackward[axis] = value.r;
     }
   }
-  if (g_peelNear)
-  {
-    return result;
-  }
-  if (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y)
-  {
-    g_peelSource = 2;
-    return vec4(in_peelEmptyRaw);
-  }
-  g_peelSource = 0;
-  return texture3D(in_volume[0], texPos);
+  bool complete = !retry && (mainSample ? !neighbours : phase == 6);
+  g_peelPhase = retry ? phase : (complete ? 0 : phase + 1);
+  g_peelRetry = retry;
+  g_peelAdvance = complete ? 1.0 : 0.0;
+  g_peelSource = complete ? g_peelMainSource : 2;
+  return complete ? g_peelMainValue : vec4(in_peelEmptyRaw);
 }
 
 // Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the
@@ -219,20 +198,19 @@ vec4 peelSampleVolume(vec3 texPos)
 // is J^T grad f(S(p)) (J = dS/dp, constant for a rigid peel): the stock
 // gradient at the source, transformed. Near boundaries (cut surfaces, the
 // box's faces) the central differences of the full rule, evaluated with the
-// main sample, so cut surfaces are shaded by their own normals.
+// main sample, so cut surfaces are shaded by their own normals. Both are
+// computed and one selected (no fetch behind a branch).
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
 {
-  if (g_peelNear && !g_peelFast)
-  {
-    // As computeGradient: scale and bias, then differences over the spacing.
-    vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
-    vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];
-    return vec4((g1 - g2) / in_cellSpacing[index], -1.0);
-  }
   bool transformed = g_peelNear &&
     (g_peelFastRegion == 1 || (g_peelFastRegion == 3 && g_peelSource == 1));
   vec4 gradient = computeGradient(transformed ? g_peelSourcePos : texPos, c, volume, index);
-  return transformed ? vec4(in_peelGradientTransform * gradient.xyz, gradient.w) : gradient;
+  gradient.xyz = transformed ? in_peelGradientTransform * gradient.xyz : gradient.xyz;
+  // As computeGradient: scale and bias, then differences over the spacing.
+  vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
+  vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];
+  vec4 full = vec4((g1 - g2) / in_cellSpacing[index], -1.0);
+  return (g_peelNear && !g_peelFast) ? full : gradient;
 }
 
 // Entry and exit (in steps of dir from origin) of the box [lo, hi]; empty

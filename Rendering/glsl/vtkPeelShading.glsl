@@ -15,34 +15,28 @@ vec4 peelTransfer(vec4 scalar)
 
 float peelComputeOpacity(vec4 scalar)
 {
-  if (g_peelSource == 2)
-  {
-    return 0.0;
-  }
+  // Both lookups, then a select: no fetch behind a branch (see
+  // vtkPeelSampling.glsl).
+  float opacity = computeOpacity(scalar);
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
-  if (g_peelSource == 1)
-  {
-    // The table holds unit-distance opacity; correct it for the step as the
-    // ray caster's own opacity table does.
-    float alpha = peelTransfer(scalar).a;
-    return 1.0 - pow(1.0 - alpha, in_sampleDistance / in_peelOpacityUnitDistance);
-  }
+  // The table holds unit-distance opacity; correct it for the step as the
+  // ray caster's own opacity table does.
+  float alpha = peelTransfer(scalar).a;
+  float peeled = 1.0 - pow(1.0 - alpha, in_sampleDistance / in_peelOpacityUnitDistance);
+  opacity = g_peelSource == 1 ? peeled : opacity;
 #endif
-  return computeOpacity(scalar);
+  return g_peelSource == 2 ? 0.0 : opacity;
 }
 
+#ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
+// Replaces computeColor(scalar, opacity): the colour from the table of the
+// sample's material, lit once.
 vec4 peelComputeColor(vec4 scalar, float opacity)
 {
-#ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
-  if (g_peelSource == 1)
-  {
-    vec4 color = vec4(peelTransfer(scalar).rgb, opacity);
-#ifdef PEEL_SHADE
-    return clamp(computeLighting(color, 0, 0.0), 0.0, 1.0);
-#else
-    return clamp(color, 0.0, 1.0);
-#endif
-  }
-#endif
-  return computeColor(scalar, opacity);
+  vec3 stock = texture2D(in_colorTransferFunc_0[0], vec2(scalar.w, 0.0)).xyz;
+  vec3 peeled = peelTransfer(scalar).rgb;
+  vec4 color = vec4(g_peelSource == 1 ? peeled : stock, opacity);
+  // As the stock computeColor: computeLighting shades or passes through.
+  return clamp(computeLighting(color, 0, 0.0), 0.0, 1.0);
 }
+#endif
