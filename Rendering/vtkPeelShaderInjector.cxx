@@ -26,7 +26,7 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
 {
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
     "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
-    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax", "in_peelVisibleRange" };
+    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax" };
   if (!c.Analytic)
   {
     names.emplace_back("in_peelTemplate");
@@ -152,11 +152,6 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
     {
       const float zero[3] = { 0.f, 0.f, 0.f };
       uniforms->SetUniform3f(name.c_str(), zero);
-    }
-    else if (name == "in_peelVisibleRange")
-    {
-      const float all[2] = { 0.f, 1.f };
-      uniforms->SetUniform2f(name.c_str(), all);
     }
     else if (name == "in_peelTemplate" || name == "in_peelTransferFunction")
     {

@@ -49,36 +49,6 @@ void SetMatrixUniform(vtkUniforms* uniforms, const char* name, vtkMatrix4x4* m)
 }
 
 // Axis-aligned box of 8 points (x fastest, as vtkVolumeTexture orders them).
-// The scalar range outside which an opacity function is zero: from the node
-// before its first positive node to the node after its last (linear
-// interpolation is positive between them). Empty when it is zero everywhere.
-void VisibleRange(vtkPiecewiseFunction* opacity, double range[2])
-{
-  range[0] = VTK_DOUBLE_MAX;
-  range[1] = -VTK_DOUBLE_MAX;
-  if (!opacity)
-  {
-    return;
-  }
-  const int n = opacity->GetSize();
-  double node[4], previous[4] = { 0, 0, 0, 0 };
-  for (int i = 0; i < n; ++i)
-  {
-    opacity->GetNodeValue(i, node);
-    if (node[1] > 0.0)
-    {
-      range[0] = std::min(range[0], i > 0 ? previous[0] : -VTK_DOUBLE_MAX);
-      double next[4] = { VTK_DOUBLE_MAX, 0, 0, 0 };
-      if (i + 1 < n)
-      {
-        opacity->GetNodeValue(i + 1, next);
-      }
-      range[1] = std::max(range[1], next[0]);
-    }
-    std::copy(node, node + 4, previous);
-  }
-}
-
 void BoxCorners(const double bounds[6], double corners[24])
 {
   for (int i = 0; i < 8; ++i)
@@ -349,7 +319,6 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
   SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
   uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
-  this->SetVisibleRangeUniform(uniforms, vol, range);
   this->SetGradientUniforms(uniforms, dataToTemplate);
   uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
@@ -443,23 +412,6 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
       rayBoxMax[axis] = std::max(rayBoxMax[axis], static_cast<float>(t[axis]));
     }
   }
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetVisibleRangeUniform(
-  vtkUniforms* uniforms, vtkVolume* vol, const double range[2])
-{
-  // Where any transfer function in use can give opacity, in the ray
-  // caster's normalised scalar coordinates.
-  double visible[2], peeledVisible[2];
-  VisibleRange(vol->GetProperty()->GetScalarOpacity(0), visible);
-  VisibleRange(this->PeeledScalarOpacity, peeledVisible);
-  const double lo = std::min(visible[0], peeledVisible[0]);
-  const double hi = std::max(visible[1], peeledVisible[1]);
-  const double width = range[1] > range[0] ? range[1] - range[0] : 1.0;
-  const float normalised[2] = { static_cast<float>(std::max((lo - range[0]) / width, -1e30)),
-    static_cast<float>(std::min((hi - range[0]) / width, 1e30)) };
-  uniforms->SetUniform2f("in_peelVisibleRange", normalised);
 }
 
 //------------------------------------------------------------------------------

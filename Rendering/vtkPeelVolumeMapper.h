@@ -164,9 +164,6 @@ protected:
   void UpdateProxyBox(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
     vtkMatrix4x4* dataToTex, float rayBoxMin[3], float rayBoxMax[3]);
 
-  /// The scalars any transfer function in use makes visible.
-  void SetVisibleRangeUniform(vtkUniforms* uniforms, vtkVolume* vol, const double range[2]);
-
   /// Uniforms of the gradient's fast path and the template neighbourhood.
   void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate);
 

@@ -25,15 +25,18 @@ bool g_peelFast = false;
 int g_peelFastRegion = 0;
 vec3 g_peelSourcePos = vec3(0.0);
 // The evaluation sequence of the current sample (see peelSampleVolume): the
-// phase (0 the sample itself, 1 to 6 its gradient neighbours), whether the
-// current point is evaluated again as region 0, whether this iteration
-// completes the sample (1: the ray advances), and the sample's value and
-// source while its neighbours are evaluated.
+// phase (0 the sample itself, 1 to 6 its gradient neighbours, 7 its
+// compositing), whether the current point is evaluated again as region 0,
+// whether this iteration completes the sample (1: the ray advances), and the
+// sample's value and source while its neighbours are evaluated.
 int g_peelPhase = 0;
 bool g_peelRetry = false;
 float g_peelAdvance = 1.0;
 vec4 g_peelMainValue = vec4(0.0);
 int g_peelMainSource = 0;
+// The point evaluated in this iteration: its region and raw value.
+int g_peelRegion = 0;
+float g_peelValue = 0.0;
 // The gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
 // evaluated after the sample where the full rule is needed.
 vec3 g_peelForward = vec3(0.0);

@@ -16,18 +16,6 @@ bool peelOutsideVolume(vec3 texPos)
   return any(lessThan(texPos, in_texMin[0])) || any(greaterThan(texPos, in_texMax[0]));
 }
 
-// Region 3: is flap material visible, i.e. does the transfer function that
-// draws it give it opacity?
-bool peelFlapVisible(vec4 raw)
-{
-  vec4 s = vec4(raw.r * in_volume_scale[0].r + in_volume_bias[0].r);
-#ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
-  return texture2D(in_peelTransferFunction, vec2(s.w, 0.0)).a > 0.0;
-#else
-  return computeOpacity(s) > 0.0;
-#endif
-}
-
 float peelMaxAbs(vec3 v)
 {
   vec3 a = abs(v);
@@ -74,6 +62,8 @@ int peelRegion(vec3 u, vec3 s)
 // the region-3 value below an invisible flap) take further iterations of the
 // ray loop itself, which then does not advance: each lane of a group runs
 // its own sequence, and only lanes that need them pay for the extra steps.
+// (Loops inside the ray loop do not help there: their body costs once per
+// iteration even where no lane enters it.)
 
 // The region of point texPos (0 untouched, 1 displaced, 2 empty, 3 flap or
 // what lies below, DESIGN.md section 3.2) and the position its value comes
@@ -109,24 +99,25 @@ int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
 }
 
 // One evaluation of the sampling function per iteration of the ray loop
-// (replaces the ray caster's volume fetch). Phase 0 evaluates the sample at
-// texPos; where lighting needs the full rule's central differences (an
-// opaque-capable sample near a region boundary), phases 1 to 6 evaluate its
-// neighbours +x, +y, +z, -x, -y, -z in the next six iterations. A region-3
-// point whose flap value is invisible is evaluated again, as region 0 (what
-// lies below), in the next iteration. Until the sample is complete the
-// iteration returns an empty value (nothing is composited) and
-// g_peelAdvance = 0 holds the ray where it is. Away from the template box
-// the evaluation is the stock fetch at texPos (empty outside the volume,
-// decided from the ray's interval as the stock ray's end is).
+// (replaces the ray caster's volume fetch; peelComputeOpacity, called next
+// with its opacity, decides what follows). Phase 0 evaluates the sample at
+// texPos. Where lighting needs the full rule's central differences (an
+// opaque sample near a region boundary), phases 1 to 6 evaluate its
+// neighbours +x, +y, +z, -x, -y, -z in the next six iterations and phase 7
+// composites the sample. A region-3 point whose flap value is invisible is
+// evaluated again, as region 0 (what lies below), in the next iteration.
+// Until the sample is complete, nothing is composited and g_peelAdvance = 0
+// holds the ray where it is. Away from the template box the evaluation is
+// the stock fetch at texPos (empty outside the volume, decided from the
+// ray's interval as the stock ray's end is).
 vec4 peelSampleVolume(vec3 texPos)
 {
   int phase = g_peelPhase;
   bool mainSample = phase == 0;
-  int neighbour = max(phase - 1, 0);
-  int axis = neighbour - 3 * (neighbour / 3);
+  bool neighbourSample = phase >= 1 && phase <= 6;
+  int axis = (phase + 2) - 3 * ((phase + 2) / 3); // 1, 2, 3 -> x, y, z; 4, 5, 6 -> x, y, z
   vec3 offset = vec3(0.0);
-  offset[axis] = mainSample ? 0.0 : (phase <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]);
+  offset[axis] = neighbourSample ? (phase <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]) : 0.0;
   vec3 p = texPos + offset;
 
   // The evaluation: region and source from the template near its box, then
@@ -146,11 +137,8 @@ vec4 peelSampleVolume(vec3 texPos)
   bool empty = outside || region == 2;
   int source = empty ? 2 : (region == 0 ? 0 : 1);
   value = empty ? vec4(in_peelEmptyRaw) : value;
-  // Region 3 shows the flap only where it is visible.
-  bool retry = region == 3 && (empty || !peelFlapVisible(value));
 
-  bool neighbours = false;
-  if (mainSample && !retry)
+  if (mainSample)
   {
     // Whether every neighbour of the gradient lies in this sample's region,
     // away from the box's faces and the flap's boundaries.
@@ -163,32 +151,11 @@ vec4 peelSampleVolume(vec3 texPos)
     g_peelSourcePos = sourcePos;
     g_peelMainValue = value;
     g_peelMainSource = source;
-#ifdef PEEL_SHADE
-    // Only samples that can be opaque are lit: in_peelVisibleRange bounds
-    // the scalars any transfer function in use gives opacity (cheaper than
-    // a lookup).
-    float scaled = value.r * in_volume_scale[0].r + in_volume_bias[0].r;
-    neighbours = !g_peelFast && source != 2 && scaled >= in_peelVisibleRange.x &&
-      scaled <= in_peelVisibleRange.y;
-#endif
   }
-  if (!mainSample && !retry)
-  {
-    if (phase <= 3)
-    {
-      g_peelForward[axis] = value.r;
-    }
-    else
-    {
-      g_peelBackward[axis] = value.r;
-    }
-  }
-  bool complete = !retry && (mainSample ? !neighbours : phase == 6);
-  g_peelPhase = retry ? phase : (complete ? 0 : phase + 1);
-  g_peelRetry = retry;
-  g_peelAdvance = complete ? 1.0 : 0.0;
-  g_peelSource = complete ? g_peelMainSource : 2;
-  return complete ? g_peelMainValue : vec4(in_peelEmptyRaw);
+  g_peelRegion = region;
+  g_peelValue = value.r;
+  g_peelSource = phase == 7 ? g_peelMainSource : source;
+  return phase == 7 ? g_peelMainValue : value;
 }
 
 // Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the

@@ -13,6 +13,11 @@ vec4 peelTransfer(vec4 scalar)
 }
 #endif
 
+// Replaces the main loop's computeOpacity(scalar) for the value that
+// peelSampleVolume just evaluated, and moves the evaluation sequence on: the
+// opacity decides whether a region-3 flap value is visible and whether an
+// opaque sample near a boundary needs its neighbours. Returns 0 (nothing
+// composited) until the sample is complete.
 float peelComputeOpacity(vec4 scalar)
 {
   // Both lookups, then a select: no fetch behind a branch (see
@@ -25,7 +30,34 @@ float peelComputeOpacity(vec4 scalar)
   float peeled = 1.0 - pow(1.0 - alpha, in_sampleDistance / in_peelOpacityUnitDistance);
   opacity = g_peelSource == 1 ? peeled : opacity;
 #endif
-  return g_peelSource == 2 ? 0.0 : opacity;
+  opacity = g_peelSource == 2 ? 0.0 : opacity;
+
+  int phase = g_peelPhase;
+  // Region 3 shows the flap only where the transfer function that draws it
+  // gives it opacity, else what lies below.
+  bool retry = phase != 7 && g_peelRegion == 3 && opacity == 0.0;
+#ifdef PEEL_SHADE
+  bool neighbours = phase == 0 && !retry && !g_peelFast && opacity > 0.0;
+#else
+  bool neighbours = false;
+#endif
+  if (phase >= 1 && phase <= 6 && !retry)
+  {
+    int axis = (phase + 2) - 3 * ((phase + 2) / 3);
+    if (phase <= 3)
+    {
+      g_peelForward[axis] = g_peelValue;
+    }
+    else
+    {
+      g_peelBackward[axis] = g_peelValue;
+    }
+  }
+  bool complete = !retry && ((phase == 0 && !neighbours) || phase == 7);
+  g_peelPhase = retry ? phase : (complete ? 0 : phase + 1);
+  g_peelRetry = retry;
+  g_peelAdvance = complete ? 1.0 : 0.0;
+  return complete ? opacity : 0.0;
 }
 
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION

@@ -1,7 +1,10 @@
 // Frame time of vtkPeelVolumeMapper against the stock
 // vtkOpenGLGPUVolumeRayCastMapper, in the same process and window.
 //
-// Usage: BenchPeelVolumeMapper [voxels=256] [pixels=512] [frames=21]
+// Usage: BenchPeelVolumeMapper [voxels=256] [pixels=512] [frames=21] [configurations]
+//
+// configurations: a list of the indices below, such as 0,2,4 (default: all).
+// The stock mapper (0) is always measured: it is the unit.
 //
 // The thesis's configuration: a 256^3 phantom at 512x512, shading on, a
 // peel with half extents 0.6/0.5/0.6 of the volume's half size, sample
@@ -28,6 +31,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace
@@ -44,6 +48,7 @@ int main(int argc, char* argv[])
   const int voxels = argc > 1 ? std::max(8, std::atoi(argv[1])) : 256;
   const int pixels = argc > 2 ? std::max(64, std::atoi(argv[2])) : 512;
   const int frames = argc > 3 ? std::max(3, std::atoi(argv[3])) : 21;
+  const std::string selection = argc > 4 ? argv[4] : "";
 
   vtkNew<vtkPeelPhantomSource> phantom;
   phantom->SetDimensions(voxels, voxels, voxels);
@@ -100,6 +105,12 @@ int main(int argc, char* argv[])
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, smooth regions, 110" };
+  bool selected[count];
+  for (int m = 0; m < count; ++m)
+  {
+    selected[m] = m == 0 || selection.empty() ||
+      ("," + selection + ",").find("," + std::to_string(m) + ",") != std::string::npos;
+  }
   vtkNew<vtkVolume> volumes[count];
   for (int m = 0; m < count; ++m)
   {
@@ -144,9 +155,12 @@ int main(int argc, char* argv[])
   fixedPeel->SetAngle(peel->GetAngle());
   for (int m = 0; m < count; ++m)
   {
-    show(m);
-    window->Render();
-    window->Render();
+    if (selected[m])
+    {
+      show(m);
+      window->Render();
+      window->Render();
+    }
   }
 
   std::vector<double> times[count];
@@ -154,6 +168,10 @@ int main(int argc, char* argv[])
   {
     for (int m = 0; m < count; ++m)
     {
+      if (!selected[m])
+      {
+        continue;
+      }
       show(m);
       if (m == 3)
       {
@@ -172,11 +190,18 @@ int main(int argc, char* argv[])
   const double unit = Median(times[0]);
   for (int m = 0; m < count; ++m)
   {
+    if (!selected[m])
+    {
+      continue;
+    }
     const double median = Median(times[m]);
     std::printf("%-34s median %9.2f ms  ratio %.3f\n", names[m], median, median / unit);
   }
-  std::printf("peel at 110 vs the same peeled scene by the stock mapper: %.3f\n",
-    Median(times[2]) / Median(times[3]));
+  if (selected[2] && selected[3])
+  {
+    std::printf("peel at 110 vs the same peeled scene by the stock mapper: %.3f\n",
+      Median(times[2]) / Median(times[3]));
+  }
   std::printf("shader builds (peel mapper, warm-up included): %lld\n",
     static_cast<long long>(peelMapper->GetNumberOfShaderBuilds()));
   return 0;
