@@ -21,10 +21,10 @@ find_package(MPI COMPONENTS C QUIET)
 # and those only the tests, examples and wrapping need.
 set(peelaway_vtk_runtime_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  CommonTransforms RenderingCore RenderingOpenGL2 RenderingVolume
-  RenderingVolumeOpenGL2)
+  CommonTransforms InteractionWidgets RenderingCore RenderingOpenGL2
+  RenderingVolume RenderingVolumeOpenGL2)
 set(peelaway_vtk_components ${peelaway_vtk_runtime_components}
-  ImagingCore IOImage InteractionStyle InteractionWidgets TestingCore
+  ImagingCore IOImage InteractionStyle TestingCore
   TestingRendering)
 if (PEELAWAY_WRAP_PYTHON)
   list(APPEND peelaway_vtk_components Python WrappingPythonCore)
@@ -66,7 +66,7 @@ endif ()
 vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES        ${peelaway_module_files}
-  REQUEST_MODULES     PeelAway::Filters PeelAway::Rendering
+  REQUEST_MODULES     PeelAway::Filters PeelAway::Rendering PeelAway::Interaction
   PROVIDES_MODULES    peelaway_modules
   ENABLE_TESTS        "${BUILD_TESTING}")
 

@@ -8,6 +8,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPiecewiseFunction.h"
@@ -26,64 +27,7 @@ vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 namespace
 {
 using vtkPeelMatrix::ToGlm;
-// Trilinear interpolation of one scalar component on an image's points;
-// false outside the image's (closed) extent.
-struct VolumeInterpolator
-{
-  std::vector<double> Values;
-  int Extent[6];
-  glm::dvec3 Origin;
-  glm::dvec3 Spacing;
-
-  bool operator()(const glm::dvec3& p, double& value) const
-  {
-    const glm::dvec3 g = (p - this->Origin) / this->Spacing;
-    int i0[3];
-    double f[3];
-    int n[3];
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const int lo = this->Extent[2 * axis], hi = this->Extent[2 * axis + 1];
-      n[axis] = hi - lo + 1;
-      if (!(g[axis] >= lo && g[axis] <= hi))
-      {
-        return false;
-      }
-      if (lo == hi)
-      {
-        i0[axis] = 0;
-        f[axis] = 0.0;
-        continue;
-      }
-      i0[axis] = std::min(static_cast<int>(std::floor(g[axis])) - lo, n[axis] - 2);
-      f[axis] = g[axis] - lo - i0[axis];
-    }
-    value = 0.0;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const int d[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-      double w = 1.0;
-      int idx[3];
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        if (n[axis] == 1 && d[axis])
-        {
-          w = 0.0;
-          break;
-        }
-        idx[axis] = i0[axis] + d[axis];
-        w *= d[axis] ? f[axis] : 1.0 - f[axis];
-      }
-      if (w != 0.0)
-      {
-        value += w *
-          this->Values[idx[0] +
-            static_cast<size_t>(n[0]) * (idx[1] + static_cast<size_t>(n[1]) * idx[2])];
-      }
-    }
-    return true;
-  }
-};
+using VolumeInterpolator = vtkPeelImageInterpolator::Interpolator<std::vector<double>>;
 
 struct OutputWorker
 {
@@ -251,12 +195,12 @@ int vtkPeelDeformFilter::RequestData(
   volume.Origin = glm::dvec3(origin[0], origin[1], origin[2]);
   volume.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
   const vtkIdType count = scalars->GetNumberOfTuples();
-  volume.Values.resize(count);
+  volume.Data.resize(count);
   double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
   for (vtkIdType id = 0; id < count; ++id)
   {
     const double v = scalars->GetComponent(id, 0);
-    volume.Values[id] = v;
+    volume.Data[id] = v;
     if (std::isfinite(v))
     {
       range[0] = std::min(range[0], v);

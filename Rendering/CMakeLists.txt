@@ -18,6 +18,7 @@ endforeach ()
 
 vtk_module_add_module(PeelAway::Rendering
   CLASSES
+    vtkPeelPicker
     vtkPeelTransferFunctionPresets
     vtkPeelVolumeMapper
   PRIVATE_CLASSES

@@ -250,9 +250,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     std::copy(block->VolumeGeometry, block->VolumeGeometry + 24, this->OriginalGeometry);
   }
 
-  double view[3];
-  this->ComputeViewVector(ren, vol, view);
-  if (!this->Peel->UpdateTemplateMatrix(view))
+  if (!vtkPeelVolumeMapper::OrientPeel(this->Peel, ren, vol))
   {
     if (this->LastWarning != "matrix")
     {
@@ -347,13 +345,26 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::ComputeViewVector(vtkRenderer* ren, vtkVolume* vol, double view[3])
+bool vtkPeelVolumeMapper::OrientPeel(vtkPeel* peel, vtkRenderer* ren, vtkProp3D* prop)
+{
+  if (!peel || !ren || !prop || !ren->GetActiveCamera())
+  {
+    return false;
+  }
+  double view[3];
+  vtkPeelVolumeMapper::ComputeViewVector(ren, prop, peel->GetSurfacePoint(), view);
+  return peel->UpdateTemplateMatrix(view);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::ComputeViewVector(
+  vtkRenderer* ren, vtkProp3D* prop, const double surfacePoint[3], double view[3])
 {
   // From the surface point to the eye in data space, or minus the direction
   // of projection for a parallel camera (or an eye on the surface point).
   vtkCamera* camera = ren->GetActiveCamera();
   vtkNew<vtkMatrix4x4> worldToData;
-  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
+  vtkMatrix4x4::Invert(prop->GetMatrix(), worldToData);
   const double* dop = camera->GetDirectionOfProjection();
   const double dir[4] = { -dop[0], -dop[1], -dop[2], 0.0 };
   double dirData[4];
@@ -362,7 +373,7 @@ void vtkPeelVolumeMapper::ComputeViewVector(vtkRenderer* ren, vtkVolume* vol, do
   const double eye[4] = { position[0], position[1], position[2], 1.0 };
   double eyeData[4];
   worldToData->MultiplyPoint(eye, eyeData);
-  const double* p0 = this->Peel->GetSurfacePoint();
+  const double* p0 = surfacePoint;
   double toEye[3] = { eyeData[0] / eyeData[3] - p0[0], eyeData[1] / eyeData[3] - p0[1],
     eyeData[2] / eyeData[3] - p0[2] };
   const double length = std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);

@@ -38,6 +38,7 @@ class vtkPeelShaderInjector;
 class vtkPeelTextures;
 class vtkMatrix4x4;
 class vtkPiecewiseFunction;
+class vtkProp3D;
 class vtkUniforms;
 
 class PEELAWAYRENDERING_EXPORT vtkPeelVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
@@ -138,6 +139,15 @@ public:
   vtkIdType GetNumberOfTemplateUploads();
 
   /**
+   * Orients a view-dependent peel for the renderer's active camera and the
+   * prop's matrix, as every render does (DESIGN.md §3.4; Fixed peels keep
+   * their matrix). For geometry that must follow the peel in the same frame,
+   * such as vtkPeelRepresentation's outline. Returns false, leaving the
+   * matrix as it was, where no usable matrix results.
+   */
+  static bool OrientPeel(vtkPeel* peel, vtkRenderer* ren, vtkProp3D* prop);
+
+  /**
    * As the superclass's (not virtual there). Partitioned volumes render
    * without the peel, with a warning.
    */
@@ -157,7 +167,8 @@ protected:
   bool PreparePeel(vtkRenderer* ren, vtkVolume* vol);
 
   /// The unit view vector in the volume's data space (see vtkPeel).
-  void ComputeViewVector(vtkRenderer* ren, vtkVolume* vol, double view[3]);
+  static void ComputeViewVector(
+    vtkRenderer* ren, vtkProp3D* prop, const double surfacePoint[3], double view[3]);
 
   /// Sets the proxy box to the union of the volume's and the template's
   /// boxes; returns that box in texture coordinates.

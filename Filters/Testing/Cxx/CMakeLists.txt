@@ -4,6 +4,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelDeformFilter.cxx
   TestPeelMath.cxx
   TestPeelPhantomSource.cxx
+  TestPeelPickMath.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (PeelTestCheck.h).

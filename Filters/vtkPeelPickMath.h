@@ -1,0 +1,101 @@
+/**
+ * @file vtkPeelPickMath.h
+ * @brief VTK-free first-hit ray casting for picking on a peeled volume
+ * (DESIGN.md §3.4: the clicked surface point and its outward normal), with
+ * GLM.
+ *
+ * The sampling function and the opacity are callbacks, so that a pick uses
+ * exactly the rules the renderer uses (vtkPeelMath::SamplePeeled and the
+ * transfer functions) and hits what is visible: the opening's floor or the
+ * flap, not the material that was peeled away.
+ */
+
+#ifndef vtkPeelPickMath_h
+#define vtkPeelPickMath_h
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkPeelMath
+{
+
+/// Where a ray first crosses an opacity threshold.
+struct RayHit
+{
+  bool Hit = false;
+  double T = 0.0; ///< the line parameter of the crossing
+};
+
+/**
+ * The first crossing of threshold by opacity(p) along p(t) = a + t (b - a),
+ * t in [t0, t1], sampled every dt. As vtkVolumePicker does, the crossing is
+ * interpolated linearly between the last sample at or below the threshold
+ * and the first above it (t0 itself when the first sample is above). Where
+ * dt would take more than maxSamples steps, the steps grow so that
+ * maxSamples of them still cover [t0, t1].
+ */
+template <typename Opacity>
+RayHit FirstHit(const glm::dvec3& a, const glm::dvec3& b, double t0, double t1, double dt,
+  double threshold, const Opacity& opacity, long maxSamples = 1L << 22)
+{
+  RayHit hit;
+  if (!(dt > 0.0) || !(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
+  {
+    return hit;
+  }
+  // Too many samples: coarser steps that still cover [t0, t1].
+  maxSamples = std::max(maxSamples, 1L);
+  if ((t1 - t0) / dt > double(maxSamples))
+  {
+    dt = (t1 - t0) / double(maxSamples);
+  }
+  const long n = static_cast<long>(std::ceil((t1 - t0) / dt));
+  double lastT = t0;
+  double lastOpacity = 0.0;
+  for (long i = 0; i <= n; ++i)
+  {
+    const double t = std::min(t0 + i * dt, t1);
+    const double o = opacity(a + t * (b - a));
+    if (o > threshold)
+    {
+      hit.Hit = true;
+      hit.T = i == 0 ? t : lastT + (t - lastT) * (threshold - lastOpacity) / (o - lastOpacity);
+      return hit;
+    }
+    lastT = t;
+    lastOpacity = o;
+  }
+  return hit;
+}
+
+/**
+ * The outward surface normal -grad f / |grad f| at p, by central
+ * differences of sample() with the steps h (one voxel per axis). False, and
+ * normal untouched, where the gradient is zero or not finite.
+ */
+template <typename Sample>
+bool OutwardNormal(
+  const glm::dvec3& p, const glm::dvec3& h, const Sample& sample, glm::dvec3& normal)
+{
+  glm::dvec3 g(0.0);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    glm::dvec3 e(0.0);
+    e[axis] = h[axis];
+    g[axis] = (sample(p + e) - sample(p - e)) / (2.0 * h[axis]);
+  }
+  const double length = glm::length(g);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  normal = -g / length;
+  return true;
+}
+
+} // namespace vtkPeelMath
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPeelPickMath.h

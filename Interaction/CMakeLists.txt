@@ -1,0 +1,4 @@
+vtk_module_add_module(PeelAway::Interaction
+  CLASSES
+    vtkPeelRepresentation
+    vtkPeelWidget)

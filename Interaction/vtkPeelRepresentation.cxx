@@ -1,0 +1,481 @@
+#include "vtkPeelRepresentation.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkInteractorObserver.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeel.h"
+#include "vtkPeelPicker.h"
+#include "vtkPeelVolumeMapper.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPropCollection.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPeelRepresentation);
+
+namespace
+{
+// The 12 edges of the box as pairs of corner indices (x fastest).
+const int BoxEdges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 }, { 4, 6 },
+  { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+
+// Distance from q to the segment [a, b] in the plane, and the segment's
+// parameter of the closest point.
+double SegmentDistance(const double q[2], const double a[2], const double b[2], double& t)
+{
+  const double d[2] = { b[0] - a[0], b[1] - a[1] };
+  const double length2 = d[0] * d[0] + d[1] * d[1];
+  t = length2 > 0.0 ? ((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / length2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  const double c[2] = { a[0] + t * d[0] - q[0], a[1] + t * d[1] - q[1] };
+  return std::sqrt(c[0] * c[0] + c[1] * c[1]);
+}
+
+// The volume's data-to-world matrix (identity without a volume).
+void PropMatrix(vtkVolume* volume, vtkMatrix4x4* matrix)
+{
+  if (volume)
+  {
+    matrix->DeepCopy(volume->GetMatrix());
+  }
+  else
+  {
+    matrix->Identity();
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPeelRepresentation::vtkPeelRepresentation()
+  : Peel(vtkPeel::New())
+  , Volume(nullptr)
+  , OutlineVisibility(true)
+  , AnimationDuration(1.0)
+  , AnimationStart(0.0)
+  , AnimationTarget(0.0)
+  , Animating(false)
+  , MinimumHalfExtent(0.5)
+  , GrabPoint{ 0.0, 0.0, 0.0 }
+  , ScaleDirection{ 0.0, 0.0, 0.0 }
+  , LastEventPosition{ 0.0, 0.0 }
+  , EdgeTolerance(6)
+{
+  this->InteractionState = Outside;
+  this->Picker->SetVolumeOpacityIsovalue(0.05);
+  this->Picker->PickFromListOn();
+
+  this->OutlinePoints->SetNumberOfPoints(8);
+  for (vtkIdType i = 0; i < 8; ++i)
+  {
+    this->OutlinePoints->SetPoint(i, 0.0, 0.0, 0.0);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (const auto& edge : BoxEdges)
+  {
+    const vtkIdType ids[2] = { edge[0], edge[1] };
+    lines->InsertNextCell(2, ids);
+  }
+  this->Outline->SetPoints(this->OutlinePoints);
+  this->Outline->SetLines(lines);
+  this->OutlineMapper->SetInputData(this->Outline);
+  this->OutlineActor->SetMapper(this->OutlineMapper);
+  this->OutlineProperty->SetColor(0.2, 0.4, 1.0);
+  this->OutlineProperty->SetLineWidth(2.0);
+  this->OutlineProperty->LightingOff();
+  this->OutlineActor->SetProperty(this->OutlineProperty);
+}
+
+//------------------------------------------------------------------------------
+vtkPeelRepresentation::~vtkPeelRepresentation()
+{
+  this->Peel->Delete();
+  this->SetVolume(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::SetPeel(vtkPeel* peel)
+{
+  if (!peel || peel == this->Peel)
+  {
+    if (!peel)
+    {
+      vtkErrorMacro("SetPeel: the peel cannot be null.");
+    }
+    return;
+  }
+  peel->Register(this);
+  this->Peel->UnRegister(this);
+  this->Peel = peel;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkPeel* vtkPeelRepresentation::GetPeel()
+{
+  return this->Peel;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::SetVolume(vtkVolume* volume)
+{
+  if (volume == this->Volume)
+  {
+    return;
+  }
+  if (this->Volume)
+  {
+    this->Picker->DeletePickList(this->Volume);
+    this->Volume->UnRegister(this);
+  }
+  this->Volume = volume;
+  if (volume)
+  {
+    volume->Register(this);
+    this->Picker->AddPickList(volume);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::SetPickOpacityThreshold(double threshold)
+{
+  threshold = std::min(1.0, std::max(0.0, threshold));
+  if (threshold != this->Picker->GetVolumeOpacityIsovalue())
+  {
+    this->Picker->SetVolumeOpacityIsovalue(threshold);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkPeelRepresentation::GetPickOpacityThreshold()
+{
+  return this->Picker->GetVolumeOpacityIsovalue();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelRepresentation::PlaceAtDisplayPosition(int x, int y)
+{
+  if (!this->Renderer || !this->Volume)
+  {
+    vtkErrorMacro("PlaceAtDisplayPosition needs a renderer and a volume.");
+    return false;
+  }
+  if (!this->Picker->Pick(x, y, 0.0, this->Renderer) || this->Picker->GetProp3D() != this->Volume)
+  {
+    return false;
+  }
+  // World to data: points by the inverse prop matrix, normals by its
+  // transpose's inverse (the transpose of the prop matrix).
+  vtkNew<vtkMatrix4x4> toWorld, toData;
+  PropMatrix(this->Volume, toWorld);
+  vtkMatrix4x4::Invert(toWorld, toData);
+  const double* p = this->Picker->GetPickPosition();
+  const double* n = this->Picker->GetPickNormal();
+  const double world[4] = { p[0], p[1], p[2], 1.0 };
+  double data[4];
+  toData->MultiplyPoint(world, data);
+  double normal[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    normal[r] = toWorld->GetElement(0, r) * n[0] + toWorld->GetElement(1, r) * n[1] +
+      toWorld->GetElement(2, r) * n[2];
+  }
+  if (!(vtkMath::Normalize(normal) > 0.0) || !std::isfinite(data[3]) || data[3] == 0.0)
+  {
+    return false;
+  }
+  this->Peel->SetSurfacePoint(data[0] / data[3], data[1] / data[3], data[2] / data[3]);
+  this->Peel->SetNormal(normal);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::SetOutlineColor(double r, double g, double b)
+{
+  this->OutlineProperty->SetColor(r, g, b);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::StepAngle(double degrees)
+{
+  this->Peel->SetAngle(this->Peel->GetAngle() + degrees);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::StepDepth(double amount)
+{
+  this->Peel->SetDepth(std::max(0.0, this->Peel->GetDepth() + amount));
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::StartAnimation(double time)
+{
+  this->AnimationTarget = this->Animating ? this->AnimationTarget : this->Peel->GetAngle();
+  this->AnimationStart = time;
+  this->Animating = this->AnimationTarget > 0.0;
+  this->Peel->SetAngle(0.0);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelRepresentation::AdvanceAnimation(double time)
+{
+  if (!this->Animating)
+  {
+    return false;
+  }
+  const double f =
+    std::min(1.0, std::max(0.0, (time - this->AnimationStart) / this->AnimationDuration));
+  this->Peel->SetAngle(f * this->AnimationTarget);
+  this->Animating = f < 1.0;
+  return this->Animating;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::ComputeCorners(double corners[8][3])
+{
+  vtkNew<vtkMatrix4x4> toWorld, templateToWorld;
+  PropMatrix(this->Volume, toWorld);
+  vtkMatrix4x4::Multiply4x4(toWorld, this->Peel->GetTemplateMatrix(), templateToWorld);
+  for (int i = 0; i < 8; ++i)
+  {
+    const double u[4] = { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0, 1.0 };
+    double w[4];
+    templateToWorld->MultiplyPoint(u, w);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      corners[i][axis] = w[axis] / w[3];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelRepresentation::ComputeInteractionState(int x, int y, int)
+{
+  if (this->InteractionState == Scaling)
+  {
+    return this->InteractionState;
+  }
+  this->InteractionState = Outside;
+  // (vtkAbstractWidget asks on enabling too, maybe before any render.)
+  if (!this->Renderer || !this->Renderer->IsActiveCameraCreated() || !this->OutlineVisibility)
+  {
+    return this->InteractionState;
+  }
+  // On the box: within EdgeTolerance pixels of one of its drawn edges.
+  double corners[8][3], display[8][3];
+  this->ComputeCorners(corners);
+  for (int i = 0; i < 8; ++i)
+  {
+    vtkInteractorObserver::ComputeWorldToDisplay(
+      this->Renderer, corners[i][0], corners[i][1], corners[i][2], display[i]);
+  }
+  const double q[2] = { static_cast<double>(x), static_cast<double>(y) };
+  double best = this->EdgeTolerance;
+  for (const auto& edge : BoxEdges)
+  {
+    double t;
+    const double d = SegmentDistance(q, display[edge[0]], display[edge[1]], t);
+    if (d <= best)
+    {
+      best = d;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        this->GrabPoint[axis] = (1.0 - t) * corners[edge[0]][axis] + t * corners[edge[1]][axis];
+      }
+      this->InteractionState = OnBox;
+    }
+  }
+  return this->InteractionState;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::StartWidgetInteraction(double e[2])
+{
+  if (this->InteractionState != OnBox)
+  {
+    return;
+  }
+  // The scale direction in template axes: from the box centre to the grab
+  // point (thesis §4.4).
+  vtkNew<vtkMatrix4x4> toWorld, templateToWorld, worldToTemplate;
+  PropMatrix(this->Volume, toWorld);
+  vtkMatrix4x4::Multiply4x4(toWorld, this->Peel->GetTemplateMatrix(), templateToWorld);
+  vtkMatrix4x4::Invert(templateToWorld, worldToTemplate);
+  const double grab[4] = { this->GrabPoint[0], this->GrabPoint[1], this->GrabPoint[2], 1.0 };
+  double u[4];
+  worldToTemplate->MultiplyPoint(grab, u);
+  const double* h = this->Peel->GetHalfExtents();
+  double direction[3] = { u[0] * h[0], u[1] * h[1], u[2] * h[2] };
+  if (!(vtkMath::Normalize(direction) > 0.0))
+  {
+    return;
+  }
+  std::copy(direction, direction + 3, this->ScaleDirection);
+  this->LastEventPosition[0] = e[0];
+  this->LastEventPosition[1] = e[1];
+  this->InteractionState = Scaling;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::WidgetInteraction(double e[2])
+{
+  if (this->InteractionState != Scaling || !this->Renderer)
+  {
+    return;
+  }
+  // The cursor's motion in data space, at the grab point's depth.
+  double grabDisplay[3], from[4], to[4];
+  vtkInteractorObserver::ComputeWorldToDisplay(
+    this->Renderer, this->GrabPoint[0], this->GrabPoint[1], this->GrabPoint[2], grabDisplay);
+  vtkInteractorObserver::ComputeDisplayToWorld(
+    this->Renderer, this->LastEventPosition[0], this->LastEventPosition[1], grabDisplay[2], from);
+  vtkInteractorObserver::ComputeDisplayToWorld(this->Renderer, e[0], e[1], grabDisplay[2], to);
+  this->LastEventPosition[0] = e[0];
+  this->LastEventPosition[1] = e[1];
+  vtkNew<vtkMatrix4x4> toWorld, toData;
+  PropMatrix(this->Volume, toWorld);
+  vtkMatrix4x4::Invert(toWorld, toData);
+  const double motionWorld[4] = { to[0] - from[0], to[1] - from[1], to[2] - from[2], 0.0 };
+  double motion[4];
+  toData->MultiplyPoint(motionWorld, motion);
+  // The scale direction in data space: template axes are the columns of M
+  // divided by the half extents.
+  vtkMatrix4x4* m = this->Peel->GetTemplateMatrix();
+  const double* h = this->Peel->GetHalfExtents();
+  double direction[3] = { 0.0, 0.0, 0.0 };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      direction[r] += this->ScaleDirection[axis] * m->GetElement(r, axis) / h[axis];
+    }
+  }
+  const double along = vtkMath::Dot(direction, motion);
+  const double amount = std::sqrt(vtkMath::Dot(motion, motion));
+  if (!(amount > 0.0) || along == 0.0 || !std::isfinite(along))
+  {
+    return;
+  }
+  // Each step's sign is the sign of the motion along the scale direction;
+  // its size is the cursor's motion, shared among the axes as the direction
+  // is.
+  const double sign = along > 0.0 ? 1.0 : -1.0;
+  double extents[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    extents[axis] = std::max(
+      this->MinimumHalfExtent, h[axis] + sign * amount * std::abs(this->ScaleDirection[axis]));
+  }
+  this->Peel->SetHalfExtents(extents);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::EndWidgetInteraction(double[2])
+{
+  this->InteractionState = Outside;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::PlaceWidget(double bounds[6])
+{
+  double b[6], center[3];
+  this->AdjustBounds(bounds, b, center);
+  const double size[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
+  this->Peel->SetSurfacePoint(center[0], center[1], b[5]);
+  this->Peel->SetNormal(0.0, 0.0, 1.0);
+  this->Peel->SetHalfExtents(std::max(0.25 * size[0], this->MinimumHalfExtent),
+    std::max(0.25 * size[1], this->MinimumHalfExtent),
+    std::max(0.25 * size[2], this->MinimumHalfExtent));
+  this->Peel->SetDepth(0.25 * size[2]);
+  std::copy(b, b + 6, this->InitialBounds);
+  this->InitialLength = std::sqrt(size[0] * size[0] + size[1] * size[1] + size[2] * size[2]);
+  this->ValidPick = 1;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::BuildRepresentation()
+{
+  // Orient a view-dependent peel for this renderer's camera now, as the
+  // mapper will later in the frame, so that the outline matches the peel.
+  if (this->Renderer && this->Volume)
+  {
+    vtkPeelVolumeMapper::OrientPeel(this->Peel, this->Renderer, this->Volume);
+  }
+  double corners[8][3];
+  this->ComputeCorners(corners);
+  for (int i = 0; i < 8; ++i)
+  {
+    this->OutlinePoints->SetPoint(i, corners[i]);
+  }
+  this->OutlinePoints->Modified();
+  this->Outline->Modified();
+  this->BuildTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+double* vtkPeelRepresentation::GetBounds()
+{
+  this->BuildRepresentation();
+  return this->OutlineActor->GetBounds();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::GetActors(vtkPropCollection* actors)
+{
+  this->OutlineActor->GetActors(actors);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->OutlineActor->ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
+{
+  if (!this->Renderer)
+  {
+    this->Renderer = vtkRenderer::SafeDownCast(viewport);
+  }
+  this->BuildRepresentation();
+  if (!this->OutlineVisibility)
+  {
+    return 0;
+  }
+  return this->OutlineActor->RenderOpaqueGeometry(viewport);
+}
+
+//------------------------------------------------------------------------------
+vtkTypeBool vtkPeelRepresentation::HasTranslucentPolygonalGeometry()
+{
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "Volume: " << this->Volume << "\n";
+  os << indent << "PickOpacityThreshold: " << this->Picker->GetVolumeOpacityIsovalue() << "\n";
+  os << indent << "OutlineVisibility: " << (this->OutlineVisibility ? "On" : "Off") << "\n";
+  os << indent << "AnimationDuration: " << this->AnimationDuration << "\n";
+  os << indent << "Animating: " << (this->Animating ? "true" : "false") << "\n";
+  os << indent << "MinimumHalfExtent: " << this->MinimumHalfExtent << "\n";
+  os << indent << "EdgeTolerance: " << this->EdgeTolerance << "\n";
+}

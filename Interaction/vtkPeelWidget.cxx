@@ -1,0 +1,268 @@
+#include "vtkPeelWidget.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkEvent.h"
+#include "vtkInteractorStyle.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeelRepresentation.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkTimerLog.h"
+#include "vtkWidgetCallbackMapper.h"
+#include "vtkWidgetEvent.h"
+
+#include <cstdlib>
+#include <string>
+
+vtkStandardNewMacro(vtkPeelWidget);
+
+//------------------------------------------------------------------------------
+vtkPeelWidget::vtkPeelWidget()
+  : WidgetState(Idle)
+  , PressPosition{ 0, 0 }
+  , AngleStep(5.0)
+  , DepthStep(1.0)
+  , ClickTolerance(3)
+  , AnimationInterval(30)
+  , AnimationTimerId(-1)
+{
+  this->CallbackMapper->SetCallbackMethod(
+    vtkCommand::LeftButtonPressEvent, vtkWidgetEvent::Select, this, vtkPeelWidget::SelectAction);
+  this->CallbackMapper->SetCallbackMethod(
+    vtkCommand::MouseMoveEvent, vtkWidgetEvent::Move, this, vtkPeelWidget::MoveAction);
+  this->CallbackMapper->SetCallbackMethod(vtkCommand::LeftButtonReleaseEvent,
+    vtkWidgetEvent::EndSelect, this, vtkPeelWidget::EndSelectAction);
+  this->CallbackMapper->SetCallbackMethod(
+    vtkCommand::KeyPressEvent, vtkWidgetEvent::ModifyEvent, this, vtkPeelWidget::KeyAction);
+  this->CallbackMapper->SetCallbackMethod(
+    vtkCommand::TimerEvent, vtkWidgetEvent::TimedOut, this, vtkPeelWidget::TimerAction);
+}
+
+//------------------------------------------------------------------------------
+vtkPeelWidget::~vtkPeelWidget()
+{
+  this->StopAnimationTimer();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::SetRepresentation(vtkPeelRepresentation* representation)
+{
+  this->Superclass::SetWidgetRepresentation(representation);
+}
+
+//------------------------------------------------------------------------------
+vtkPeelRepresentation* vtkPeelWidget::GetPeelRepresentation()
+{
+  if (!this->WidgetRep)
+  {
+    this->CreateDefaultRepresentation();
+  }
+  return vtkPeelRepresentation::SafeDownCast(this->WidgetRep);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::CreateDefaultRepresentation()
+{
+  if (!this->WidgetRep)
+  {
+    this->WidgetRep = vtkPeelRepresentation::New();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::SelectAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const int x = self->Interactor->GetEventPosition()[0];
+  const int y = self->Interactor->GetEventPosition()[1];
+  if (!self->CurrentRenderer || !self->CurrentRenderer->IsInViewport(x, y))
+  {
+    return;
+  }
+  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
+  rep->SetRenderer(self->CurrentRenderer);
+  if (rep->ComputeInteractionState(x, y) == vtkPeelRepresentation::OnBox)
+  {
+    // Scaling: the widget takes the drag from the interactor style.
+    self->WidgetState = Scaling;
+    self->GrabFocus(self->EventCallbackCommand);
+    double e[2] = { static_cast<double>(x), static_cast<double>(y) };
+    rep->StartWidgetInteraction(e);
+    self->EventCallbackCommand->SetAbortFlag(1);
+    self->StartInteraction();
+    self->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
+    return;
+  }
+  // Maybe a click, decided on release; the widget keeps the press from the
+  // interactor style until the cursor moves (then it is the style's drag).
+  self->WidgetState = Pressed;
+  self->PressPosition[0] = x;
+  self->PressPosition[1] = y;
+  self->GrabFocus(self->EventCallbackCommand);
+  self->EventCallbackCommand->SetAbortFlag(1);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::MoveAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const int x = self->Interactor->GetEventPosition()[0];
+  const int y = self->Interactor->GetEventPosition()[1];
+  if (self->WidgetState == Pressed)
+  {
+    if (std::abs(x - self->PressPosition[0]) > self->ClickTolerance ||
+      std::abs(y - self->PressPosition[1]) > self->ClickTolerance)
+    {
+      // A drag, not a click: hand the press to the interactor style (it
+      // rotates the camera, say), as if it had had it all along.
+      self->WidgetState = Idle;
+      self->ReleaseFocus();
+      if (auto* style = vtkInteractorStyle::SafeDownCast(self->Interactor->GetInteractorStyle()))
+      {
+        self->Interactor->SetEventPosition(self->PressPosition);
+        style->OnLeftButtonDown();
+        self->Interactor->SetEventPosition(x, y);
+      }
+    }
+    else
+    {
+      self->EventCallbackCommand->SetAbortFlag(1);
+    }
+    return;
+  }
+  if (self->WidgetState != Scaling)
+  {
+    return;
+  }
+  double e[2] = { static_cast<double>(x), static_cast<double>(y) };
+  self->GetPeelRepresentation()->WidgetInteraction(e);
+  self->EventCallbackCommand->SetAbortFlag(1);
+  self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  self->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::EndSelectAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const int x = self->Interactor->GetEventPosition()[0];
+  const int y = self->Interactor->GetEventPosition()[1];
+  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
+  if (self->WidgetState == Scaling)
+  {
+    double e[2] = { static_cast<double>(x), static_cast<double>(y) };
+    rep->EndWidgetInteraction(e);
+    self->WidgetState = Idle;
+    self->ReleaseFocus();
+    self->EventCallbackCommand->SetAbortFlag(1);
+    self->EndInteraction();
+    self->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+    self->Render();
+    return;
+  }
+  const bool click = self->WidgetState == Pressed;
+  self->WidgetState = Idle;
+  if (click)
+  {
+    self->ReleaseFocus();
+    self->EventCallbackCommand->SetAbortFlag(1);
+  }
+  if (click && std::abs(x - self->PressPosition[0]) <= self->ClickTolerance &&
+    std::abs(y - self->PressPosition[1]) <= self->ClickTolerance)
+  {
+    rep->SetRenderer(self->CurrentRenderer);
+    if (rep->PlaceAtDisplayPosition(x, y))
+    {
+      self->InvokeEvent(vtkCommand::PlacePointEvent, nullptr);
+      self->Render();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const char* keySym = self->Interactor->GetKeySym();
+  const std::string key = keySym ? keySym : "";
+  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
+  if (key == "Up" || key == "Down")
+  {
+    rep->StepAngle(key == "Up" ? self->AngleStep : -self->AngleStep);
+  }
+  else if (key == "plus" || key == "equal" || key == "KP_Add")
+  {
+    rep->StepDepth(self->DepthStep);
+  }
+  else if (key == "minus" || key == "KP_Subtract")
+  {
+    rep->StepDepth(-self->DepthStep);
+  }
+  else if (key == "a")
+  {
+    self->Animate();
+  }
+  else if (key == "b")
+  {
+    rep->SetOutlineVisibility(!rep->GetOutlineVisibility());
+  }
+  else
+  {
+    return;
+  }
+  self->EventCallbackCommand->SetAbortFlag(1);
+  self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  self->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::Animate()
+{
+  vtkPeelRepresentation* rep = this->GetPeelRepresentation();
+  rep->StartAnimation(vtkTimerLog::GetUniversalTime());
+  if (rep->GetAnimating() && this->Interactor && this->AnimationTimerId < 0)
+  {
+    this->AnimationTimerId = this->Interactor->CreateRepeatingTimer(this->AnimationInterval);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::TimerAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const int* id = static_cast<int*>(self->CallData);
+  if (self->AnimationTimerId < 0 || !id || *id != self->AnimationTimerId)
+  {
+    return; // another observer's timer
+  }
+  const bool running =
+    self->GetPeelRepresentation()->AdvanceAnimation(vtkTimerLog::GetUniversalTime());
+  if (!running)
+  {
+    self->StopAnimationTimer();
+  }
+  self->EventCallbackCommand->SetAbortFlag(1);
+  self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
+  self->Render();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::StopAnimationTimer()
+{
+  if (this->AnimationTimerId >= 0 && this->Interactor)
+  {
+    this->Interactor->DestroyTimer(this->AnimationTimerId);
+  }
+  this->AnimationTimerId = -1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AngleStep: " << this->AngleStep << "\n";
+  os << indent << "DepthStep: " << this->DepthStep << "\n";
+  os << indent << "ClickTolerance: " << this->ClickTolerance << "\n";
+  os << indent << "AnimationInterval: " << this->AnimationInterval << "\n";
+}

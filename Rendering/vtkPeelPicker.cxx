@@ -1,0 +1,204 @@
+#include "vtkPeelPicker.h"
+
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeel.h"
+#include "vtkPeelImageInterpolator.h"
+#include "vtkPeelMath.h"
+#include "vtkPeelMatrix.h"
+#include "vtkPeelPickMath.h"
+#include "vtkPeelVolumeMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkPeelPicker);
+
+namespace
+{
+// Clips the line a + t (b - a), t in [t1, t2], to an axis-aligned box;
+// false when it misses.
+bool ClipToBox(
+  const glm::dvec3& a, const glm::dvec3& b, const double bounds[6], double& t1, double& t2)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double d = b[axis] - a[axis];
+    const double lo = bounds[2 * axis], hi = bounds[2 * axis + 1];
+    if (d == 0.0)
+    {
+      if (a[axis] < lo || a[axis] > hi)
+      {
+        return false;
+      }
+      continue;
+    }
+    double s1 = (lo - a[axis]) / d, s2 = (hi - a[axis]) / d;
+    if (s1 > s2)
+    {
+      std::swap(s1, s2);
+    }
+    t1 = std::max(t1, s1);
+    t2 = std::min(t2, s2);
+  }
+  return t1 <= t2;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkPeelPicker::vtkPeelPicker()
+  : SampleFraction(0.25)
+  , PeelPicked(false)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPeelPicker::~vtkPeelPicker() = default;
+
+//------------------------------------------------------------------------------
+void vtkPeelPicker::ResetPickInfo()
+{
+  this->Superclass::ResetPickInfo();
+  this->PeelPicked = false;
+}
+
+//------------------------------------------------------------------------------
+double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p2[3], double t1,
+  double t2, vtkProp3D* prop, vtkAbstractVolumeMapper* mapper)
+{
+  auto* peelMapper = vtkPeelVolumeMapper::SafeDownCast(mapper);
+  vtkPeel* peel = peelMapper ? peelMapper->GetPeel() : nullptr;
+  auto* data = vtkImageData::SafeDownCast(mapper->GetDataSetInput());
+  vtkDataArray* scalars = data ? data->GetPointData()->GetScalars() : nullptr;
+  vtkImageData* peelTemplate = peel ? peel->GetTemplate() : nullptr;
+  auto* templateValues = peelTemplate
+    ? vtkFloatArray::SafeDownCast(peelTemplate->GetPointData()->GetScalars())
+    : nullptr;
+  const glm::dmat4 templateToData =
+    peel ? vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()) : glm::dmat4(1.0);
+  if (!peelMapper || !peelMapper->GetPeelEnabled() || !peel || !scalars ||
+    scalars->GetNumberOfComponents() != 1 || !templateValues ||
+    templateValues->GetNumberOfComponents() != 4 ||
+    !vtkPeelMath::IsUsableTemplateMatrix(templateToData))
+  {
+    // Not drawn with a peel: the stock picker's rules.
+    return this->Superclass::IntersectVolumeWithLine(p1, p2, t1, t2, prop, mapper);
+  }
+  auto* volumeProp = vtkVolume::SafeDownCast(prop);
+  vtkVolumeProperty* property = volumeProp ? volumeProp->GetProperty() : nullptr;
+  vtkPiecewiseFunction* opacity = property ? property->GetScalarOpacity(0) : nullptr;
+  vtkPiecewiseFunction* peeledOpacity =
+    peelMapper->GetPeeledScalarOpacity() ? peelMapper->GetPeeledScalarOpacity() : opacity;
+  if (!opacity)
+  {
+    return VTK_DOUBLE_MAX;
+  }
+
+  // The rays of the renderer cover the volume's box and the template's.
+  const glm::dvec3 a(p1[0], p1[1], p1[2]), b(p2[0], p2[1], p2[2]);
+  double bounds[6], templateBounds[6];
+  data->GetBounds(bounds);
+  peel->GetTemplateBounds(templateBounds);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = std::min(bounds[2 * axis], templateBounds[2 * axis]);
+    bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], templateBounds[2 * axis + 1]);
+  }
+  if (!ClipToBox(a, b, bounds, t1, t2))
+  {
+    return VTK_DOUBLE_MAX;
+  }
+
+  // f'(p) with the renderer's rules.
+  vtkPeelImageInterpolator::Interpolator<vtkPeelImageInterpolator::ArrayComponent> volume;
+  volume.Data.Array = scalars;
+  data->GetExtent(volume.Extent);
+  double origin[3], spacing[3];
+  data->GetOrigin(origin);
+  data->GetSpacing(spacing);
+  volume.Origin = glm::dvec3(origin[0], origin[1], origin[2]);
+  volume.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  vtkPeelMath::TemplateGrid grid;
+  grid.Values = templateValues->GetPointer(0);
+  int dims[3];
+  peelTemplate->GetDimensions(dims);
+  grid.Size = glm::ivec3(dims[0], dims[1], dims[2]);
+  const glm::dmat4 dataToTemplate = glm::inverse(templateToData);
+  const double empty =
+    std::isnan(peelMapper->GetEmptyValue()) ? scalars->GetRange(0)[0] : peelMapper->GetEmptyValue();
+  const bool smooth = peelMapper->GetSmoothRegions() ||
+    peelMapper->GetSamplingMode() == vtkPeelVolumeMapper::Analytic;
+  const bool thesis = peel->GetThesisRegions();
+  auto visible = [&](double v) { return peeledOpacity->GetValue(v) > 0.0; };
+  auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
+  {
+    return vtkPeelMath::SamplePeeled(
+      p, dataToTemplate, templateToData, grid, empty, volume, visible, &source, smooth, thesis);
+  };
+  auto sampleOpacity = [&](const glm::dvec3& p)
+  {
+    vtkPeelMath::SampleSource source;
+    const double v = sample(p, source);
+    if (source == vtkPeelMath::SampleSource::Empty)
+    {
+      return 0.0;
+    }
+    return (source == vtkPeelMath::SampleSource::Displaced ? peeledOpacity : opacity)->GetValue(v);
+  };
+
+  const double length = glm::length(b - a);
+  const double step = this->SampleFraction *
+    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  if (!(length > 0.0) || !(step > 0.0))
+  {
+    return VTK_DOUBLE_MAX;
+  }
+  const vtkPeelMath::RayHit hit =
+    vtkPeelMath::FirstHit(a, b, t1, t2, step / length, this->VolumeOpacityIsovalue, sampleOpacity);
+  if (!hit.Hit || !(hit.T < this->GlobalTMin))
+  {
+    return VTK_DOUBLE_MAX;
+  }
+
+  this->ResetPickInfo();
+  this->PeelPicked = true;
+  this->Mapper = mapper;
+  this->DataSet = data;
+  const glm::dvec3 x = a + hit.T * (b - a);
+  const double structured[3] = { (x.x - origin[0]) / spacing[0], (x.y - origin[1]) / spacing[1],
+    (x.z - origin[2]) / spacing[2] };
+  this->SetImageDataPickInfo(structured, volume.Extent);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->MapperPosition[axis] = x[axis];
+  }
+  // The outward normal of the peeled function; facing the eye where it has
+  // no gradient.
+  glm::dvec3 normal = glm::normalize(a - b);
+  auto sampleValue = [&](const glm::dvec3& p)
+  {
+    vtkPeelMath::SampleSource source;
+    return sample(p, source);
+  };
+  vtkPeelMath::OutwardNormal(x, glm::abs(volume.Spacing), sampleValue, normal);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    this->MapperNormal[axis] = normal[axis];
+  }
+  return hit.T;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelPicker::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleFraction: " << this->SampleFraction << "\n";
+  os << indent << "PeelPicked: " << (this->PeelPicked ? "true" : "false") << "\n";
+}

@@ -1,0 +1,71 @@
+/**
+ * @class   vtkPeelPicker
+ * @brief   A volume picker that sees the peel: the first visible surface of
+ * a peeled volume.
+ *
+ * vtkPeelPicker is a vtkVolumePicker that, for volumes drawn by a
+ * vtkPeelVolumeMapper with an active peel, casts its ray through the same
+ * template-aware sampling function the renderer uses (DESIGN.md §3.3, the
+ * peel's template matrix of the last render, the mapper's region mode, the
+ * separate transfer function of flap material). A pick on a peeled view so
+ * hits what is visible, the opening's floor or the flap, and never the
+ * material that was peeled away; rays cover the template box too, so the
+ * flap is pickable where it lies outside the volume's bounds.
+ *
+ * As for vtkVolumePicker, the surface is where the scalar opacity first
+ * exceeds VolumeOpacityIsovalue (default 0.05). GetPickNormal() is the
+ * outward surface normal, minus the normalised gradient of the peeled
+ * function (central differences, one voxel), so it points out of the
+ * material toward the viewer; GetPickPosition() is in world coordinates.
+ * Other props, and peel mappers without an active peel, are picked as
+ * vtkVolumePicker picks them.
+ *
+ * @sa
+ * vtkVolumePicker vtkPeelVolumeMapper vtkPeelRepresentation
+ */
+
+#ifndef vtkPeelPicker_h
+#define vtkPeelPicker_h
+
+#include "PeelAwayRenderingModule.h" // For export macro
+#include "vtkVolumePicker.h"
+
+class PEELAWAYRENDERING_EXPORT vtkPeelPicker : public vtkVolumePicker
+{
+public:
+  static vtkPeelPicker* New();
+  vtkTypeMacro(vtkPeelPicker, vtkVolumePicker);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Ray step through a peeled volume, as a fraction of the smallest voxel
+   * spacing. Default 0.25, range [0.01, 1].
+   */
+  vtkSetClampMacro(SampleFraction, double, 0.01, 1.0);
+  vtkGetMacro(SampleFraction, double);
+  ///@}
+
+  /**
+   * Whether the last pick went through a peel's sampling rules (true) or
+   * was a plain vtkVolumePicker pick.
+   */
+  vtkGetMacro(PeelPicked, bool);
+
+protected:
+  vtkPeelPicker();
+  ~vtkPeelPicker() override;
+
+  void ResetPickInfo() override;
+  double IntersectVolumeWithLine(const double p1[3], const double p2[3], double t1, double t2,
+    vtkProp3D* prop, vtkAbstractVolumeMapper* mapper) override;
+
+  double SampleFraction;
+  bool PeelPicked;
+
+private:
+  vtkPeelPicker(const vtkPeelPicker&) = delete;
+  void operator=(const vtkPeelPicker&) = delete;
+};
+
+#endif
