@@ -6,7 +6,9 @@
 //     from the box centre to the grab point, a reverse drag shrinks it, and
 //     the third axis is untouched; an image baseline of the scaled peel;
 //  3. a click on the opening of that peel lands on the opening's floor (the
-//     cut plane of the template), not on the peeled-away skin.
+//     cut plane of the template), not on the peeled-away skin;
+//  4. the keys step angle and depth, toggle the outline and start the
+//     opening animation.
 //
 // The phantom uses SmoothWidth 3: with the default 1.5 its voxel gradient
 // itself (central differences of the trilinear interpolant) deviates from
@@ -268,6 +270,37 @@ int TestPeelWidget(int argc, char* argv[])
               << " degrees from the cut plane's\n";
     Check(std::abs(u[2] * hz) <= 1.0, "the click on the opening lands on its floor");
     Check(u[0] > 0.0 && u[0] < 1.0 && std::abs(u[1]) < 1.0, "the hit lies inside the opening");
+  }
+
+  // 4. Keys: Up / Down step the angle, plus / minus the depth, "b" toggles
+  // the outline, "a" starts the opening animation from 0.
+  {
+    const double angle0 = scene.Peel->GetAngle(), depth0 = scene.Peel->GetDepth();
+    auto key = [&](int code, const char* sym)
+    {
+      std::ostringstream line;
+      line << "# StreamVersion 1.1\nKeyPressEvent 150 150 0 " << code << " 0 " << sym << "\n";
+      Replay(interactor, line.str());
+    };
+    key(0, "Up");
+    Check(scene.Peel->GetAngle() == angle0 + widget->GetAngleStep(), "Up opens the peel further");
+    key(0, "Down");
+    key(0, "Down");
+    Check(scene.Peel->GetAngle() == angle0 - widget->GetAngleStep(), "Down closes it");
+    key('+', "plus");
+    Check(scene.Peel->GetDepth() == depth0 + widget->GetDepthStep(), "plus cuts deeper");
+    key('-', "minus");
+    Check(std::abs(scene.Peel->GetDepth() - depth0) < 1e-12, "minus cuts less deep");
+    key('b', "b");
+    Check(!rep->GetOutlineVisibility(), "b hides the outline");
+    key('b', "b");
+    Check(rep->GetOutlineVisibility(), "b shows it again");
+    const double target = scene.Peel->GetAngle();
+    key('a', "a");
+    Check(rep->GetAnimating() && scene.Peel->GetAngle() == 0.0, "a starts opening from 0");
+    rep->AdvanceAnimation(1e300);
+    Check(
+      !rep->GetAnimating() && scene.Peel->GetAngle() == target, "the opening ends at the angle");
   }
 
   widget->EnabledOff();
