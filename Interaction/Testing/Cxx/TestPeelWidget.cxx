@@ -8,7 +8,8 @@
 //  3. a click on the opening of that peel lands on the opening's floor (the
 //     cut plane of the template), not on the peeled-away skin;
 //  4. the keys step angle and depth, toggle the outline and start the
-//     opening animation.
+//     opening animation;
+//  5. a long inward drag stops at the minimum half extent (no collapse).
 //
 // The phantom uses SmoothWidth 3: with the default 1.5 its voxel gradient
 // itself (central differences of the trilinear interpolant) deviates from
@@ -189,10 +190,10 @@ int TestPeelWidget(int argc, char* argv[])
 
   scene.Mapper->PeelEnabledOn();
 
-  // 2. Drag scaling on the edge u = (1, t, 1) (the near top edge: x points
-  // toward the viewer): the direction from the centre is (1, 0, 1), so x
-  // and z scale and y does not.
-  for (int pass = 0; pass < 2; ++pass)
+  // Drags the midpoint of the box's edge u = (1, t, 1) (the near top edge:
+  // x points toward the viewer) by length pixels, outward (sign 1: away
+  // from the box centre on screen) or inward (-1).
+  auto dragEdge = [&](double sign, double length)
   {
     scene.Window->Render();
     const double edgeMid[3] = { 1.0, 0.0, 1.0 }, centreU[3] = { 0.0, 0.0, 0.0 };
@@ -203,25 +204,27 @@ int TestPeelWidget(int argc, char* argv[])
     ToDisplay(scene.Renderer, centre, dc);
     double direction[2] = { de[0] - dc[0], de[1] - dc[1] };
     const double dl = std::sqrt(direction[0] * direction[0] + direction[1] * direction[1]);
-    direction[0] /= dl;
-    direction[1] /= dl;
-    if (pass == 1)
-    {
-      direction[0] = -direction[0];
-      direction[1] = -direction[1];
-    }
+    direction[0] *= sign / dl;
+    direction[1] *= sign / dl;
     Check(rep->ComputeInteractionState(static_cast<int>(std::lround(de[0])),
             static_cast<int>(std::lround(de[1]))) == vtkPeelRepresentation::OnBox,
       "the edge's midpoint is on the box");
     rep->ComputeInteractionState(-1000, -1000); // back to Outside
+    Replay(interactor, Drag(de, direction, length, 6));
+  };
+
+  // 2. Drag scaling on that edge: the direction from the centre is
+  // (1, 0, 1), so x and z scale and y does not.
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const double sign = pass == 0 ? 1.0 : -1.0;
     double h0[3];
     scene.Peel->GetHalfExtents(h0);
-    Replay(interactor, Drag(de, direction, 30.0, 6));
+    dragEdge(sign, 30.0);
     const double* h1 = scene.Peel->GetHalfExtents();
     std::cout << (pass == 0 ? "drag outward" : "drag inward") << ": half extents (" << h0[0] << ", "
               << h0[1] << ", " << h0[2] << ") -> (" << h1[0] << ", " << h1[1] << ", " << h1[2]
               << ")\n";
-    const double sign = pass == 0 ? 1.0 : -1.0;
     Check(sign * (h1[0] - h0[0]) > 1.0 && sign * (h1[2] - h0[2]) > 1.0,
       pass == 0 ? "the outward drag grows x and z" : "the inward drag shrinks x and z");
     // The grab point is the edge point nearest the cursor, within a pixel
@@ -301,6 +304,17 @@ int TestPeelWidget(int argc, char* argv[])
     rep->AdvanceAnimation(1e300);
     Check(
       !rep->GetAnimating() && scene.Peel->GetAngle() == target, "the opening ends at the angle");
+  }
+
+  // 5. Scaling never inverts or collapses the box: a long inward drag stops
+  // at the minimum half extent.
+  dragEdge(-1.0, 400.0);
+  {
+    const double* h = scene.Peel->GetHalfExtents();
+    std::cout << "long inward drag: half extents (" << h[0] << ", " << h[1] << ", " << h[2]
+              << ")\n";
+    Check(h[0] == rep->GetMinimumHalfExtent() && h[2] == rep->GetMinimumHalfExtent() && h[1] > 0.0,
+      "a long inward drag stops at the minimum half extent");
   }
 
   widget->EnabledOff();
