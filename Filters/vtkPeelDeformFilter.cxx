@@ -188,12 +188,10 @@ int vtkPeelDeformFilter::RequestData(
   }
 
   VolumeInterpolator volume;
-  input->GetExtent(volume.Extent);
+  volume.SetGeometry(input);
   double origin[3], spacing[3];
   input->GetOrigin(origin);
   input->GetSpacing(spacing);
-  volume.Origin = glm::dvec3(origin[0], origin[1], origin[2]);
-  volume.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
   const vtkIdType count = scalars->GetNumberOfTuples();
   volume.Data.resize(count);
   double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };

@@ -14,6 +14,7 @@
 #define vtkPeelImageInterpolator_h
 
 #include "vtkDataArray.h"
+#include "vtkImageData.h"
 
 #include <glm/glm.hpp>
 
@@ -42,6 +43,16 @@ struct Interpolator
   int Extent[6] = { 0, -1, 0, -1, 0, -1 };
   glm::dvec3 Origin = glm::dvec3(0.0);
   glm::dvec3 Spacing = glm::dvec3(1.0);
+
+  /// Takes the image's extent, origin and spacing (not its values).
+  void SetGeometry(vtkImageData* image)
+  {
+    image->GetExtent(this->Extent);
+    const double* origin = image->GetOrigin();
+    const double* spacing = image->GetSpacing();
+    this->Origin = glm::dvec3(origin[0], origin[1], origin[2]);
+    this->Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  }
 
   /// f(p) into value; false (value untouched) outside the closed extent.
   bool operator()(const glm::dvec3& p, double& value) const

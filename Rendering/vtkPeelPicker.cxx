@@ -119,12 +119,8 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // f'(p) with the renderer's rules.
   vtkPeelImageInterpolator::Interpolator<vtkPeelImageInterpolator::ArrayComponent> volume;
   volume.Data.Array = scalars;
-  data->GetExtent(volume.Extent);
-  double origin[3], spacing[3];
-  data->GetOrigin(origin);
-  data->GetSpacing(spacing);
-  volume.Origin = glm::dvec3(origin[0], origin[1], origin[2]);
-  volume.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  volume.SetGeometry(data);
+  const glm::dvec3 origin = volume.Origin, spacing = volume.Spacing;
   vtkPeelMath::TemplateGrid grid;
   grid.Values = templateValues->GetPointer(0);
   int dims[3];
@@ -155,7 +151,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
 
   const double length = glm::length(b - a);
   const double step = this->SampleFraction *
-    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+    std::min({ std::abs(spacing.x), std::abs(spacing.y), std::abs(spacing.z) });
   if (!(length > 0.0) || !(step > 0.0))
   {
     return VTK_DOUBLE_MAX;
@@ -172,8 +168,8 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   this->Mapper = mapper;
   this->DataSet = data;
   const glm::dvec3 x = a + hit.T * (b - a);
-  const double structured[3] = { (x.x - origin[0]) / spacing[0], (x.y - origin[1]) / spacing[1],
-    (x.z - origin[2]) / spacing[2] };
+  const glm::dvec3 index = (x - origin) / spacing;
+  const double structured[3] = { index.x, index.y, index.z };
   this->SetImageDataPickInfo(structured, volume.Extent);
   for (int axis = 0; axis < 3; ++axis)
   {
