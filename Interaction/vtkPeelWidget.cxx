@@ -26,6 +26,7 @@ vtkPeelWidget::vtkPeelWidget()
   , ClickTolerance(3)
   , AnimationInterval(30)
   , AnimationTimerId(-1)
+  , ReaperTimerId(-1)
 {
   this->CallbackMapper->SetCallbackMethod(
     vtkCommand::LeftButtonPressEvent, vtkWidgetEvent::Select, this, vtkPeelWidget::SelectAction);
@@ -40,9 +41,17 @@ vtkPeelWidget::vtkPeelWidget()
 }
 
 //------------------------------------------------------------------------------
-vtkPeelWidget::~vtkPeelWidget()
+vtkPeelWidget::~vtkPeelWidget() = default;
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::SetEnabled(int enabling)
 {
-  this->StopAnimationTimer();
+  if (!enabling)
+  {
+    this->StopAnimationTimer();
+    this->WidgetState = Idle;
+  }
+  this->Superclass::SetEnabled(enabling);
 }
 
 //------------------------------------------------------------------------------
@@ -232,15 +241,34 @@ void vtkPeelWidget::TimerAction(vtkAbstractWidget* w)
 {
   auto* self = static_cast<vtkPeelWidget*>(w);
   const int* id = static_cast<int*>(self->CallData);
-  if (self->AnimationTimerId < 0 || !id || *id != self->AnimationTimerId)
+  if (!id)
   {
-    return; // another observer's timer
+    return;
   }
-  const bool running =
-    self->GetPeelRepresentation()->AdvanceAnimation(vtkTimerLog::GetUniversalTime());
-  if (!running)
+  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
+  if (self->ReaperTimerId >= 0 && *id == self->ReaperTimerId)
   {
-    self->StopAnimationTimer();
+    // The one-shot timer that retires the finished animation's timer: from
+    // here (another timer's callback) destroying it is safe.
+    self->ReaperTimerId = -1;
+    if (!rep->GetAnimating() && self->AnimationTimerId >= 0)
+    {
+      self->Interactor->DestroyTimer(self->AnimationTimerId);
+      self->AnimationTimerId = -1;
+    }
+    self->EventCallbackCommand->SetAbortFlag(1);
+    return;
+  }
+  if (self->AnimationTimerId < 0 || *id != self->AnimationTimerId || !rep->GetAnimating())
+  {
+    return; // another observer's timer, or a tick after the end
+  }
+  // VTK 9.1's X interactor frees a timer destroyed from its own TimerEvent
+  // while it still iterates over it (a use after free), so a finished
+  // animation asks a one-shot timer to destroy this one.
+  if (!rep->AdvanceAnimation(vtkTimerLog::GetUniversalTime()) && self->ReaperTimerId < 0)
+  {
+    self->ReaperTimerId = self->Interactor->CreateOneShotTimer(1);
   }
   self->EventCallbackCommand->SetAbortFlag(1);
   self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
@@ -250,11 +278,20 @@ void vtkPeelWidget::TimerAction(vtkAbstractWidget* w)
 //------------------------------------------------------------------------------
 void vtkPeelWidget::StopAnimationTimer()
 {
-  if (this->AnimationTimerId >= 0 && this->Interactor)
+  // Not from the timers' own callbacks (see TimerAction).
+  if (this->Interactor)
   {
-    this->Interactor->DestroyTimer(this->AnimationTimerId);
+    if (this->AnimationTimerId >= 0)
+    {
+      this->Interactor->DestroyTimer(this->AnimationTimerId);
+    }
+    if (this->ReaperTimerId >= 0)
+    {
+      this->Interactor->DestroyTimer(this->ReaperTimerId);
+    }
   }
   this->AnimationTimerId = -1;
+  this->ReaperTimerId = -1;
 }
 
 //------------------------------------------------------------------------------

@@ -52,6 +52,9 @@ public:
   /// A vtkPeelRepresentation with its own peel.
   void CreateDefaultRepresentation() override;
 
+  /// Disabling also stops a running opening animation's timer.
+  void SetEnabled(int enabling) override;
+
   ///@{
   /**
    * Degrees per Up / Down key press. Default 5, range [0.01, 180].
@@ -118,6 +121,7 @@ protected:
   int ClickTolerance;
   int AnimationInterval;
   int AnimationTimerId;
+  int ReaperTimerId;
 
 private:
   vtkPeelWidget(const vtkPeelWidget&) = delete;
