@@ -36,6 +36,11 @@ vtkPeelWidget::vtkPeelWidget()
     vtkWidgetEvent::EndSelect, this, vtkPeelWidget::EndSelectAction);
   this->CallbackMapper->SetCallbackMethod(
     vtkCommand::KeyPressEvent, vtkWidgetEvent::ModifyEvent, this, vtkPeelWidget::KeyAction);
+  // The characters of the widget's keys are kept from the interactor style
+  // too (its "a" would switch vtkInteractorStyleSwitch to actor mode). The
+  // widget event id only names the callback.
+  this->CallbackMapper->SetCallbackMethod(
+    vtkCommand::CharEvent, vtkWidgetEvent::Reset, this, vtkPeelWidget::CharAction);
   this->CallbackMapper->SetCallbackMethod(
     vtkCommand::TimerEvent, vtkWidgetEvent::TimedOut, this, vtkPeelWidget::TimerAction);
 }
@@ -190,11 +195,37 @@ void vtkPeelWidget::EndSelectAction(vtkAbstractWidget* w)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The keys vtkPeelWidget answers (key symbols).
+bool IsPeelKey(const std::string& key)
+{
+  return key == "Up" || key == "Down" || key == "plus" || key == "equal" || key == "KP_Add" ||
+    key == "minus" || key == "KP_Subtract" || key == "a" || key == "b";
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelWidget::CharAction(vtkAbstractWidget* w)
+{
+  auto* self = static_cast<vtkPeelWidget*>(w);
+  const char* keySym = self->Interactor->GetKeySym();
+  if (IsPeelKey(keySym ? keySym : ""))
+  {
+    self->EventCallbackCommand->SetAbortFlag(1);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
 {
   auto* self = static_cast<vtkPeelWidget*>(w);
   const char* keySym = self->Interactor->GetKeySym();
   const std::string key = keySym ? keySym : "";
+  if (!IsPeelKey(key))
+  {
+    return;
+  }
   vtkPeelRepresentation* rep = self->GetPeelRepresentation();
   if (key == "Up" || key == "Down")
   {
@@ -212,13 +243,9 @@ void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
   {
     self->Animate();
   }
-  else if (key == "b")
+  else // "b"
   {
     rep->SetOutlineVisibility(!rep->GetOutlineVisibility());
-  }
-  else
-  {
-    return;
   }
   self->EventCallbackCommand->SetAbortFlag(1);
   self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);

@@ -17,7 +17,8 @@
  *   the keypad): depth plus / minus DepthStep. "a": animate the opening from
  *   0 to the current angle over the representation's AnimationDuration
  *   (repeating timer; the template is regenerated each frame). "b": show or
- *   hide the box outline. Each fires vtkCommand::InteractionEvent.
+ *   hide the box outline. Each fires vtkCommand::InteractionEvent; the
+ *   widget keeps these keys (and their CharEvent) from the interactor style.
  *
  * Enable it with EnabledOn() after SetInteractor(); the representation needs
  * the volume (vtkPeelRepresentation::SetVolume).
@@ -110,6 +111,7 @@ protected:
   static void MoveAction(vtkAbstractWidget* widget);
   static void EndSelectAction(vtkAbstractWidget* widget);
   static void KeyAction(vtkAbstractWidget* widget);
+  static void CharAction(vtkAbstractWidget* widget);
   static void TimerAction(vtkAbstractWidget* widget);
 
   void StopAnimationTimer();

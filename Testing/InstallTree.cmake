@@ -18,6 +18,12 @@ run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/Examples/Cxx" -B "${WORK_DIR}/example"
   "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/example" -j 2)
 run("${WORK_DIR}/example/PeelTemplateInfo" 90)
+# The C++ viewer, offscreen (ctest runs under Xvfb).
+run("${WORK_DIR}/example/PeelViewer" --offscreen --dimensions 48 --size 160 160
+  --output "${WORK_DIR}/PeelViewer.png")
+if (NOT EXISTS "${WORK_DIR}/PeelViewer.png")
+  message(FATAL_ERROR "PeelViewer wrote no image")
+endif ()
 
 file(GLOB_RECURSE init "${prefix}/__init__.py")
 list(FILTER init INCLUDE REGEX "/peelaway/__init__\\.py$")

@@ -18,7 +18,8 @@ import os
 import sys
 
 import peelaway  # loads VTK's OpenGL rendering modules too
-from vtkmodules.vtkIOImage import vtkNIFTIImageReader, vtkPNGWriter
+from peelaway_example_data import load_volume
+from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
     vtkRenderer,
     vtkRenderWindow,
@@ -27,25 +28,6 @@ from vtkmodules.vtkRenderingCore import (
     vtkWindowToImageFilter,
 )
 from vtkmodules.vtkRenderingVolume import vtkVolumePicker
-
-
-def read_volume(path):
-    """A NIfTI volume, or a clear error."""
-    if not os.path.isfile(path):
-        raise SystemExit(f"error: input file not found: {path}")
-    reader = vtkNIFTIImageReader()
-    if not reader.CanReadFile(path):
-        raise SystemExit(f"error: not a NIfTI file VTK can read: {path}")
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    scalars = image.GetPointData().GetScalars()
-    if image.GetNumberOfPoints() == 0 or scalars is None:
-        raise SystemExit(f"error: could not read a volume from {path}")
-    if scalars.GetNumberOfComponents() != 1:
-        raise SystemExit(f"error: {path} has {scalars.GetNumberOfComponents()} components; "
-                         "the peel needs a scalar volume")
-    return image
 
 
 def place_peel_at_centre(renderer, window, volume, peel, depth_fraction, size_fraction):
@@ -95,16 +77,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     prop = vtkVolumeProperty()
-    if args.input:
-        volume_data = read_volume(args.input)
-        low, high = volume_data.GetScalarRange()
-        peelaway.vtkPeelTransferFunctionPresets.ApplyMRI(prop, low, high)
-    else:
-        phantom = peelaway.vtkPeelPhantomSource()
-        phantom.SetDimensions(args.dimensions, args.dimensions, args.dimensions)
-        phantom.Update()
-        volume_data = phantom.GetDensityOutput()
-        peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
+    volume_data = load_volume(args.input, args.dimensions, prop)
 
     mapper = peelaway.vtkPeelVolumeMapper()
     mapper.SetInputData(volume_data)

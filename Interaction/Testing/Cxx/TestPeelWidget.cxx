@@ -22,6 +22,7 @@
 #include "vtkCommand.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorObserver.h"
+#include "vtkInteractorStyleSwitch.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelRepresentation.h"
@@ -304,6 +305,18 @@ int TestPeelWidget(int argc, char* argv[])
     rep->AdvanceAnimation(1e300);
     Check(
       !rep->GetAnimating() && scene.Peel->GetAngle() == target, "the opening ends at the angle");
+
+    // The style never sees the widget's characters: with VTK's default
+    // vtkInteractorStyleSwitch, "a" would switch the camera to actor mode.
+    vtkNew<vtkInteractorStyleSwitch> styleSwitch;
+    interactor->SetInteractorStyle(styleSwitch);
+    const std::string before = styleSwitch->GetCurrentStyle()->GetClassName();
+    Replay(interactor,
+      "# StreamVersion 1.1\nKeyPressEvent 150 150 0 97 0 a\nCharEvent 150 150 0 97 0 a\n");
+    Check(before == styleSwitch->GetCurrentStyle()->GetClassName(),
+      "the style keeps its mode when the widget takes \"a\"");
+    rep->AdvanceAnimation(1e300);
+    interactor->SetInteractorStyle(style);
   }
 
   // 5. Scaling never inverts or collapses the box: a long inward drag stops

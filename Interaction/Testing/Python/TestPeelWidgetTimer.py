@@ -58,6 +58,9 @@ def main():
     state = {"opening": -1, "ends": [], "start": time.time(), "keep": []}
 
     def on_timer(caller, _event):
+        # Ticks can still arrive after TerminateApp, before the loop returns.
+        if state.get("done"):
+            return
         # Allocate as a render does, so that a freed timer node is reused.
         state["keep"] = [vtkDoubleArray() for _ in range(200)]
         if state["opening"] >= 0 and rep.GetAnimating():
@@ -69,8 +72,10 @@ def main():
             rep.GetPeel().SetAngle(targets[state["opening"]])
             widget.Animate()
         else:
+            state["done"] = True
             caller.TerminateApp()
         if time.time() - state["start"] > 20.0:
+            state["done"] = True
             caller.TerminateApp()
 
     interactor.AddObserver(vtkCommand.TimerEvent, on_timer)
