@@ -52,7 +52,6 @@ x.
 """
 
 import math
-import sys
 
 import numpy as np
 from vtkmodules.test import Testing
@@ -382,7 +381,7 @@ def along_normal_checks(scene, rec, label):
     """(d): a fresh peel seen along the normal, then views along the normal
     at several distances after a generic view, perspective and parallel."""
     n = scene.normal
-    peel = scene.new_peel()
+    scene.new_peel()
     ok, m = scene.orient(scene.p0 + 150.0 * n, scene.p0, False)
     x = check_frame(scene, m, None, rec, "%s fresh along-normal" % label)
     if not ok:

@@ -74,7 +74,7 @@ def main():
         return volume
 
     picker = peelaway.vtkPeelPicker()
-    stock = scene(vtkOpenGLGPUVolumeRayCastMapper())
+    scene(vtkOpenGLGPUVolumeRayCastMapper())
     check(picker.Pick(60, 60, 0, renderer) and not picker.GetPeelPicked(),
           "the stock mapper is picked as vtkVolumePicker picks")
     stock_position = picker.GetPickPosition()
