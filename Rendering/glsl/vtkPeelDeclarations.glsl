@@ -3,13 +3,15 @@
 // declarations, so that computeLighting() and the main loop can call the
 // template-aware functions defined further down.
 
-// Where the last main sample came from: 0 direct, 1 displaced (flap), 2 empty.
+// Where the value the last evaluation returned came from: 0 direct, 1
+// displaced (flap), 2 empty (also while a sample is incomplete).
 int g_peelSource = 0;
 
 // Per-ray intervals in steps, as g_currentT counts them (set by the ray
-// initialisation): the volume box, the template box grown by the gradient's
-// reach ("near": only there is template work done), the gap between the
-// volume and the template box that holds no material ((-1, -1) if none), and
+// initialisation): the volume box, the template box grown by the
+// gradient's reach ("near": only there does the template decide a sample),
+// the gap between the volume and the template box that holds no material
+// ((-1, -1) if none), and
 // the last step that can hold material.
 vec2 g_peelVolumeSpan = vec2(0.0);
 vec2 g_peelNearSpan = vec2(-1.0);
