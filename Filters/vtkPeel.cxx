@@ -39,9 +39,10 @@ vtkPeel::~vtkPeel() = default;
 //------------------------------------------------------------------------------
 void vtkPeel::SetAngle(double degrees)
 {
-  if (std::isnan(degrees))
+  if (!std::isfinite(degrees))
   {
-    vtkErrorMacro("The peel angle must be a number of degrees in [0, 180]; got NaN.");
+    vtkErrorMacro(
+      "The peel angle must be a finite number of degrees in [0, 180]; got " << degrees << ".");
     return;
   }
   const vtkMTimeType before = this->TemplateSource->GetMTime();
@@ -173,6 +174,11 @@ void vtkPeel::SetTemplateMatrix(vtkMatrix4x4* matrix)
     vtkErrorMacro("SetTemplateMatrix needs a matrix; got nullptr.");
     return;
   }
+  if (!vtkPeelMath::IsAffine(ToGlm(matrix)))
+  {
+    vtkErrorMacro("The template matrix must be affine (last row 0 0 0 1); it was rejected.");
+    return;
+  }
   if (!vtkPeelMath::IsUsableTemplateMatrix(ToGlm(matrix)))
   {
     vtkErrorMacro("The template matrix must be finite and invertible; it was rejected.");
@@ -260,6 +266,53 @@ void vtkPeel::GetTemplateBounds(double bounds[6])
       bounds[2 * axis] = std::min(bounds[2 * axis], p[axis]);
       bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], p[axis]);
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  const glm::dmat4 m = ToGlm(this->CurrentMatrix);
+  if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+  {
+    return;
+  }
+  // Material inside the template box comes from the volume through the
+  // flap's motion: the box's part outside the motion's image of the volume
+  // stays empty, however large the box.
+  const glm::dmat4 motion =
+    vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(this->GetAngle()));
+  double moved[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p(volumeBounds[(corner & 1) ? 1 : 0], volumeBounds[(corner & 2) ? 3 : 2],
+      volumeBounds[(corner & 4) ? 5 : 4], 1.0);
+    const glm::dvec4 q = motion * p;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      moved[2 * axis] = std::min(moved[2 * axis], q[axis]);
+      moved[2 * axis + 1] = std::max(moved[2 * axis + 1], q[axis]);
+    }
+  }
+  double box[6];
+  this->GetTemplateBounds(box);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double lo = std::max(box[2 * axis], moved[2 * axis]);
+    const double hi = std::min(box[2 * axis + 1], moved[2 * axis + 1]);
+    if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    {
+      return; // the flap moves nothing of the volume into the box
+    }
+    box[2 * axis] = lo;
+    box[2 * axis + 1] = hi;
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+    bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
   }
 }
 

@@ -48,7 +48,7 @@ public:
   ///@{
   /**
    * Peel angle in degrees, forwarded to the template source. Default 90;
-   * clamped to [0, 180]; NaN is rejected with an error.
+   * clamped to [0, 180]; NaN and infinite angles are rejected with an error.
    */
   void SetAngle(double degrees);
   double GetAngle();
@@ -123,8 +123,9 @@ public:
   ///@}
 
   /**
-   * The template-to-data matrix for Fixed mode (copied). It must be finite
-   * and invertible; otherwise it is rejected with an error.
+   * The template-to-data matrix for Fixed mode (copied). It must be finite,
+   * affine (last row 0 0 0 1) and invertible; otherwise it is rejected with
+   * an error and the previous matrix is kept.
    */
   void SetTemplateMatrix(vtkMatrix4x4* matrix);
 
@@ -157,6 +158,16 @@ public:
    * current matrix.
    */
   void GetTemplateBounds(double bounds[6]);
+
+  /**
+   * The axis-aligned bounds (data space) of everything the peel can show of
+   * a volume with the given bounds under the current matrix: the volume's
+   * bounds united with the part of the template box that the flap can carry
+   * the volume's material into. However large the template box, nothing
+   * outside these bounds is drawn, so renderers and vtkPeelDeformFilter need
+   * look no further. Without a usable matrix: the volume's bounds.
+   */
+  void GetPeeledBounds(const double volumeBounds[6], double bounds[6]);
 
 protected:
   vtkPeel();

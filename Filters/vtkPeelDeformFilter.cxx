@@ -119,6 +119,7 @@ int vtkPeelDeformFilter::RequestInformation(
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
+  double inputBounds[6];
   for (int axis = 0; axis < 3; ++axis)
   {
     if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
@@ -127,21 +128,40 @@ int vtkPeelDeformFilter::RequestInformation(
         << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
       return 0;
     }
+    inputBounds[2 * axis] = origin[axis] + extent[2 * axis] * spacing[axis];
+    inputBounds[2 * axis + 1] = origin[axis] + extent[2 * axis + 1] * spacing[axis];
     spacing[axis] /= this->Subdivision;
     extent[2 * axis] *= this->Subdivision;
     extent[2 * axis + 1] *= this->Subdivision;
   }
   if (this->Peel && vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->Peel->GetTemplateMatrix())))
   {
-    // Grow the extent on the input's lattice to hold the template box.
-    double bounds[6];
-    this->Peel->GetTemplateBounds(bounds);
+    // Grow the extent on the input's lattice to hold the template box. A box
+    // far larger than the input (beyond twice its largest size on a side)
+    // is held only as far as the flap can carry the input's material into
+    // it, which is all that can be non-empty there; and never more than
+    // 4096 points beyond the input.
+    double box[6], peeled[6];
+    this->Peel->GetTemplateBounds(box);
+    this->Peel->GetPeeledBounds(inputBounds, peeled);
+    int largest = 1;
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double lo = std::floor((bounds[2 * axis] - origin[axis]) / spacing[axis]);
-      const double hi = std::ceil((bounds[2 * axis + 1] - origin[axis]) / spacing[axis]);
-      // Keep the grown extent sane for absurd boxes: at most 4096 points
-      // beyond the input on each side.
+      largest = std::max(largest, extent[2 * axis + 1] - extent[2 * axis] + 1);
+    }
+    const double grow = 2.0 * largest + 16.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      double lo = std::floor((box[2 * axis] - origin[axis]) / spacing[axis]);
+      double hi = std::ceil((box[2 * axis + 1] - origin[axis]) / spacing[axis]);
+      if (!(lo >= extent[2 * axis] - grow))
+      {
+        lo = std::floor((peeled[2 * axis] - origin[axis]) / spacing[axis]);
+      }
+      if (!(hi <= extent[2 * axis + 1] + grow))
+      {
+        hi = std::ceil((peeled[2 * axis + 1] - origin[axis]) / spacing[axis]);
+      }
       extent[2 * axis] = static_cast<int>(
         std::max(std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
       extent[2 * axis + 1] = static_cast<int>(std::min(

@@ -13,9 +13,10 @@
  *
  * The output lies on the input's lattice (same origin and spacing, or a
  * finer one with Subdivision) with an extent grown to hold the template box, so flap material
- * rotated outside the input's bounds is kept. The output scalars are float, named like the input's.
- * The matrix used is the peel's current one (GetTemplateMatrix): the last view-dependent matrix, or
- * the fixed matrix.
+ * rotated outside the input's bounds is kept (a box far larger than the input is held only as far
+ * as the flap can carry the input's material into it: vtkPeel::GetPeeledBounds). The output scalars
+ * are float, named like the input's. The matrix used is the peel's current one (GetTemplateMatrix):
+ * the last view-dependent matrix, or the fixed matrix.
  *
  * This is the reference for the GPU mapper's image tests and the path for
  * ParaView and distributed rendering. It is threaded with vtkSMPTools.

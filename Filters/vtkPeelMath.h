@@ -190,8 +190,14 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
     glm::dvec4(halfExtents.z * z, 0.0), glm::dvec4(c, 1.0));
 }
 
-/// True when every entry of the matrix is finite and its 3x3 part is
-/// invertible (a usable template matrix).
+/// True when the last row of the matrix is (0, 0, 0, 1): an affine map.
+inline bool IsAffine(const glm::dmat4& m)
+{
+  return m[0][3] == 0.0 && m[1][3] == 0.0 && m[2][3] == 0.0 && m[3][3] == 1.0;
+}
+
+/// True when every entry of the matrix is finite, it is affine and its 3x3
+/// part is invertible (a usable template matrix).
 inline bool IsUsableTemplateMatrix(const glm::dmat4& m)
 {
   for (int c = 0; c < 4; ++c)
@@ -204,10 +210,26 @@ inline bool IsUsableTemplateMatrix(const glm::dmat4& m)
       }
     }
   }
+  if (!IsAffine(m))
+  {
+    return false;
+  }
   const glm::dmat3 a(m);
   const double scale = glm::length(a[0]) * glm::length(a[1]) * glm::length(a[2]);
   const double det = glm::determinant(a);
   return scale > 0.0 && std::isfinite(scale) && std::abs(det) > 1e-12 * scale;
+}
+
+/**
+ * The rigid peel's map in data space, M R_phi M^-1: where the flap carries a
+ * point of the volume (M the template-to-data matrix).
+ */
+inline glm::dmat4 FlapMotion(const glm::dmat4& templateToData, const PeelAngle<double>& a)
+{
+  glm::dmat4 r(1.0);
+  r[0] = glm::dvec4(a.Cos, 0.0, a.Sin, 0.0);
+  r[2] = glm::dvec4(-a.Sin, 0.0, a.Cos, 0.0);
+  return templateToData * r * glm::inverse(templateToData);
 }
 
 /**

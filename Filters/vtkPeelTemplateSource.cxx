@@ -91,9 +91,10 @@ void vtkPeelTemplateSource::SetResolution(int rx, int ry, int rz)
 //------------------------------------------------------------------------------
 void vtkPeelTemplateSource::SetAngle(double degrees)
 {
-  if (std::isnan(degrees))
+  if (!std::isfinite(degrees))
   {
-    vtkErrorMacro("The peel angle must be a number of degrees in [0, 180]; got NaN.");
+    vtkErrorMacro(
+      "The peel angle must be a finite number of degrees in [0, 180]; got " << degrees << ".");
     return;
   }
   const double clamped = std::min(std::max(degrees, 0.0), 180.0);

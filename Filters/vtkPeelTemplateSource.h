@@ -47,8 +47,8 @@ public:
   ///@{
   /**
    * Peel angle phi in degrees: 0 leaves the volume untouched, 180 folds the
-   * flap over. Default 90; clamped to [0, 180]. A NaN is rejected with an
-   * error and the angle is kept.
+   * flap over. Default 90; clamped to [0, 180]. A NaN or infinite angle is
+   * rejected with an error and the angle is kept.
    */
   void SetAngle(double degrees);
   vtkGetMacro(Angle, double);
