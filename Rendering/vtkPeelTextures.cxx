@@ -68,6 +68,27 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
   {
     return true;
   }
+  // Refuse what would not upload whole: more texels per axis than the GL
+  // allows, or more than 1 GiB (RGBA32F 512^3 is 2 GiB; rasterisers such as
+  // llvmpipe address textures with 32-bit offsets and read such a texture
+  // wrongly, with no GL error).
+  const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(window);
+  const double mebibytes = 16.0 * dims[0] * dims[1] * dims[2] / (1024.0 * 1024.0);
+  if ((maxSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maxSize) || mebibytes > 1024.0)
+  {
+    if (this->RefusedTemplate == peelTemplate &&
+      this->RefusedTemplateTime >= peelTemplate->GetMTime())
+    {
+      return false; // said so already
+    }
+    this->RefusedTemplate = peelTemplate;
+    this->RefusedTemplateTime = peelTemplate->GetMTime();
+    vtkErrorMacro("The peel template of "
+      << dims[0] << "x" << dims[1] << "x" << dims[2] << " (" << mebibytes
+      << " MiB of RGBA32F) is larger than the GPU texture limits (" << maxSize
+      << " texels per axis, 1024 MiB); use a template resolution of 256 or less.");
+    return false;
+  }
   if (!this->Template)
   {
     this->Template = MakeTexture(window);

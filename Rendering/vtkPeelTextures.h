@@ -38,7 +38,9 @@ public:
 
   /**
    * Uploads the template (4-component float point data) if it changed since
-   * the last upload. Returns false, with an error, if it cannot be used.
+   * the last upload. Returns false, with an error, if it cannot be used,
+   * also when it exceeds the GL's 3D texture size or 1 GiB (a 512^3
+   * template is 2 GiB).
    */
   bool UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate);
 
@@ -70,6 +72,8 @@ private:
   vtkSmartPointer<vtkTextureObject> TransferFunction;
   vtkImageData* UploadedTemplate = nullptr; // identity only, never dereferenced
   vtkMTimeType UploadedTemplateTime = 0;
+  vtkImageData* RefusedTemplate = nullptr; // identity only, never dereferenced
+  vtkMTimeType RefusedTemplateTime = 0;
   vtkMTimeType UploadedTransferTime = 0;
   double UploadedRange[2] = { 0.0, 0.0 };
   vtkIdType NumberOfTemplateUploads = 0;

@@ -48,6 +48,20 @@ void SetMatrixUniform(vtkUniforms* uniforms, const char* name, vtkMatrix4x4* m)
   uniforms->SetUniformMatrix4x4(name, values);
 }
 
+// Whether every entry survives the conversion to the shader's float.
+bool FitsFloat(vtkMatrix4x4* m)
+{
+  for (int i = 0; i < 16; ++i)
+  {
+    const double v = m->GetElement(i / 4, i % 4);
+    if (!(std::abs(v) <= 1e30))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Axis-aligned box of 8 points (x fastest, as vtkVolumeTexture orders them).
 void BoxCorners(const double bounds[6], double corners[24])
 {
@@ -98,6 +112,16 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   onShaderUpdate->SetCallback([](vtkObject*, unsigned long, void* self, void*)
     { static_cast<vtkPeelVolumeMapper*>(self)->ShaderUpdated = true; });
   this->ShaderObserver = this->AddObserver(vtkCommand::UpdateShaderEvent, onShaderUpdate);
+  // The textures' errors (a template the GPU cannot hold) are the mapper's.
+  vtkNew<vtkCallbackCommand> onTextureError;
+  onTextureError->SetClientData(this);
+  onTextureError->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void* message)
+    {
+      vtkErrorWithObjectMacro(static_cast<vtkPeelVolumeMapper*>(self),
+        "Rendering without the peel: " << static_cast<const char*>(message));
+    });
+  this->Textures->AddObserver(vtkCommand::ErrorEvent, onTextureError);
 }
 
 //------------------------------------------------------------------------------
@@ -132,22 +156,38 @@ double* vtkPeelVolumeMapper::GetBounds()
   double box[6];
   if (this->Peel->GetOrientationMode() == vtkPeel::Fixed)
   {
-    this->Peel->GetTemplateBounds(box);
+    this->Peel->GetPeeledBounds(bounds, box);
   }
   else
   {
     // The view-dependent box turns about the normal as the camera moves:
-    // bound it by the sphere around its centre that holds every turn.
+    // bound it by the sphere around its centre that holds every turn. The
+    // flap moves material about the hinge through the centre, stretching
+    // distances from it by at most the box's aspect ratio: a box far larger
+    // than the volume shows nothing beyond that.
     const double* p = this->Peel->GetSurfacePoint();
     const double* n = this->Peel->GetNormal();
     const double* s = this->Peel->GetHalfExtents();
     const double d = this->Peel->GetDepth();
-    const double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    const double c[3] = { p[0] - d * n[0], p[1] - d * n[1], p[2] - d * n[2] };
+    double reach = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double r2 = 0.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double v = bounds[2 * axis + ((corner >> axis) & 1)] - c[axis];
+        r2 += v * v;
+      }
+      reach = std::max(reach, std::sqrt(r2));
+    }
+    const double stretch = std::max({ s[0], s[1], s[2] }) / std::min({ s[0], s[1], s[2] });
+    radius = std::min(radius, stretch * reach);
     for (int axis = 0; axis < 3; ++axis)
     {
-      const double c = p[axis] - d * n[axis];
-      box[2 * axis] = c - radius;
-      box[2 * axis + 1] = c + radius;
+      box[2 * axis] = c[axis] - radius;
+      box[2 * axis + 1] = c[axis] + radius;
     }
   }
   for (int axis = 0; axis < 3; ++axis)
@@ -213,7 +253,11 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   }
   if (problem.empty())
   {
-    this->LastWarning.clear();
+    // PreparePeel's errors are cleared when it succeeds.
+    if (this->LastWarning != "matrix" && this->LastWarning != "float")
+    {
+      this->LastWarning.clear();
+    }
     return true;
   }
   if (problem != this->LastWarning)
@@ -302,6 +346,22 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkMatrix4x4> templateToTex;
   vtkMatrix4x4::Multiply4x4(dataToTex, templateToData, templateToTex);
 
+  // Matrices fine in double precision may not be in the shader's float.
+  for (vtkMatrix4x4* m : { texToTemplate.Get(), templateToTex.Get() })
+  {
+    if (!FitsFloat(m))
+    {
+      if (this->LastWarning != "float")
+      {
+        vtkErrorMacro("Rendering without the peel: its template matrix is too small or too "
+                      "large for the shader's float precision (template box half extents "
+                      "relative to the volume beyond 1e-30 or 1e30?).");
+        this->LastWarning = "float";
+      }
+      return false;
+    }
+  }
+
   float rayBoxMin[3], rayBoxMax[3];
   this->UpdateProxyBox(texture, block, dataToTex, rayBoxMin, rayBoxMax);
 
@@ -340,6 +400,10 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     uniforms->SetUniformi("in_peelTransferFunction", transfer->GetTextureUnit());
     uniforms->SetUniformf("in_peelOpacityUnitDistance",
       static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
+  }
+  if (this->LastWarning == "matrix" || this->LastWarning == "float")
+  {
+    this->LastWarning.clear();
   }
   return true;
 }
@@ -391,16 +455,13 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
   vtkVolumeTexture::VolumeBlock* block, vtkMatrix4x4* dataToTex, float rayBoxMin[3],
   float rayBoxMax[3])
 {
-  // The proxy box: union of the volume's box and the template's. The ray
-  // box is the same box in texture coordinates.
-  double unionBounds[6], templateBounds[6];
-  CornerBounds(this->OriginalGeometry, unionBounds);
-  this->Peel->GetTemplateBounds(templateBounds);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    unionBounds[2 * axis] = std::min(unionBounds[2 * axis], templateBounds[2 * axis]);
-    unionBounds[2 * axis + 1] = std::max(unionBounds[2 * axis + 1], templateBounds[2 * axis + 1]);
-  }
+  // The proxy box: union of the volume's box and the part of the template's
+  // that the flap can carry material into (a template box far larger than
+  // the volume must not make rays march through all of it). The ray box is
+  // the same box in texture coordinates.
+  double volumeBounds[6], unionBounds[6];
+  CornerBounds(this->OriginalGeometry, volumeBounds);
+  this->Peel->GetPeeledBounds(volumeBounds, unionBounds);
   double corners[24];
   BoxCorners(unionBounds, corners);
   if (!std::equal(corners, corners + 24, block->VolumeGeometry))
