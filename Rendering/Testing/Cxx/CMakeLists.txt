@@ -11,9 +11,19 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperDeformReference.cxx
+  TestPeelVolumeMapperExtremeCases.cxx
+  TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
+# The large extreme cases (a 512^3 volume, a 512^3 template: about 3 GiB of
+# memory) have their own test and label, so that CI can skip them with
+# ctest -LE PeelAwayLarge.
+vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestPeelVolumeMapperExtremeLarge.cxx)
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)
+set_property(TEST PeelAway::RenderingCxx-TestPeelVolumeMapperExtremeLarge APPEND
+  PROPERTY LABELS PeelAwayLarge)
 # Shared test helpers (PeelTestCheck.h).
 target_include_directories(PeelAwayRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
