@@ -14,6 +14,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperExtremeCases.cxx
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
+  TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
 # The large extreme cases (a 512^3 volume, a 512^3 template: about 3 GiB of

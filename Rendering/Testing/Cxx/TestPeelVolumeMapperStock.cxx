@@ -3,16 +3,14 @@
 //    same image, pixel for pixel;
 //  - a peel at angle 0: the same image up to rounding;
 //  - a peel switched on and off again: back to the stock shader exactly.
+#include "PeelShaderRecorder.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeelVolumeMapper.h"
-#include "vtkShader.h"
-#include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkUniforms.h"
 
@@ -21,24 +19,7 @@
 namespace
 {
 using peeltest::Check;
-
-// Records the fragment shader a mapper draws with (UpdateShaderEvent fires
-// on renders that reuse the shader, with the program as call data).
-struct ShaderRecorder
-{
-  std::string Source;
-  vtkNew<vtkCallbackCommand> Command;
-  ShaderRecorder()
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback(
-      [](vtkObject*, unsigned long, void* self, void* data)
-      {
-        auto* program = static_cast<vtkShaderProgram*>(data);
-        static_cast<ShaderRecorder*>(self)->Source = program->GetFragmentShader()->GetSource();
-      });
-  }
-};
+using peeltest::ShaderRecorder;
 
 struct Pipeline
 {

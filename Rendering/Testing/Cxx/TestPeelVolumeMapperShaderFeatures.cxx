@@ -1,0 +1,131 @@
+// A scene pays only for what it uses (DESIGN.md §4): the generated fragment
+// shader of each scene, reduced to the text its preprocessor keeps, holds
+// the code of the features in use and none of the others:
+//  - no peel: no peel code at all (the stock shader, see also
+//    TestPeelVolumeMapperStock);
+//  - a peel without a separate peel transfer function: no second lookup;
+//  - the analytic mode: no template texture; binary template regions: no
+//    region tests on the source position;
+//  - no shading: no gradient neighbours;
+//  - no feature mask (the mapper has none yet): no mask fetch.
+// Each feature switched on must appear, so that the absence checks see the
+// right text; each switch rebuilds the shader exactly once.
+#include "PeelShaderRecorder.h"
+#include "PeelTestCheck.h"
+#include "PeelTestScene.h"
+
+#include "vtkCommand.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkColorTransferFunction.h"
+
+#include <string>
+
+namespace
+{
+using peeltest::Check;
+
+bool Contains(const std::string& text, const char* what)
+{
+  return text.find(what) != std::string::npos;
+}
+}
+
+int TestPeelVolumeMapperShaderFeatures(int, char*[])
+{
+  peeltest::Scene scene(peeltest::MakePhantom(32), 64, 64);
+  vtkPeelVolumeMapper* mapper = scene.Mapper;
+  peeltest::ShaderRecorder recorder;
+  mapper->AddObserver(vtkCommand::UpdateShaderEvent, recorder.Command);
+  peeltest::LookAt(scene.Renderer, scene.Phantom, 20.0, 30.0);
+  const double up[3] = { 0.0, 0.0, 1.0 };
+  peeltest::PlaceOnSurface(scene.Peel, scene.Phantom, up, 0.4);
+  scene.Peel->SetAngle(100.0);
+
+  vtkIdType builds = mapper->GetNumberOfShaderBuilds();
+  // Renders twice (the render that builds a shader may not report it) and
+  // returns the active text; checks how many builds it took.
+  auto render = [&](vtkIdType expectedBuilds, const char* what)
+  {
+    recorder.Source.clear();
+    scene.Window->Render();
+    scene.Window->Render();
+    const vtkIdType now = mapper->GetNumberOfShaderBuilds();
+    Check(now - builds == expectedBuilds, what);
+    builds = now;
+    return peeltest::ActiveText(recorder.Source);
+  };
+
+  // No peel.
+  mapper->SetPeel(nullptr);
+  std::string text = render(1, "no peel: one (stock) shader build");
+  Check(!recorder.Source.empty(), "the shader source was recorded");
+  // (VTK's own shader speaks of depth peeling; PeelAway's names all start
+  // with in_peel, g_peel, peel or PEEL_; the injected files say PeelAway.)
+  for (const char* name : { "in_peel", "g_peel", "peelSample", "peelCompute", "PEEL_", "PeelAway" })
+  {
+    Check(!Contains(recorder.Source, name), std::string("no peel: no ") + name + " in the shader");
+  }
+
+  // The default peel: template mode, binary regions, shading on, no
+  // separate transfer function.
+  mapper->SetPeel(scene.Peel);
+  text = render(1, "peel on: one shader build");
+  Check(Contains(text, "vec4 peelSampleVolume(") && Contains(text, "peelComputeGradient("),
+    "peel: the sampling function and its gradient");
+  Check(Contains(text, "texture3D(in_peelTemplate"), "template mode: the template fetch");
+  Check(Contains(text, "texelFetch(in_peelTemplate"), "binary regions: the nearest region");
+  Check(!Contains(text, "int peelRegion("), "binary regions: no region tests on the source");
+  Check(Contains(text, "!g_peelFast && opacity > 0.0"), "shading: the gradient neighbours");
+  Check(!Contains(text, "in_peelTransferFunction") && !Contains(text, "peelTransfer("),
+    "no separate peel transfer function: no second lookup, no sampler");
+  Check(!Contains(text, "peelComputeColor("), "no separate peel transfer function: stock colour");
+  Check(!Contains(text, "Mask") && !Contains(text, "mask"), "no feature mask: no mask fetch");
+  // The binary template's text, for the smooth comparison below.
+  const std::string binaryText = text;
+
+  // Moving the peel changes uniforms only.
+  scene.Peel->SetAngle(60.0);
+  scene.Peel->SetDepth(0.5 * scene.Peel->GetDepth());
+  render(0, "angle and depth: no rebuild");
+
+  // A separate transfer function for the flap.
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkPeelTransferFunctionPresets::FillPhantomPeeled(color, opacity);
+  mapper->SetPeeledColor(color);
+  mapper->SetPeeledScalarOpacity(opacity);
+  text = render(1, "separate transfer function: one build");
+  Check(Contains(text, "uniform sampler2D in_peelTransferFunction;") &&
+      Contains(text, "peelTransfer(scalar)") && Contains(text, "vec4 peelComputeColor("),
+    "separate transfer function: its sampler and lookups");
+  mapper->SetPeeledColor(nullptr);
+  mapper->SetPeeledScalarOpacity(nullptr);
+  text = render(1, "separate transfer function removed: one build");
+  Check(!Contains(text, "in_peelTransferFunction") && text == binaryText,
+    "separate transfer function removed: the shader as before");
+
+  // Smooth regions: region tests on the interpolated source, no nearest
+  // region fetch.
+  mapper->SmoothRegionsOn();
+  text = render(1, "smooth regions: one build");
+  Check(Contains(text, "int peelRegion(") && !Contains(text, "texelFetch(in_peelTemplate"),
+    "smooth regions: region tests, no nearest-region fetch");
+  mapper->SmoothRegionsOff();
+
+  // The analytic mode: no template texture at all.
+  mapper->SetSamplingModeToAnalytic();
+  text = render(1, "analytic: one build");
+  Check(!Contains(text, "in_peelTemplate;") && !Contains(text, "in_peelTemplate,"),
+    "analytic: no template sampler, no template fetch");
+  Check(Contains(text, "in_peelInverseRotation * u"), "analytic: the exact inverse");
+  mapper->SetSamplingModeToTemplate();
+  text = render(1, "template again: one build");
+  Check(text == binaryText, "template again: the same shader as before");
+
+  // No shading: no gradient neighbours.
+  scene.Volume->GetProperty()->ShadeOff();
+  text = render(1, "shading off: one build");
+  Check(!Contains(text, "!g_peelFast && opacity > 0.0") && !Contains(text, "#define PEEL_SHADE"),
+    "no shading: no gradient neighbours");
+  return peeltest::Result();
+}
