@@ -490,10 +490,15 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
 void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate)
 {
   // How far (template units, max norm) the gradient's fetches reach: one
-  // voxel along each axis, plus half a template texel so that the
-  // nearest-point region of every neighbour equals the exact one; times
-  // sqrt(2) because the regions also test the source s = R^-1 u, and the
-  // rotation about the hinge can stretch a max-norm offset by that much.
+  // voxel along each axis, plus, with the binary template, half a template
+  // texel so that the nearest-point region of every neighbour equals the
+  // exact one; times sqrt(2) because the regions also test the source
+  // s = R^-1 u, and the rotation about the hinge can stretch a max-norm
+  // offset by that much. Smooth and analytic regions are decided at the
+  // sample itself, so their reach, and with it the band where the full
+  // rule's differences replace the fast gradient, does not depend on the
+  // template's resolution: for a rigid peel the interpolated displacement
+  // is exact, and smooth regions give the analytic image at any resolution.
   double spacing[3];
   vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
   double voxel = 0.0;
@@ -506,7 +511,7 @@ void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x
   }
   const int* res = this->Peel->GetTemplateResolution();
   double texel = 0.0;
-  for (int axis = 0; axis < 3; ++axis)
+  for (int axis = 0; this->SamplingMode == Template && !this->SmoothRegions && axis < 3; ++axis)
   {
     texel = std::max(texel, 2.0 / (res[axis] - 1));
   }

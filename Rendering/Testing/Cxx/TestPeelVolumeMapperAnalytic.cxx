@@ -2,10 +2,12 @@
 // no texture) against the template mode: at angle 0 both are the same image
 // up to rounding; open, the analytic peel differs from the 64^3 template
 // only where the template's nearest-point regions step (the cut surfaces),
-// and with smooth regions hardly at all; switching modes rebuilds the shader
-// once, animating it never.
+// and with smooth regions not at all, at any template resolution; switching
+// modes rebuilds the shader once, animating it never.
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
+
+#include <string>
 
 using peeltest::Check;
 
@@ -51,15 +53,26 @@ int TestPeelVolumeMapperAnalytic(int, char*[])
     d.Valid && d.RMSE < 3.55 && d.BlockRMSE < 0.74, "the template agrees with the analytic peel");
 
   // Smooth regions (tests on the interpolated source position): for the
-  // rigid peel, whose displacement is linear, the template then gives the
-  // analytic image up to rounding, cut surfaces included.
+  // rigid peel, whose displacement is linear and written at every grid
+  // point, interpolation is exact, so the template gives the analytic
+  // image up to rounding at any resolution, cut surfaces included (the
+  // gradient's full-rule band does not depend on the resolution either).
   scene.Mapper->SmoothRegionsOn();
   auto smooth = peeltest::Grab(scene.Window);
   Check(scene.Mapper->GetNumberOfShaderBuilds() == builds + 2, "smooth regions rebuild once");
-  const auto s = peeltest::Compare(analytic, smooth);
-  std::cout << "smooth template 64^3 vs analytic at 110 degrees: RMSE " << s.RMSE << ", max "
-            << s.Max << ", differing pixels " << 100.0 * s.DiffFraction << "%\n";
-  Check(s.Valid && s.RMSE < 0.25 * d.RMSE, "smooth regions remove the template's staircase");
+  for (int resolution : { 64, 16, 33, 128 })
+  {
+    scene.Peel->SetTemplateResolution(resolution, resolution, resolution);
+    smooth = peeltest::Grab(scene.Window);
+    const auto s = peeltest::Compare(analytic, smooth);
+    std::cout << "smooth template " << resolution << "^3 vs analytic at 110 degrees: RMSE "
+              << s.RMSE << ", max " << s.Max << ", differing pixels " << 100.0 * s.DiffFraction
+              << "%\n";
+    // Measured on llvmpipe: max 1, at most 0.01% of the pixels.
+    Check(s.Valid && s.Max <= 2 && s.DiffFraction < 0.001,
+      "smooth regions: the analytic image at template resolution " + std::to_string(resolution));
+  }
+  Check(scene.Mapper->GetNumberOfShaderBuilds() == builds + 2, "resolution changes: no rebuild");
 
   const auto open = peeltest::Compare(closed, analytic);
   Check(open.RMSE > 10.0, "the open peel differs from the closed one");
