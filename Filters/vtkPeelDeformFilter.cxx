@@ -82,7 +82,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , Subdivision(1)
-  , SmoothRegions(false)
+  , SmoothRegions(true)
 {
 }
 

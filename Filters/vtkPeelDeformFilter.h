@@ -84,7 +84,7 @@ public:
   /**
    * Decide the regions from the interpolated source position instead of the
    * template's nearest grid point, as vtkPeelVolumeMapper's SmoothRegions.
-   * Default off.
+   * Default on, as there; off gives the thesis's binary mask.
    */
   vtkSetMacro(SmoothRegions, bool);
   vtkGetMacro(SmoothRegions, bool);

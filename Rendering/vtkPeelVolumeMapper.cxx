@@ -96,7 +96,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , PeeledScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , SamplingMode(Template)
-  , SmoothRegions(false)
+  , SmoothRegions(true)
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , OriginalGeometry{}

@@ -104,8 +104,11 @@ public:
   /**
    * Template mode only: decide the regions from the interpolated source
    * position (u, u + D) instead of the nearest grid point, so that cut
-   * surfaces fall between template texels and show no staircase. Default
-   * off (the thesis's binary mask). Changing it rebuilds the shader once.
+   * surfaces fall between template texels and show no staircase. For a
+   * rigid peel the interpolated displacement is exact, so the image is the
+   * analytic mode's at any template resolution, at about the binary mask's
+   * cost (docs/ACCURACY.md). Default on; off gives the thesis's binary
+   * mask, for comparison. Changing it rebuilds the shader once.
    */
   vtkSetMacro(SmoothRegions, bool);
   vtkGetMacro(SmoothRegions, bool);

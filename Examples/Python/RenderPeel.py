@@ -68,8 +68,9 @@ def main(argv=None):
     parser.add_argument("--peel-size", type=float, default=1.0,
                         help="scale of the thesis's half extents (0.6, 0.5, 0.6)")
     parser.add_argument("--no-peel", action="store_true", help="render without the peel")
-    parser.add_argument("--smooth-regions", action="store_true",
-                        help="cut surfaces between template texels (no staircase)")
+    parser.add_argument("--binary-regions", action="store_true",
+                        help="the thesis's binary region mask (cut surfaces step at "
+                             "template texels) instead of smooth regions")
     parser.add_argument("--analytic", action="store_true",
                         help="sample the rigid peel's exact inverse (no template texture)")
     parser.add_argument("--azimuth", type=float, default=25.0, help="camera azimuth, degrees")
@@ -84,7 +85,7 @@ def main(argv=None):
     mapper.SetAutoAdjustSampleDistances(0)
     spacing = volume_data.GetSpacing()
     mapper.SetSampleDistance(0.5 * min(spacing))
-    mapper.SetSmoothRegions(args.smooth_regions)
+    mapper.SetSmoothRegions(not args.binary_regions)
     if args.analytic:
         mapper.SetSamplingModeToAnalytic()
     volume = vtkVolume()

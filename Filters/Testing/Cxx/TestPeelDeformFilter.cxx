@@ -154,16 +154,17 @@ int TestPeelDeformFilter(int, char*[])
   // Smooth regions: on a coarse 5^3 template, u' = (0.2, 0, 0.6) is in the
   // flap and its source (0.6, 0, -0.2) is not (vacated, empty), but its
   // nearest grid point (0, 0, 0.5) is untouched. The binary mask keeps the
-  // material; smooth regions cut it, as the exact peel does.
+  // material; smooth regions (the default) cut it, as the exact peel does.
+  Check(deform->GetSmoothRegions(), "smooth regions are the default");
   peel->SetTemplateResolution(5, 5, 5);
   PlaceFixed(peel, 10.0, 10.0, 10.0, 5.0);
+  deform->SmoothRegionsOff();
   deform->Update();
   Check(std::abs(At(deform->GetOutput(), 11, 10, 13) - F(11, 10, 13)) < 1e-4,
     "binary regions: the nearest grid point decides");
   deform->SmoothRegionsOn();
   deform->Update();
   Check(At(deform->GetOutput(), 11, 10, 13) == 0.0, "smooth regions: the exact region decides");
-  deform->SmoothRegionsOff();
 
   Check(Hash(input->GetPointData()->GetScalars()) == before, "the input is not modified");
 

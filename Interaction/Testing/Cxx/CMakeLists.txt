@@ -1,6 +1,7 @@
-# Interaction replays under Xvfb (Debian's VTK is built for X only). The
-# image baseline is in ../Data/Baseline; threshold 0.05 (vtkTesting's
-# thresholded error, against VTK's default of 0.15).
+# Interaction replays under Xvfb (Debian's VTK is built for X only).
+# The image baseline is in ../Data/Baseline. Testing/Cxx/PeelRegressionTest.h
+# compares with vtkTesting (thresholded error 0.05, against VTK's default of
+# 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
   TestPeelWidget.cxx)
 vtk_test_cxx_executable(PeelAwayInteractionCxxTests tests RENDERING_FACTORY)

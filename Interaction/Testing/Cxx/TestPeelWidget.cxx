@@ -15,6 +15,7 @@
 // itself (central differences of the trilinear interpolant) deviates from
 // the analytic normal by up to 7 degrees at 96^3 (measured), which no pick
 // could undo.
+#include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
@@ -27,7 +28,6 @@
 #include "vtkMatrix4x4.h"
 #include "vtkPeelRepresentation.h"
 #include "vtkPeelWidget.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindowInteractor.h"
 
 #include <cmath>
@@ -237,7 +237,7 @@ int TestPeelWidget(int argc, char* argv[])
 
   // The peel after scaling, open at 120 degrees, with its outline.
   scene.Window->Render();
-  const int result = vtkRegressionTestImageThreshold(scene.Window, 0.05);
+  const bool imagePassed = peeltest::RegressionTest(scene.Window, argc, argv);
 
   // 3. A click on the opening's floor centre, u = (0.5, 0, 0).
   scene.Window->Render();
@@ -331,6 +331,5 @@ int TestPeelWidget(int argc, char* argv[])
   }
 
   widget->EnabledOff();
-  return (peeltest::Result() == EXIT_SUCCESS && result != vtkTesting::FAILED) ? EXIT_SUCCESS
-                                                                              : EXIT_FAILURE;
+  return (peeltest::Result() == EXIT_SUCCESS && imagePassed) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

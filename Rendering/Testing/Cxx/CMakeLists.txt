@@ -1,6 +1,7 @@
-# GL tests: run under Xvfb (Debian's VTK is built for X only). Image
-# baselines are in ../Data/Baseline; thresholds are vtkTesting's thresholded
-# error (0.05 here, against VTK's default of 0.15).
+# GL tests: run under Xvfb (Debian's VTK is built for X only).
+# Image baselines are in ../Data/Baseline. Testing/Cxx/PeelRegressionTest.h
+# compares with vtkTesting (thresholded error 0.05, against VTK's default of
+# 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperClipping.cxx
   TestPeelVolumeMapperOutside.cxx

@@ -111,9 +111,9 @@ inline std::string ActiveText(const std::string& commented)
   std::set<std::string> defines;
   struct Level
   {
-    bool Active;   // this branch is kept
-    bool Taken;    // an earlier branch of this #if was kept
-    bool Unknown;  // condition not understood: keep all branches
+    bool Active;  // this branch is kept
+    bool Taken;   // an earlier branch of this #if was kept
+    bool Unknown; // condition not understood: keep all branches
   };
   std::vector<Level> stack;
   auto active = [&]()

@@ -41,11 +41,12 @@ int TestPeelVolumeMapperAnalytic(int, char*[])
   auto analytic = peeltest::Grab(scene.Window);
 
   scene.Mapper->SetSamplingModeToTemplate();
+  scene.Mapper->SmoothRegionsOff(); // the thesis's binary mask
   auto templated = peeltest::Grab(scene.Window);
   Check(scene.Mapper->GetNumberOfShaderBuilds() == builds + 1, "a mode switch rebuilds once");
   d = peeltest::Compare(analytic, templated);
-  std::cout << "template 64^3 vs analytic at 110 degrees: RMSE " << d.RMSE << ", max " << d.Max
-            << ", block RMSE " << d.BlockRMSE << "\n";
+  std::cout << "binary template 64^3 vs analytic at 110 degrees: RMSE " << d.RMSE << ", max "
+            << d.Max << ", block RMSE " << d.BlockRMSE << "\n";
   // Measured on llvmpipe: RMSE 2.89, block RMSE 0.60 (the differences sit on
   // the cut surfaces, where the template's regions step at its texels); the
   // bounds add 25%. An open peel is far from a closed one (RMSE > 10).

@@ -1,10 +1,10 @@
 // A clipping plane together with a peel: the plane still clips (half of the
 // phantom, flap included, is cut away) and the peel still opens the rest.
+#include "PeelRegressionTest.h"
 #include "PeelTestScene.h"
 
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPlane.h"
-#include "vtkRegressionTestImage.h"
 
 int TestPeelVolumeMapperClipping(int argc, char* argv[])
 {
@@ -21,6 +21,5 @@ int TestPeelVolumeMapperClipping(int argc, char* argv[])
   vtkRenderWindow* window = scene.Window;
   peeltest::LookAt(scene.Renderer, scene.Phantom, 35.0, 35.0);
   window->Render();
-  return vtkRegressionTestImageThreshold(window, 0.05) != vtkTesting::FAILED ? EXIT_SUCCESS
-                                                                             : EXIT_FAILURE;
+  return peeltest::RegressionTest(window, argc, argv) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -85,18 +85,20 @@ void Angles(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
     }
     else if (angle < 0.01)
     {
-      // The nearest-point region mask: grid points on the box's +x face
-      // above the cut have their source just outside the box (s_x = 1 +
-      // z sin(phi)), so they are "vacated", and the half texel they stand
-      // for is empty. Only the template box's region changes; smooth
-      // regions and the analytic peel give the stock image.
+      // The nearest-point region mask (smooth regions off): grid points on
+      // the box's +x face above the cut have their source just outside the
+      // box (s_x = 1 + z sin(phi)), so they are "vacated", and the half
+      // texel they stand for is empty. Only the template box's region
+      // changes; smooth regions (the default) and the analytic peel give
+      // the stock image.
+      const auto smooth = Compare(image, stock);
+      rig.Mapper->SmoothRegionsOff();
+      auto nearest = rig.RenderPeelChecked(what + " nearest regions");
+      rig.Mapper->SmoothRegionsOn();
       int box[4];
       peeltest::TemplateScreenBox(rig.Renderer, rig.Peel, 2, box);
-      const auto region = peeltest::CompareInBox(image, stock, box, 2);
-      const auto d = Compare(image, stock);
-      rig.Mapper->SmoothRegionsOn();
-      const auto smooth = Compare(rig.RenderPeelChecked(what + " smooth"), stock);
-      rig.Mapper->SmoothRegionsOff();
+      const auto region = peeltest::CompareInBox(nearest, stock, box, 2);
+      const auto d = Compare(nearest, stock);
       rig.Mapper->SetSamplingModeToAnalytic();
       const auto analytic = Compare(rig.RenderPeelChecked(what + " analytic"), stock);
       rig.Mapper->SetSamplingModeToTemplate();

@@ -4,11 +4,11 @@
 // deep stands above the surface when lifted to 100 degrees: above the
 // volume's box. Pixels where the stock mapper shows only background must show
 // the flap.
+#include "PeelRegressionTest.h"
 #include "PeelTestScene.h"
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeelVolumeMapper.h"
-#include "vtkRegressionTestImage.h"
 
 int TestPeelVolumeMapperOutside(int argc, char* argv[])
 {
@@ -61,6 +61,6 @@ int TestPeelVolumeMapperOutside(int argc, char* argv[])
     ++failures;
   }
   window->Render();
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const bool passed = peeltest::RegressionTest(window, argc, argv);
+  return (failures == 0 && passed) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

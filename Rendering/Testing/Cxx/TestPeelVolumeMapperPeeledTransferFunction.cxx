@@ -2,12 +2,12 @@
 // the flap is drawn in blue tones while the rest keeps the phantom preset.
 // The flap's pixels must be bluer than the same pixels without the separate
 // function.
+#include "PeelRegressionTest.h"
 #include "PeelTestScene.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkRegressionTestImage.h"
 
 int TestPeelVolumeMapperPeeledTransferFunction(int argc, char* argv[])
 {
@@ -49,6 +49,6 @@ int TestPeelVolumeMapperPeeledTransferFunction(int argc, char* argv[])
     std::cerr << "FAILED: the flap does not use the separate transfer function\n";
     ++failures;
   }
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const bool passed = peeltest::RegressionTest(window, argc, argv);
+  return (failures == 0 && passed) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

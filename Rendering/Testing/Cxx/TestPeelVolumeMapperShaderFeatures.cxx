@@ -4,8 +4,9 @@
 //  - no peel: no peel code at all (the stock shader, see also
 //    TestPeelVolumeMapperStock);
 //  - a peel without a separate peel transfer function: no second lookup;
-//  - the analytic mode: no template texture; binary template regions: no
-//    region tests on the source position;
+//  - the analytic mode: no template texture; smooth regions (the
+//    default): no nearest-region fetch; binary regions: no region tests on
+//    the source position;
 //  - no shading: no gradient neighbours;
 //  - no feature mask (the mapper has none yet): no mask fetch.
 // Each feature switched on must appear, so that the absence checks see the
@@ -14,9 +15,9 @@
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkColorTransferFunction.h"
 
 #include <string>
 
@@ -66,22 +67,22 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
     Check(!Contains(recorder.Source, name), std::string("no peel: no ") + name + " in the shader");
   }
 
-  // The default peel: template mode, binary regions, shading on, no
+  // The default peel: template mode, smooth regions, shading on, no
   // separate transfer function.
   mapper->SetPeel(scene.Peel);
   text = render(1, "peel on: one shader build");
   Check(Contains(text, "vec4 peelSampleVolume(") && Contains(text, "peelComputeGradient("),
     "peel: the sampling function and its gradient");
   Check(Contains(text, "texture3D(in_peelTemplate"), "template mode: the template fetch");
-  Check(Contains(text, "texelFetch(in_peelTemplate"), "binary regions: the nearest region");
-  Check(!Contains(text, "int peelRegion("), "binary regions: no region tests on the source");
+  Check(Contains(text, "int peelRegion(") && !Contains(text, "texelFetch(in_peelTemplate"),
+    "smooth regions: region tests, no nearest-region fetch");
   Check(Contains(text, "!g_peelFast && opacity > 0.0"), "shading: the gradient neighbours");
   Check(!Contains(text, "in_peelTransferFunction") && !Contains(text, "peelTransfer("),
     "no separate peel transfer function: no second lookup, no sampler");
   Check(!Contains(text, "peelComputeColor("), "no separate peel transfer function: stock colour");
   Check(!Contains(text, "Mask") && !Contains(text, "mask"), "no feature mask: no mask fetch");
-  // The binary template's text, for the smooth comparison below.
-  const std::string binaryText = text;
+  // The default shader's text, for the comparisons below.
+  const std::string defaultText = text;
 
   // Moving the peel changes uniforms only.
   scene.Peel->SetAngle(60.0);
@@ -101,16 +102,16 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   mapper->SetPeeledColor(nullptr);
   mapper->SetPeeledScalarOpacity(nullptr);
   text = render(1, "separate transfer function removed: one build");
-  Check(!Contains(text, "in_peelTransferFunction") && text == binaryText,
+  Check(!Contains(text, "in_peelTransferFunction") && text == defaultText,
     "separate transfer function removed: the shader as before");
 
-  // Smooth regions: region tests on the interpolated source, no nearest
-  // region fetch.
-  mapper->SmoothRegionsOn();
-  text = render(1, "smooth regions: one build");
-  Check(Contains(text, "int peelRegion(") && !Contains(text, "texelFetch(in_peelTemplate"),
-    "smooth regions: region tests, no nearest-region fetch");
+  // Binary regions (the thesis's mask): the nearest region's fetch, no
+  // region tests on the source position.
   mapper->SmoothRegionsOff();
+  text = render(1, "binary regions: one build");
+  Check(Contains(text, "texelFetch(in_peelTemplate") && !Contains(text, "int peelRegion("),
+    "binary regions: the nearest region, no region tests on the source");
+  mapper->SmoothRegionsOn();
 
   // The analytic mode: no template texture at all.
   mapper->SetSamplingModeToAnalytic();
@@ -120,7 +121,7 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   Check(Contains(text, "in_peelInverseRotation * u"), "analytic: the exact inverse");
   mapper->SetSamplingModeToTemplate();
   text = render(1, "template again: one build");
-  Check(text == binaryText, "template again: the same shader as before");
+  Check(text == defaultText, "template again: the same shader as before");
 
   // No shading: no gradient neighbours.
   scene.Volume->GetProperty()->ShadeOff();

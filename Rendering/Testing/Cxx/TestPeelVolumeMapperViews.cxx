@@ -2,11 +2,11 @@
 // phantom's upper front, seen from three azimuths, bends away from each
 // viewer. The peel is view-dependent, so each viewport gets its own
 // orientation.
+#include "PeelRegressionTest.h"
 #include "PeelTestScene.h"
 
 #include "vtkMatrix4x4.h"
 #include "vtkPeelVolumeMapper.h"
-#include "vtkRegressionTestImage.h"
 
 int TestPeelVolumeMapperViews(int argc, char* argv[])
 {
@@ -53,6 +53,6 @@ int TestPeelVolumeMapperViews(int argc, char* argv[])
     }
   }
   window->Render();
-  const int result = vtkRegressionTestImageThreshold(window, 0.05);
-  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const bool passed = peeltest::RegressionTest(window, argc, argv);
+  return (failures == 0 && passed) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

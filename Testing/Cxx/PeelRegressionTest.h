@@ -1,0 +1,117 @@
+// Image regression for PeelAway's tests: VTK's own comparison with the
+// baseline (vtkTesting, thresholded error 0.05), and a pixel check on top.
+//
+// vtkTesting's image difference forgives every pixel that some neighbour's
+// value comes close to, and per-pixel differences below its threshold: the
+// switch from the binary region mask to smooth regions (RMSE 1.4 to 3.8
+// against the old baselines, 2.3% to 4.7% of the pixels off by up to 149)
+// scored an error of exactly 0. The pixel check therefore also bounds the
+// RMSE (8-bit units, all RGB channels) and the fraction of pixels that
+// differ at all. The same Mesa renders the same image, so the bounds only
+// leave room for rounding.
+#ifndef PeelRegressionTest_h
+#define PeelRegressionTest_h
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
+#include "vtkTesting.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace peeltest
+{
+/// Largest RMSE (8-bit units) against the baseline.
+constexpr double BaselineRMSE = 0.5;
+/// Largest fraction of pixels that may differ from the baseline.
+constexpr double BaselineDiffering = 0.01;
+
+/**
+ * vtkTesting's regression test of the window against the baseline named by
+ * "-V" on the command line, and the pixel check. Returns whether both pass
+ * (vtkTesting's DO_INTERACTOR counts as a pass).
+ */
+inline bool RegressionTest(vtkRenderWindow* window, int argc, char* argv[])
+{
+  const int vtkResult = vtkTesting::Test(argc, argv, window, 0.05);
+  if (vtkResult == vtkTesting::FAILED)
+  {
+    return false;
+  }
+  std::string baseline;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-V") == 0)
+    {
+      baseline = argv[i + 1];
+    }
+  }
+  if (baseline.empty())
+  {
+    return true; // no baseline asked for: nothing to compare
+  }
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(baseline.c_str()))
+  {
+    std::cerr << "FAILED: cannot read the baseline " << baseline << "\n";
+    return false;
+  }
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  auto* image = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  vtkImageData* expected = reader->GetOutput();
+  auto* base = vtkUnsignedCharArray::SafeDownCast(expected->GetPointData()->GetScalars());
+  int dims[3], baseDims[3];
+  grab->GetOutput()->GetDimensions(dims);
+  expected->GetDimensions(baseDims);
+  if (!image || !base || dims[0] != baseDims[0] || dims[1] != baseDims[1] ||
+    base->GetNumberOfComponents() < 3)
+  {
+    std::cerr << "FAILED: the baseline's size or format differs from the image\n";
+    return false;
+  }
+  const int nb = base->GetNumberOfComponents();
+  const vtkIdType pixels = image->GetNumberOfTuples();
+  double sum = 0.0;
+  vtkIdType differing = 0;
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    bool any = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int d = int(image->GetValue(3 * i + c)) - int(base->GetValue(nb * i + c));
+      sum += double(d) * d;
+      any = any || d != 0;
+    }
+    differing += any;
+  }
+  const double rmse = std::sqrt(sum / (3.0 * pixels));
+  const double fraction = double(differing) / pixels;
+  std::cout << "pixels against the baseline: RMSE " << rmse << " (bound " << BaselineRMSE
+            << "), differing " << 100.0 * fraction << "% (bound " << 100.0 * BaselineDiffering
+            << "%)\n";
+  if (!(rmse <= BaselineRMSE && fraction <= BaselineDiffering))
+  {
+    std::cerr << "FAILED: the image differs from the baseline beyond rounding\n";
+    return false;
+  }
+  return true;
+}
+}
+
+#endif
