@@ -1,5 +1,5 @@
 # Interaction replays under Xvfb (Debian's VTK is built for X only).
-# The image baseline is in ../Data/Baseline. Testing/Cxx/PeelRegressionTest.h
+# The image baseline is in ../Data/Baseline. Rendering/Testing/Cxx/PeelRegressionTest.h
 # compares with vtkTesting (thresholded error 0.05, against VTK's default of
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayInteractionCxxTests tests

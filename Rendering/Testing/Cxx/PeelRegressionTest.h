@@ -12,18 +12,13 @@
 #ifndef PeelRegressionTest_h
 #define PeelRegressionTest_h
 
-#include "vtkImageData.h"
+#include "PeelTestScene.h" // Grab, Compare
+
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
-#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
-#include "vtkSmartPointer.h"
 #include "vtkTesting.h"
-#include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -67,41 +62,14 @@ inline bool RegressionTest(vtkRenderWindow* window, int argc, char* argv[])
   }
   reader->SetFileName(baseline.c_str());
   reader->Update();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  grab->SetInputBufferTypeToRGB();
-  grab->Update();
-  auto* image = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  vtkImageData* expected = reader->GetOutput();
-  auto* base = vtkUnsignedCharArray::SafeDownCast(expected->GetPointData()->GetScalars());
-  int dims[3], baseDims[3];
-  grab->GetOutput()->GetDimensions(dims);
-  expected->GetDimensions(baseDims);
-  if (!image || !base || dims[0] != baseDims[0] || dims[1] != baseDims[1] ||
-    base->GetNumberOfComponents() < 3)
+  const Difference d = Compare(Grab(window), reader->GetOutput());
+  if (!d.Valid)
   {
-    std::cerr << "FAILED: the baseline's size or format differs from the image\n";
+    std::cerr << "FAILED: the baseline's size or format differs from the image (RGB)\n";
     return false;
   }
-  const int nb = base->GetNumberOfComponents();
-  const vtkIdType pixels = image->GetNumberOfTuples();
-  double sum = 0.0;
-  vtkIdType differing = 0;
-  for (vtkIdType i = 0; i < pixels; ++i)
-  {
-    bool any = false;
-    for (int c = 0; c < 3; ++c)
-    {
-      const int d = int(image->GetValue(3 * i + c)) - int(base->GetValue(nb * i + c));
-      sum += double(d) * d;
-      any = any || d != 0;
-    }
-    differing += any;
-  }
-  const double rmse = std::sqrt(sum / (3.0 * pixels));
-  const double fraction = double(differing) / pixels;
+  const double rmse = d.RMSE;
+  const double fraction = d.DiffFraction;
   std::cout << "pixels against the baseline: RMSE " << rmse << " (bound " << BaselineRMSE
             << "), differing " << 100.0 * fraction << "% (bound " << 100.0 * BaselineDiffering
             << "%)\n";
