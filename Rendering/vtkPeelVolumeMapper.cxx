@@ -249,7 +249,11 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   }
   else if (vol->GetProperty() && vol->GetProperty()->HasGradientOpacity())
   {
-    problem = "gradient opacity is not supported";
+    // vtkVolumeProperty::GetGradientOpacity and DeepCopy create a default
+    // function where there was none: say how to remove it.
+    problem = "gradient opacity is not supported (the volume property has a gradient opacity "
+              "function, which vtkVolumeProperty::GetGradientOpacity and DeepCopy create; "
+              "SetGradientOpacity(nullptr) removes it)";
   }
   if (problem.empty())
   {
