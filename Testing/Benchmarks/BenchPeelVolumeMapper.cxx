@@ -14,6 +14,7 @@
 // is visible at a time) so that drifts in machine load hit both.
 // Needs an X display (run it under xvfb-run where there is none).
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
@@ -22,6 +23,7 @@
 #include "vtkPeelPhantomSource.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -74,7 +76,13 @@ int main(int argc, char* argv[])
   //  3 stock mapper on the CPU-deformed volume (the same peeled scene without
   //    template-aware sampling: what the peeled image costs by itself);
   //  4 peel mapper in Analytic mode at 110 degrees (no template texture);
-  //  5 peel mapper with smooth regions at 110 degrees.
+  //  5 peel mapper with the thesis's binary region mask at 110 degrees
+  //    (2 has smooth regions, the default);
+  //  6 peel mapper at 110 degrees with a separate transfer function for the
+  //    flap (thesis Fig. 5.2): the cost of the second lookup;
+  //  7 peel mapper at 110 degrees, shading off, and 8 the stock mapper with
+  //    shading off: the peel's cost without lighting (no gradients, no
+  //    neighbour evaluations).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -87,7 +95,7 @@ int main(int argc, char* argv[])
   deform->SetPeel(fixedPeel);
   deform->SetScalarOpacity(property->GetScalarOpacity());
 
-  const int count = 6;
+  const int count = 9;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -97,14 +105,29 @@ int main(int argc, char* argv[])
   vtkNew<vtkPeelVolumeMapper> analyticMapper;
   analyticMapper->SetPeel(peel);
   analyticMapper->SetSamplingModeToAnalytic();
-  vtkNew<vtkPeelVolumeMapper> smoothMapper;
-  smoothMapper->SetPeel(peel);
-  smoothMapper->SmoothRegionsOn();
+  vtkNew<vtkPeelVolumeMapper> binaryMapper;
+  binaryMapper->SetPeel(peel);
+  binaryMapper->SmoothRegionsOff();
+  vtkNew<vtkPeelVolumeMapper> separateMapper;
+  separateMapper->SetPeel(peel);
+  vtkNew<vtkColorTransferFunction> peeledColor;
+  vtkNew<vtkPiecewiseFunction> peeledOpacity;
+  vtkPeelTransferFunctionPresets::FillPhantomPeeled(peeledColor, peeledOpacity);
+  separateMapper->SetPeeledColor(peeledColor);
+  separateMapper->SetPeeledScalarOpacity(peeledOpacity);
+  vtkNew<vtkPeelVolumeMapper> unshadedMapper;
+  unshadedMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> unshadedStockMapper;
+  vtkNew<vtkVolumeProperty> unshaded; // not DeepCopy: it adds a gradient opacity
+  vtkPeelTransferFunctionPresets::ApplyPhantom(unshaded);
+  unshaded->ShadeOff();
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
-    deformedMapper, analyticMapper, smoothMapper };
+    deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
+    unshadedStockMapper };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
-    "peel mapper, smooth regions, 110" };
+    "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
+    "peel mapper, 110, shading off", "stock mapper, shading off" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -118,7 +141,7 @@ int main(int argc, char* argv[])
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
-    volumes[m]->SetProperty(property);
+    volumes[m]->SetProperty(m >= 7 ? unshaded.Get() : property.Get());
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -201,6 +224,11 @@ int main(int argc, char* argv[])
   {
     std::printf("peel at 110 vs the same peeled scene by the stock mapper: %.3f\n",
       Median(times[2]) / Median(times[3]));
+  }
+  if (selected[7] && selected[8])
+  {
+    std::printf(
+      "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
   std::printf("shader builds (peel mapper, warm-up included): %lld\n",
     static_cast<long long>(peelMapper->GetNumberOfShaderBuilds()));
