@@ -8,3 +8,13 @@ target_link_libraries(BenchPeelVolumeMapper PRIVATE
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchPeelVolumeMapper
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# Image error against frame time for every sampling configuration (issue 6;
+# docs/ACCURACY.md is made from its CSV by Scripts/peel_accuracy_report.py).
+add_executable(BenchPeelAccuracy BenchPeelAccuracy.cxx)
+target_include_directories(BenchPeelAccuracy PRIVATE "${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx")
+target_link_libraries(BenchPeelAccuracy PRIVATE
+  PeelAway::Interaction PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
+  VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS BenchPeelAccuracy
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
