@@ -113,8 +113,10 @@ void Angles(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
       }
       else
       {
-        // At 1e-3 degrees the exact peel already differs a little (measured:
-        // max 16, 2.2% of the pixels, smooth and analytic alike).
+        // At 1e-3 degrees the ray box has grown with the flap's motion, so
+        // rays entering through a grown face sample at other depths
+        // (measured: max 16, 2.2% of the pixels, smooth and analytic alike;
+        // max 5 at 1/8 voxel steps: sampling phase, not the peel).
         Check(smooth.Max <= 24 && smooth.DiffFraction < 0.03 && analytic.Max <= 24 &&
             analytic.DiffFraction < 0.03,
           what + ": smooth and analytic close to the stock image");
