@@ -47,18 +47,6 @@ vtkNew<vtkImageData> LinearVolume(int n)
   return image;
 }
 
-uint64_t Hash(vtkDataArray* a)
-{
-  uint64_t h = 1469598103934665603ull;
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    const double v =
-      a->GetComponent(i / a->GetNumberOfComponents(), i % a->GetNumberOfComponents());
-    h = (h ^ static_cast<uint64_t>(std::llround(v * 1024.0))) * 1099511628211ull;
-  }
-  return h;
-}
-
 double At(vtkImageData* image, int i, int j, int k)
 {
   return image->GetScalarComponentAsDouble(i, j, k, 0);
@@ -84,7 +72,7 @@ void PlaceFixed(vtkPeel* peel, double cx, double cy, double cz, double s)
 int TestPeelDeformFilter(int, char*[])
 {
   auto input = LinearVolume(21);
-  const uint64_t before = Hash(input->GetPointData()->GetScalars());
+  const uint64_t before = peeltest::HashScalars(input);
 
   vtkNew<vtkPeel> peel;
   peel->SetAngle(90.0);
@@ -166,7 +154,7 @@ int TestPeelDeformFilter(int, char*[])
   deform->Update();
   Check(At(deform->GetOutput(), 11, 10, 13) == 0.0, "smooth regions: the exact region decides");
 
-  Check(Hash(input->GetPointData()->GetScalars()) == before, "the input is not modified");
+  Check(peeltest::HashScalars(input) == before, "the input is not modified");
 
   // Bad input.
   vtkNew<vtkTest::ErrorObserver> errors;

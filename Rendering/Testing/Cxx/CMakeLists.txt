@@ -15,6 +15,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperExtremeCases.cxx
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
+  TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
