@@ -13,6 +13,28 @@ include(CTest)
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PEELAWAY_WRAP_PYTHON "Build the peelaway Python package" ON)
 option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples and benchmarks" ON)
+option(PEELAWAY_SANITIZE
+  "Build PeelAway's own targets (not VTK) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PEELAWAY_FUZZ "Build the libFuzzer targets in Testing/Fuzz (needs clang)" OFF)
+
+# Sanitizers for PeelAway's libraries, tests and tools only: VTK comes from
+# Debian prebuilt, so these flags never reach it. Reports are fatal
+# (-fno-sanitize-recover), so a test that trips one fails.
+set(peelaway_sanitize_flags -fsanitize=address,undefined -fno-omit-frame-pointer
+  -fno-sanitize-recover=undefined)
+if (PEELAWAY_SANITIZE OR PEELAWAY_FUZZ)
+  add_compile_options(${peelaway_sanitize_flags})
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+if (PEELAWAY_FUZZ)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PEELAWAY_FUZZ needs clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang.")
+  endif ()
+  # Coverage instrumentation of everything PeelAway builds; libFuzzer's main
+  # is linked into the fuzz targets only (Testing/Fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 
 # Debian's VTK links some components against MPI; find it first so that the
 # imported targets resolve.
@@ -104,6 +126,10 @@ endif ()
 
 if (PEELAWAY_BUILD_EXAMPLES)
   add_subdirectory(Testing/Benchmarks)
+endif ()
+
+if (PEELAWAY_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 include(CMakePackageConfigHelpers)

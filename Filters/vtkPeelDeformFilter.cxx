@@ -83,6 +83,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , EmptyValue(std::nan(""))
   , Subdivision(1)
   , SmoothRegions(true)
+  , MaximumNumberOfPoints(vtkIdType(1) << 28)
 {
 }
 
@@ -128,6 +129,22 @@ int vtkPeelDeformFilter::RequestInformation(
         << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
       return 0;
     }
+    if (!std::isfinite(origin[axis]))
+    {
+      vtkErrorMacro("The input's origin must be finite; got (" << origin[0] << ", " << origin[1]
+                                                               << ", " << origin[2] << ").");
+      return 0;
+    }
+    // The subdivided extent, grown by up to 4096 points a side, must stay an int.
+    const double extentLimit = (VTK_INT_MAX - 4096.0) / this->Subdivision;
+    if (!(std::abs(static_cast<double>(extent[2 * axis])) <= extentLimit &&
+          std::abs(static_cast<double>(extent[2 * axis + 1])) <= extentLimit))
+    {
+      vtkErrorMacro("The input's extent (" << extent[2 * axis] << ", " << extent[2 * axis + 1]
+                                           << ") is too large to subdivide by " << this->Subdivision
+                                           << ".");
+      return 0;
+    }
     inputBounds[2 * axis] = origin[axis] + extent[2 * axis] * spacing[axis];
     inputBounds[2 * axis + 1] = origin[axis] + extent[2 * axis + 1] * spacing[axis];
     spacing[axis] /= this->Subdivision;
@@ -150,6 +167,11 @@ int vtkPeelDeformFilter::RequestInformation(
       largest = std::max(largest, extent[2 * axis + 1] - extent[2 * axis] + 1);
     }
     const double grow = 2.0 * largest + 16.0;
+    double basePoints = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      basePoints *= extent[2 * axis + 1] - extent[2 * axis] + 1.0;
+    }
     for (int axis = 0; axis < 3; ++axis)
     {
       double lo = std::floor((box[2 * axis] - origin[axis]) / spacing[axis]);
@@ -162,10 +184,25 @@ int vtkPeelDeformFilter::RequestInformation(
       {
         hi = std::ceil((peeled[2 * axis + 1] - origin[axis]) / spacing[axis]);
       }
+      // Bounds that overflow to infinities give NaN here: no growth.
+      lo = std::isnan(lo) ? extent[2 * axis] : lo;
+      hi = std::isnan(hi) ? extent[2 * axis + 1] : hi;
       extent[2 * axis] = static_cast<int>(
         std::max(std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
       extent[2 * axis + 1] = static_cast<int>(std::min(
         std::max(hi, static_cast<double>(extent[2 * axis + 1])), extent[2 * axis + 1] + 4096.0));
+    }
+    double points = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      points *= extent[2 * axis + 1] - extent[2 * axis] + 1.0;
+    }
+    if (points > std::max(basePoints, static_cast<double>(this->MaximumNumberOfPoints)))
+    {
+      vtkErrorMacro("The template box would grow the output to "
+        << points << " points, more than MaximumNumberOfPoints (" << this->MaximumNumberOfPoints
+        << "); use a smaller box or raise the limit.");
+      return 0;
     }
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -204,6 +241,12 @@ int vtkPeelDeformFilter::RequestData(
   {
     vtkErrorMacro("The input scalars have " << scalars->GetNumberOfComponents()
                                             << " components; the peel needs exactly one.");
+    return 0;
+  }
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The input scalars have " << scalars->GetNumberOfTuples() << " tuples for "
+                                            << input->GetNumberOfPoints() << " points.");
     return 0;
   }
 
@@ -295,4 +338,5 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "Subdivision: " << this->Subdivision << "\n";
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
+  os << indent << "MaximumNumberOfPoints: " << this->MaximumNumberOfPoints << "\n";
 }

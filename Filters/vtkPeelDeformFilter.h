@@ -91,6 +91,17 @@ public:
   vtkBooleanMacro(SmoothRegions, bool);
   ///@}
 
+  ///@{
+  /**
+   * The most points the template box may grow the output to (an output of
+   * the input's points, subdivided, is always allowed). A peel whose box
+   * would grow it further is an error and gives no output. Default 2^28
+   * (1 GiB of float).
+   */
+  vtkSetClampMacro(MaximumNumberOfPoints, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfPoints, vtkIdType);
+  ///@}
+
   /// The modification time includes the peel, its matrix and the opacity.
   vtkMTimeType GetMTime() override;
 
@@ -107,6 +118,7 @@ protected:
   double EmptyValue;
   int Subdivision;
   bool SmoothRegions;
+  vtkIdType MaximumNumberOfPoints;
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

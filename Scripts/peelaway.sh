@@ -3,12 +3,22 @@
 #
 #   Scripts/peelaway.sh demo    install packages, build, render the default
 #                               phantom to build/peelaway.png
-#   Scripts/peelaway.sh test    install packages, build, run the test suite
+#   Scripts/peelaway.sh test    install packages, build, run the test suite,
+#                               then the sanitizer tests and the fuzzer (below)
 #   Scripts/peelaway.sh build   install packages and build only
+#   Scripts/peelaway.sh sanitize  install packages, then only the sanitizer
+#                               tests and the fuzzer of `test`
 #
 # Packages are installed with apt-get when the script runs as root (as on a
 # fresh machine or CI); otherwise it uses sudo if the packages are missing.
-# Environment: BUILD_DIR (default build), JOBS (default 2).
+# Environment: BUILD_DIR (default build), JOBS (default 2), FUZZ_SECONDS
+# (default 60).
+#
+# After the suite, `test` builds the Filters library and its C++ tests with
+# AddressSanitizer + UndefinedBehaviorSanitizer (gcc, PEELAWAY_SANITIZE) in
+# $BUILD_DIR-asan and runs them, then builds the libFuzzer target (clang,
+# PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
+# of Testing/Fuzz/corpus. Any sanitizer report fails the script.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,6 +33,7 @@ packages=(
   libvtk9-dev python3-vtk9 vtk9 libglm-dev
   python3-dev python3-numpy
   xvfb xauth libgl1-mesa-dri mesa-utils
+  clang-14 libclang-rt-14-dev
 )
 
 install_packages() {
@@ -54,9 +65,52 @@ run_tests() {
   "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
 }
 
+# Reports are fatal and come with a stack; only the suppressions in
+# Testing/Sanitizers (each says why) are accepted.
+sanitizer_env=(
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  LSAN_OPTIONS="suppressions=$here/Testing/Sanitizers/lsan.supp:print_suppressions=0"
+)
+
+# The tests that need no OpenGL (PeelAway::Filters), under ASan + UBSan.
+run_sanitizer_tests() {
+  local dir="$build_dir-asan"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_SANITIZE=ON \
+    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF
+  cmake --build "$dir" -j "$jobs" --target PeelAwayFiltersCxxTests
+  env "${sanitizer_env[@]}" ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
+    -L '^PeelAwayFilters$' --no-tests=error
+}
+
+# libFuzzer on the Filters (Testing/Fuzz), from a copy of the seed corpus so
+# that the source tree is not written.
+run_fuzzer() {
+  local dir="$build_dir-fuzz"
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_FUZZ=ON \
+    -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DBUILD_TESTING=OFF
+  cmake --build "$dir" -j "$jobs" --target PeelFuzz
+  local corpus artifacts
+  corpus="$(mktemp -d)"
+  artifacts="$(cd "$dir" && pwd)/fuzz-artifacts"
+  mkdir -p "$artifacts"
+  cp Testing/Fuzz/corpus/PeelFuzz/* "$corpus/"
+  local rc=0
+  env "${sanitizer_env[@]}" "$dir/bin/PeelFuzz" -max_total_time="${FUZZ_SECONDS:-60}" \
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    "$corpus" || rc=$?
+  rm -rf "$corpus"
+  if [ "$rc" -ne 0 ]; then
+    echo "== the fuzzer failed (exit $rc); the input is in $artifacts" >&2
+    return "$rc"
+  fi
+}
+
 case "${1:-}" in
   demo) install_packages; build; demo ;;
-  test) install_packages; build; run_tests ;;
+  test) install_packages; build; run_tests; run_sanitizer_tests; run_fuzzer ;;
   build) install_packages; build ;;
-  *) echo "usage: $0 demo|test|build" >&2; exit 2 ;;
+  sanitize) install_packages; run_sanitizer_tests; run_fuzzer ;;
+  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 2 ;;
 esac
