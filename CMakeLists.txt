@@ -165,5 +165,26 @@ if (BUILD_TESTING)
     set_tests_properties(PeelAway-ExampleRenderPeel PROPERTIES
       PASS_REGULAR_EXPRESSION "wrote .*ExampleRenderPeel.png"
       FAIL_REGULAR_EXPRESSION "warning|error|Error")
+    # Missing, foreign, truncated and damaged files given to the example.
+    add_test(NAME PeelAway-ExampleRenderPeelBadInput
+      COMMAND "${CMAKE_COMMAND}" -E env
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "${PEELAWAY_PYTHON_EXECUTABLE}"
+        "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderPeelBadInput.py"
+        "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
+        "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/RenderPeelBadInput")
+    set_tests_properties(PeelAway-ExampleRenderPeelBadInput PROPERTIES TIMEOUT 300)
+    # The example under valgrind's memcheck: nothing that starts in PeelAway.
+    find_program(PEELAWAY_VALGRIND valgrind)
+    if (PEELAWAY_VALGRIND)
+      add_test(NAME PeelAway-ExampleRenderPeelValgrind
+        COMMAND "${CMAKE_COMMAND}" -E env
+          "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+          "${PEELAWAY_PYTHON_EXECUTABLE}"
+          "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderPeelValgrind.py"
+          "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
+          "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/RenderPeelValgrind")
+      set_tests_properties(PeelAway-ExampleRenderPeelValgrind PROPERTIES TIMEOUT 1500)
+    endif ()
   endif ()
 endif ()

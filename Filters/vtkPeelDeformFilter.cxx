@@ -120,6 +120,14 @@ int vtkPeelDeformFilter::RequestInformation(
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
+  const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+    extent[5] - extent[4] + 1 };
+  if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0 && (dims[0] == 1 || dims[1] == 1 || dims[2] == 1))
+  {
+    vtkErrorMacro("The input is a 2D image (" << dims[0] << "x" << dims[1] << "x" << dims[2]
+                                              << "); the peel needs a volume.");
+    return 0;
+  }
   double inputBounds[6];
   for (int axis = 0; axis < 3; ++axis)
   {

@@ -84,8 +84,10 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   const glm::dmat4 templateToData =
     peel ? vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()) : glm::dmat4(1.0);
   if (!peelMapper || !peelMapper->GetPeelEnabled() || !peel || !scalars ||
-    scalars->GetNumberOfComponents() != 1 || !templateValues ||
+    scalars->GetNumberOfComponents() != 1 ||
+    scalars->GetNumberOfTuples() != data->GetNumberOfPoints() || !templateValues ||
     templateValues->GetNumberOfComponents() != 4 ||
+    templateValues->GetNumberOfTuples() != peelTemplate->GetNumberOfPoints() ||
     !vtkPeelMath::IsUsableTemplateMatrix(templateToData))
   {
     // Not drawn with a peel: the stock picker's rules.

@@ -25,6 +25,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkPeelVolumeMapper);
 vtkCxxSetObjectMacro(vtkPeelVolumeMapper, Peel, vtkPeel);
@@ -55,6 +57,27 @@ bool FitsFloat(vtkMatrix4x4* m)
   {
     const double v = m->GetElement(i / 4, i % 4);
     if (!(std::abs(v) <= 1e30))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// At least two points along every axis: something the peel can cut.
+bool IsVolume(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  return dims[0] > 1 && dims[1] > 1 && dims[2] > 1;
+}
+
+bool HasPositiveSpacing(vtkImageData* image)
+{
+  const double* spacing = image->GetSpacing();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
     {
       return false;
     }
@@ -229,6 +252,21 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   {
     problem = "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
       " components and the peel needs one";
+  }
+  else if (!IsVolume(vtkImageData::SafeDownCast(input)))
+  {
+    int dims[3];
+    vtkImageData::SafeDownCast(input)->GetDimensions(dims);
+    problem = "the input is a 2D image (" + std::to_string(dims[0]) + "x" +
+      std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + ") and the peel needs a volume";
+  }
+  else if (!HasPositiveSpacing(vtkImageData::SafeDownCast(input)))
+  {
+    std::ostringstream spacing;
+    const double* s = vtkImageData::SafeDownCast(input)->GetSpacing();
+    spacing << "the input's spacing must be positive and finite; it is (" << s[0] << ", " << s[1]
+            << ", " << s[2] << ")";
+    problem = spacing.str();
   }
   else if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {
@@ -566,6 +604,31 @@ void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x
 //------------------------------------------------------------------------------
 void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
+  // Scalars with fewer values than the image has points (or cells) would be
+  // read past their end, by the stock ray caster too: draw nothing.
+  vtkDataSet* input = this->GetInput();
+  int cellFlag = 0;
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+                                : nullptr;
+  const vtkIdType expected =
+    input ? (cellFlag ? input->GetNumberOfCells() : input->GetNumberOfPoints()) : 0;
+  if (scalars && scalars->GetNumberOfTuples() != expected)
+  {
+    if (this->LastWarning != "scalar count")
+    {
+      vtkErrorMacro("The input's scalars have " << scalars->GetNumberOfTuples() << " values for "
+                                                << expected << (cellFlag ? " cells" : " points")
+                                                << "; nothing is drawn.");
+      this->LastWarning = "scalar count";
+    }
+    return;
+  }
+  if (this->LastWarning == "scalar count")
+  {
+    this->LastWarning.clear();
+  }
+
   const bool peel =
     this->Peel && this->PeelEnabled && this->CanPeel(vol) && this->PreparePeel(ren, vol);
   if (!peel && this->Injector->IsInstalled())

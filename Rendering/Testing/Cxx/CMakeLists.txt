@@ -11,6 +11,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
+  TestPeelVolumeMapperBadInput.cxx
   TestPeelVolumeMapperDeformReference.cxx
   TestPeelVolumeMapperExtremeCases.cxx
   TestPeelVolumeMapperExtremeInputs.cxx

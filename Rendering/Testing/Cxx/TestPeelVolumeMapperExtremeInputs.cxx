@@ -1,5 +1,6 @@
 // Extreme inputs for the peel (issue 6, DESIGN.md section 5): anisotropic
-// spacing (0.1 x 1 x 5), a volume one voxel thick (1 x 32 x 32), a volume of
+// spacing (0.1 x 1 x 5), a volume one voxel thick (1 x 32 x 32: a 2D image,
+// refused with a message), a volume of
 // 2 x 2 x 2 voxels, scalar types (unsigned char, CT-like short with negative
 // values, float with NaN voxels) and template resolution 2. Each case checks:
 // no crash, a finite template matrix, finite pixels, no errors, and a
@@ -11,6 +12,7 @@
 #include "PeelTestExtreme.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkExecutive.h"
 #include "vtkExtractVOI.h"
 #include "vtkImageShiftScale.h"
 #include "vtkPiecewiseFunction.h"
@@ -209,12 +211,26 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     camera->SetPosition(16.0 + 60.0, c[1] - 30.0, c[2] + 20.0);
     camera->SetViewUp(0, 0, 1);
     rig.Renderer->ResetCamera();
-    // The stock ray caster draws a slab of zero thickness as nothing much;
-    // the peel swings the flap out of the plane, where it is drawn. No
-    // opening to look for in the stock image, and the CPU reference holds
-    // the standing flap on its grid (interpolated across, from 1 voxel):
-    // loose bounds, what matters is no crash and no NaN.
-    Measure(rig, "1 x 32 x 32 slice", 90.0, 3.0, false);
+    // A slab of zero thickness is a 2D image: the mapper says so once and
+    // renders it as the stock ray caster does (nothing much), the CPU path
+    // refuses it with an error.
+    rig.Peel->SetAngle(90.0);
+    auto stock = rig.RenderStock();
+    auto image = rig.RenderPeelChecked("1 x 32 x 32 slice");
+    const auto d = Compare(image, stock);
+    Check(rig.Errors->GetWarning() &&
+        rig.Errors->GetWarningMessage().find("2D image (1x32x32)") != std::string::npos,
+      "1 x 32 x 32 slice: the mapper warns that the input is a 2D image");
+    Check(d.Valid && d.Max == 0, "1 x 32 x 32 slice: the stock image");
+    rig.Errors->Clear();
+    rig.Deform->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, rig.Errors);
+    rig.Deform->Update();
+    Check(rig.Errors->GetError() &&
+        rig.Errors->GetErrorMessage().find("2D image (1x32x32)") != std::string::npos,
+      "1 x 32 x 32 slice: the CPU path refuses it with an error");
+    rig.Errors->Clear();
+    std::cout << "1 x 32 x 32 slice: a warning (2D image), the stock image (max " << d.Max
+              << "); the CPU path: an error\n";
   }
 
   // 2 x 2 x 2 voxels (spacing 10): a ramp, the peel on its top face.
