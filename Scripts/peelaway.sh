@@ -33,7 +33,7 @@ packages=(
   libvtk9-dev python3-vtk9 vtk9 libglm-dev
   python3-dev python3-numpy
   xvfb xauth libgl1-mesa-dri mesa-utils
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev valgrind
 )
 
 install_packages() {
