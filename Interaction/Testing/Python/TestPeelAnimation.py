@@ -21,22 +21,21 @@ few milliseconds on two cores).
 """
 
 import math
+import os
 import statistics
+import sys
 import time
 
 import numpy as np
 from vtkmodules.test import Testing
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import (
-    vtkRenderer,
-    vtkRenderWindow,
-    vtkVolume,
-    vtkVolumeProperty,
-    vtkWindowToImageFilter,
-)
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 import peelaway
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "Testing", "Python"))
+from peel_test_scene import peel_pipeline  # noqa: E402 (after the path)
 TARGET = 120.0
 
 
@@ -89,21 +88,9 @@ class TestPeelAnimation(Testing.vtkTest):
         self.assertEqual(tuple(peel.GetTemplateResolution()), (64, 64, 64),
                          "the default template is 64^3")
 
-        prop = vtkVolumeProperty()
-        peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
-        mapper = peelaway.vtkPeelVolumeMapper()
-        mapper.SetInputConnection(phantom.GetOutputPort(0))
+        mapper, volume, renderer, window = peel_pipeline(phantom, 96)
         mapper.SetPeel(rep.GetPeel())
         self.assertTrue(mapper.GetPeel() is peel, "the mapper draws the representation's peel")
-        volume = vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(prop)
-        renderer = vtkRenderer()
-        renderer.AddVolume(volume)
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetSize(96, 96)
-        window.AddRenderer(renderer)
         rep.SetRenderer(renderer)
         rep.SetVolume(volume)
         renderer.AddViewProp(rep)

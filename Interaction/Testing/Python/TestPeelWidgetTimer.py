@@ -9,35 +9,23 @@ that the widget stops animating. (Destroying the timer from its own
 callback crashed or hung this test in 4 of 4 runs when tried.)
 """
 
+import os
 import sys
 import time
 
 import peelaway
 from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray
-from vtkmodules.vtkRenderingCore import (
-    vtkRenderer,
-    vtkRenderWindow,
-    vtkRenderWindowInteractor,
-    vtkVolume,
-    vtkVolumeProperty,
-)
+from vtkmodules.vtkRenderingCore import vtkRenderWindowInteractor
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "Testing", "Python"))
+from peel_test_scene import peel_pipeline  # noqa: E402 (after the path)
 
 
 def main():
     phantom = peelaway.vtkPeelPhantomSource()
     phantom.SetDimensions(32, 32, 32)
-    mapper = peelaway.vtkPeelVolumeMapper()
-    mapper.SetInputConnection(phantom.GetOutputPort(0))
-    prop = vtkVolumeProperty()
-    peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    renderer = vtkRenderer()
-    renderer.AddVolume(volume)
-    window = vtkRenderWindow()
-    window.AddRenderer(renderer)
-    window.SetSize(96, 96)
+    mapper, volume, renderer, window = peel_pipeline(phantom, 96, offscreen=False)
     interactor = vtkRenderWindowInteractor()
     interactor.SetRenderWindow(window)
     interactor.Initialize()

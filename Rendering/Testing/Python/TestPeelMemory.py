@@ -7,10 +7,14 @@ Mesa's caches in place) and after all 1,000 must agree within 8 MiB
 400 frames would exceed it."""
 
 import math
+import os
 import sys
 
 import peelaway
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume, vtkVolumeProperty
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "Testing", "Python"))
+from peel_test_scene import peel_pipeline  # noqa: E402 (after the path)
 
 FRAMES = 1000
 WARM_UP = 200
@@ -29,8 +33,6 @@ def main():
     phantom = peelaway.vtkPeelPhantomSource()
     phantom.SetDimensions(32, 32, 32)
     phantom.Update()
-    prop = vtkVolumeProperty()
-    peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
     centre, axes = [0.0] * 3, [0.0] * 3
     phantom.GetOuterEllipsoid(centre, axes)
     peel = peelaway.vtkPeel()
@@ -38,20 +40,10 @@ def main():
     peel.SetNormal(0.0, 0.0, 1.0)
     peel.SetHalfExtents(0.6 * axes[0], 0.5 * axes[0], 0.6 * axes[0])
     peel.SetDepth(0.4 * axes[0])
-    mapper = peelaway.vtkPeelVolumeMapper()
-    mapper.SetInputConnection(phantom.GetOutputPort(0))
+    mapper, _, renderer, window = peel_pipeline(phantom, 64)
     mapper.SetPeel(peel)
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(1.0)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    renderer = vtkRenderer()
-    renderer.AddVolume(volume)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(64, 64)
-    window.AddRenderer(renderer)
     camera = renderer.GetActiveCamera()
     camera.SetFocalPoint(centre)
     camera.SetPosition(centre[0], centre[1] - 100.0, centre[2] + 60.0)

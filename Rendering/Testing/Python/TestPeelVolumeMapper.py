@@ -3,21 +3,20 @@ peel opens the surface, animating it keeps the shader, and the peel matrix
 is the one used by the render."""
 
 import math
+import os
+import sys
 
 from vtkmodules.test import Testing
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
-from vtkmodules.vtkRenderingCore import (
-    vtkRenderer,
-    vtkRenderWindow,
-    vtkVolume,
-    vtkVolumeProperty,
-    vtkWindowToImageFilter,
-)
-from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper  # noqa: F401 (GL factory)
 
 import peelaway
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "Testing", "Python"))
+from peel_test_scene import peel_pipeline  # noqa: E402 (after the path)
 
 def grab(window):
     window.Render()
@@ -44,20 +43,8 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         peel.SetDepth(10)
         peel.SetAngle(100)
 
-        prop = vtkVolumeProperty()
-        peelaway.vtkPeelTransferFunctionPresets.ApplyPhantom(prop)
-        mapper = peelaway.vtkPeelVolumeMapper()
-        mapper.SetInputConnection(phantom.GetOutputPort(0))
+        mapper, volume, renderer, window = peel_pipeline(phantom, 128)
         self.assertTrue(mapper.IsA("vtkOpenGLGPUVolumeRayCastMapper"))
-        volume = vtkVolume()
-        volume.SetMapper(mapper)
-        volume.SetProperty(prop)
-        renderer = vtkRenderer()
-        renderer.AddVolume(volume)
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetSize(128, 128)
-        window.AddRenderer(renderer)
         camera = renderer.GetActiveCamera()
         camera.SetFocalPoint(center)
         camera.SetPosition(center[0], center[1] - 100, center[2] + 100)
