@@ -89,6 +89,10 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
       << " texels per axis, 1024 MiB); use a template resolution of 256 or less.");
     return false;
   }
+  if (this->FailedWindow == window)
+  {
+    return false; // this context cannot hold the template: said so already
+  }
   if (!this->Template)
   {
     this->Template = MakeTexture(window);
@@ -97,8 +101,10 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
         dims[0], dims[1], dims[2], 4, VTK_FLOAT, values->GetPointer(0)))
   {
     vtkErrorMacro("Could not create the 3D float texture for the peel template ("
-      << dims[0] << "x" << dims[1] << "x" << dims[2] << "); this OpenGL lacks float 3D textures?");
+      << dims[0] << "x" << dims[1] << "x" << dims[2]
+      << "); this OpenGL lacks float 3D textures? The peel is left out in this window.");
     this->Template = nullptr;
+    this->FailedWindow = window;
     return false;
   }
   this->UploadedTemplate = peelTemplate;
@@ -168,6 +174,10 @@ void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->UploadedTemplate = nullptr;
   this->UploadedTemplateTime = 0;
+  if (this->FailedWindow == window)
+  {
+    this->FailedWindow = nullptr; // a new context may do better
+  }
   this->UploadedTransferTime = 0;
 }
 

@@ -74,6 +74,7 @@ private:
   vtkMTimeType UploadedTemplateTime = 0;
   vtkImageData* RefusedTemplate = nullptr; // identity only, never dereferenced
   vtkMTimeType RefusedTemplateTime = 0;
+  vtkWindow* FailedWindow = nullptr; // could not create float 3D textures; identity only
   vtkMTimeType UploadedTransferTime = 0;
   double UploadedRange[2] = { 0.0, 0.0 };
   vtkIdType NumberOfTemplateUploads = 0;
