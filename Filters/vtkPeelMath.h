@@ -61,10 +61,11 @@ PeelAngle<T> AngleFromDegrees(double degrees)
   PeelAngle<T> a;
   const double quarter = degrees / 90.0;
   const double nearest = std::round(quarter);
-  if (quarter == nearest)
+  if (std::isfinite(quarter) && quarter == nearest)
   {
-    // ((k mod 4) + 4) mod 4 selects one of the four exact quadrant values.
-    const long long k = ((static_cast<long long>(nearest) % 4) + 4) % 4;
+    // ((k mod 4) + 4) mod 4 selects one of the four exact quadrant values
+    // (fmod in double: any multiple of 90, however large, without overflow).
+    const int k = (static_cast<int>(std::fmod(nearest, 4.0)) + 4) % 4;
     static const int cosTable[4] = { 1, 0, -1, 0 };
     static const int sinTable[4] = { 0, 1, 0, -1 };
     a.Cos = T(cosTable[k]);
@@ -167,7 +168,13 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
   glm::dvec3 t = viewVector - glm::dot(viewVector, z) * z;
   if (!(glm::length(t) > parallelTolerance))
   {
-    t = previousX - glm::dot(previousX, z) * z;
+    // The previous axis scaled by its largest component, so that no square
+    // overflows whatever its length (a unit vector is left as it is).
+    const double scale =
+      std::max(std::abs(previousX.x), std::max(std::abs(previousX.y), std::abs(previousX.z)));
+    const glm::dvec3 previous =
+      (scale > 1.0 && std::isfinite(scale)) ? previousX / scale : previousX;
+    t = previous - glm::dot(previous, z) * z;
   }
   if (!(glm::length(t) > parallelTolerance))
   {
@@ -179,6 +186,10 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
       : (a.y <= a.z ? glm::dvec3(0, 1, 0) : glm::dvec3(0, 0, 1));
     t = e - glm::dot(e, z) * z;
   }
+  // Project once more: where t is short (a view close to the normal) the
+  // first projection's rounding leaves a part along z that is no longer
+  // small next to t.
+  t -= glm::dot(t, z) * z;
   const glm::dvec3 x = glm::normalize(t);
   const glm::dvec3 y = glm::cross(z, x);
   if (xAxisOut)

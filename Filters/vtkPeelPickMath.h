@@ -45,6 +45,11 @@ RayHit FirstHit(const glm::dvec3& a, const glm::dvec3& b, double t0, double t1, 
   {
     return hit;
   }
+  // A step longer than the interval (an infinite one included): its ends.
+  if (!(dt <= t1 - t0))
+  {
+    dt = t1 > t0 ? t1 - t0 : 1.0;
+  }
   // Too many samples: coarser steps that still cover [t0, t1].
   maxSamples = std::max(maxSamples, 1L);
   if ((t1 - t0) / dt > double(maxSamples))

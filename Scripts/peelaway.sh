@@ -18,7 +18,8 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer (gcc, PEELAWAY_SANITIZE) in
 # $BUILD_DIR-asan and runs them, then builds the libFuzzer target (clang,
 # PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
-# of Testing/Fuzz/corpus. Any sanitizer report fails the script.
+# of Testing/Fuzz/corpus, and the math target for half as long. Any
+# sanitizer report fails the script.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -83,28 +84,35 @@ run_sanitizer_tests() {
     -L '^PeelAwayFilters$' --no-tests=error
 }
 
-# libFuzzer on the Filters (Testing/Fuzz), from a copy of the seed corpus so
-# that the source tree is not written.
+# libFuzzer (Testing/Fuzz): PeelFuzz on the Filters for FUZZ_SECONDS, then
+# PeelMathFuzz on the VTK-free math for half as long, each from a copy of
+# its seed corpus so that the source tree is not written.
 run_fuzzer() {
   local dir="$build_dir-fuzz"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_FUZZ=ON \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DBUILD_TESTING=OFF
-  cmake --build "$dir" -j "$jobs" --target PeelFuzz
-  local corpus artifacts
-  corpus="$(mktemp -d)"
+  cmake --build "$dir" -j "$jobs" --target PeelFuzz PeelMathFuzz
+  local artifacts
   artifacts="$(cd "$dir" && pwd)/fuzz-artifacts"
   mkdir -p "$artifacts"
-  cp Testing/Fuzz/corpus/PeelFuzz/* "$corpus/"
-  local rc=0
-  env "${sanitizer_env[@]}" "$dir/bin/PeelFuzz" -max_total_time="${FUZZ_SECONDS:-60}" \
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" \
-    "$corpus" || rc=$?
-  rm -rf "$corpus"
-  if [ "$rc" -ne 0 ]; then
-    echo "== the fuzzer failed (exit $rc); the input is in $artifacts" >&2
-    return "$rc"
-  fi
+  local seconds="${FUZZ_SECONDS:-60}"
+  local target time corpus rc
+  for target in PeelFuzz:"$seconds" PeelMathFuzz:"$(( (seconds + 1) / 2 ))"; do
+    time="${target#*:}"
+    target="${target%%:*}"
+    corpus="$(mktemp -d)"
+    cp Testing/Fuzz/corpus/"$target"/* "$corpus/"
+    rc=0
+    env "${sanitizer_env[@]}" "$dir/bin/$target" -max_total_time="$time" \
+      -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+      "$corpus" || rc=$?
+    rm -rf "$corpus"
+    if [ "$rc" -ne 0 ]; then
+      echo "== $target failed (exit $rc); the input is in $artifacts" >&2
+      return "$rc"
+    fi
+  done
 }
 
 case "${1:-}" in
