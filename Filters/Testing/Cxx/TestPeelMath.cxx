@@ -35,6 +35,11 @@ int TestPeelMath(int, char*[])
     "angle 30");
   const auto tiny = AngleFromDegrees<double>(1e-6);
   Check(tiny.Sin > 0.0 && tiny.Cos < 1.0 + 1e-16, "angle 1e-6 is not snapped");
+  // A huge multiple of 90 degrees (found by PeelMathFuzz: the quadrant used
+  // to overflow a long long) is still a quadrant; an infinite angle is NaN.
+  const auto huge = AngleFromDegrees<double>(9e300);
+  Check(std::abs(huge.Cos) + std::abs(huge.Sin) == 1.0, "9e300 degrees: an exact quadrant");
+  Check(std::isnan(AngleFromDegrees<double>(INFINITY).Cos), "an infinite angle is NaN");
 
   // R_phi lifts the flap: at 90 degrees +x goes to +z, +z goes to -x.
   Check(Near(RotateAboutHinge(glm::dvec3(1, 0, 0), a90), glm::dvec3(0, 0, 1), 0.0),
@@ -91,5 +96,20 @@ int TestPeelMath(int, char*[])
   Check(sf.Area == sd.Area && glm::length(glm::dvec3(sf.Displacement) - sd.Displacement) < 1e-6,
     "float matches double");
 
+  // The view-dependent frame (found by PeelMathFuzz): a very long previous
+  // x axis used to overflow and give x = 0; a view close to the normal left
+  // x off perpendicular to n.
+  {
+    const glm::dvec3 n(0.0, -828.0, 0.0);
+    glm::dvec3 x(0.0);
+    ViewDependentFrame(glm::dvec3(0.0), n, 1.0, glm::dvec3(1.0), glm::dvec3(0, 1, 0),
+      glm::dvec3(0.0, 1e300, -2.0), &x);
+    Check(std::abs(glm::length(x) - 1.0) < 1e-12 && std::abs(x.y) < 1e-12,
+      "a long previous axis: a unit x perpendicular to n");
+    const glm::dvec3 z = glm::normalize(glm::dvec3(0.3, 0.2, 0.9));
+    const glm::dvec3 view = 1e6 * z + glm::dvec3(2e-6, 0.0, 0.0);
+    ViewDependentFrame(glm::dvec3(0.0), z, 1.0, glm::dvec3(1.0), view, glm::dvec3(0.0), &x);
+    Check(std::abs(glm::dot(x, z)) < 1e-12, "a view close to the normal: x perpendicular to n");
+  }
   return peeltest::Result();
 }

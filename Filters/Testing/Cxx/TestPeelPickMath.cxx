@@ -38,6 +38,10 @@ int TestPeelPickMath(int, char*[])
   // Degenerate input: no hit, no endless loop.
   Check(!FirstHit(a, b, 0.0, 1.0, 0.0, 0.25, ramp).Hit, "zero step");
   Check(!FirstHit(a, b, 0.0, 1.0, -1.0, 0.25, ramp).Hit, "negative step");
+  // An infinite step samples the interval's ends (it gave NaN before
+  // PeelMathFuzz found it).
+  hit = FirstHit(a, b, 0.0, 1.0, INFINITY, 0.25, ramp);
+  Check(hit.Hit && hit.T >= 0.0 && hit.T <= 1.0, "infinite step: a finite hit in [t0, t1]");
   Check(!FirstHit(a, b, 1.0, 0.0, 0.1, 0.25, ramp).Hit, "empty interval");
   Check(!FirstHit(a, b, 0.0, std::nan(""), 0.1, 0.25, ramp).Hit, "NaN interval");
   // A tiny step is coarsened to maxSamples steps that still reach t1.
