@@ -7,6 +7,8 @@
 // may crash, hang or trip a sanitizer: bad input must end in vtkErrorMacro.
 // The outputs are checked too (the template's regions and displacements, the
 // deformed volume's size and the values it may hold).
+#include "PeelFuzzCheck.h"
+
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -33,17 +35,6 @@
 
 namespace
 {
-// A failed property: reported like a crash so that libFuzzer keeps the input.
-#define PEEL_FUZZ_CHECK(cond)                                                                      \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::fprintf(stderr, "PeelFuzz: check failed: %s (line %d)\n", #cond, __LINE__);             \
-      std::abort();                                                                                \
-    }                                                                                              \
-  } while (false)
-
 // Special doubles that bad input is made of.
 double SpecialDouble(FuzzedDataProvider& in)
 {

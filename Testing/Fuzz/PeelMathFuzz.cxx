@@ -10,6 +10,8 @@
 //  - R^-1 R u = u, regions are 0 to 3, D = R^-1 u - u;
 //  - a usable matrix has a finite inverse;
 //  - a first hit lies in [t0, t1] and, on a linear ramp, where it crosses.
+#include "PeelFuzzCheck.h"
+
 #include "vtkPeelMath.h"
 #include "vtkPeelPickMath.h"
 
@@ -22,16 +24,6 @@
 
 namespace
 {
-#define PEEL_MATH_CHECK(cond)                                                                      \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::fprintf(stderr, "PeelMathFuzz: check failed: %s (line %d)\n", #cond, __LINE__);         \
-      std::abort();                                                                                \
-    }                                                                                              \
-  } while (false)
-
 // A double in [-range, range]; one time in eight a special value.
 double Value(FuzzedDataProvider& in, double range)
 {
@@ -81,24 +73,24 @@ void FuzzFrame(FuzzedDataProvider& in)
   }
   const glm::dvec3 z = glm::normalize(n);
   v = glm::normalize(v);
-  PEEL_MATH_CHECK(Finite(x));
-  PEEL_MATH_CHECK(std::abs(glm::length(x) - 1.0) < 1e-9);
-  PEEL_MATH_CHECK(std::abs(glm::dot(x, z)) < 1e-9);
+  PEEL_FUZZ_CHECK(Finite(x));
+  PEEL_FUZZ_CHECK(std::abs(glm::length(x) - 1.0) < 1e-9);
+  PEEL_FUZZ_CHECK(std::abs(glm::dot(x, z)) < 1e-9);
   for (int c = 0; c < 4; ++c)
   {
     for (int r = 0; r < 4; ++r)
     {
-      PEEL_MATH_CHECK(std::isfinite(m[c][r]));
+      PEEL_FUZZ_CHECK(std::isfinite(m[c][r]));
     }
   }
   // x is turned toward the viewer wherever the view is not along n.
   const glm::dvec3 t = v - glm::dot(v, z) * z;
   if (glm::length(t) > 1e-5)
   {
-    PEEL_MATH_CHECK(glm::dot(x, t) > 0.0);
+    PEEL_FUZZ_CHECK(glm::dot(x, t) > 0.0);
   }
   const glm::dvec3 y = glm::cross(z, x);
-  PEEL_MATH_CHECK(std::abs(glm::length(y) - 1.0) < 1e-9);
+  PEEL_FUZZ_CHECK(std::abs(glm::length(y) - 1.0) < 1e-9);
 }
 
 void FuzzTemplate(FuzzedDataProvider& in)
@@ -108,18 +100,18 @@ void FuzzTemplate(FuzzedDataProvider& in)
   const glm::dvec3 u = Vector(in, 2.0);
   const bool thesis = in.ConsumeBool();
   const auto sample = vtkPeelMath::EvaluateRigidPeel(u, angle, thesis);
-  PEEL_MATH_CHECK(sample.Area >= 0 && sample.Area <= 3);
-  PEEL_MATH_CHECK(!thesis || sample.Area != vtkPeelMath::FlapOver);
+  PEEL_FUZZ_CHECK(sample.Area >= 0 && sample.Area <= 3);
+  PEEL_FUZZ_CHECK(!thesis || sample.Area != vtkPeelMath::FlapOver);
   if (!Finite(u) || !std::isfinite(degrees))
   {
     return;
   }
-  PEEL_MATH_CHECK(std::isfinite(angle.Cos) && std::isfinite(angle.Sin));
+  PEEL_FUZZ_CHECK(std::isfinite(angle.Cos) && std::isfinite(angle.Sin));
   const glm::dvec3 back =
     vtkPeelMath::InverseRotateAboutHinge(vtkPeelMath::RotateAboutHinge(u, angle), angle);
-  PEEL_MATH_CHECK(glm::length(back - u) <= 1e-12 * (1.0 + glm::length(u)));
+  PEEL_FUZZ_CHECK(glm::length(back - u) <= 1e-12 * (1.0 + glm::length(u)));
   const glm::dvec3 s = vtkPeelMath::InverseRotateAboutHinge(u, angle);
-  PEEL_MATH_CHECK(glm::length(u + sample.Displacement - s) <= 1e-12 * (1.0 + glm::length(u)));
+  PEEL_FUZZ_CHECK(glm::length(u + sample.Displacement - s) <= 1e-12 * (1.0 + glm::length(u)));
 }
 
 void FuzzMatrix(FuzzedDataProvider& in)
@@ -137,7 +129,7 @@ void FuzzMatrix(FuzzedDataProvider& in)
   {
     return;
   }
-  PEEL_MATH_CHECK(vtkPeelMath::IsAffine(m));
+  PEEL_FUZZ_CHECK(vtkPeelMath::IsAffine(m));
   const glm::dmat4 inverse = glm::inverse(m);
   const auto angle = vtkPeelMath::AngleFromDegrees<double>(Value(in, 180.0));
   const glm::dmat4 motion = vtkPeelMath::FlapMotion(m, angle);
@@ -159,8 +151,8 @@ void FuzzMatrix(FuzzedDataProvider& in)
   {
     for (int r = 0; r < 4; ++r)
     {
-      PEEL_MATH_CHECK(std::isfinite(inverse[c][r]));
-      PEEL_MATH_CHECK(!std::isfinite(angle.Cos) || std::isfinite(motion[c][r]));
+      PEEL_FUZZ_CHECK(std::isfinite(inverse[c][r]));
+      PEEL_FUZZ_CHECK(!std::isfinite(angle.Cos) || std::isfinite(motion[c][r]));
     }
   }
 }
@@ -188,14 +180,14 @@ void FuzzPick(FuzzedDataProvider& in)
   {
     return;
   }
-  PEEL_MATH_CHECK(std::isfinite(hit.T));
-  PEEL_MATH_CHECK(hit.T >= t0 - 1e-12 * (1.0 + std::abs(t0)));
-  PEEL_MATH_CHECK(hit.T <= t1 + 1e-12 * (1.0 + std::abs(t1)));
+  PEEL_FUZZ_CHECK(std::isfinite(hit.T));
+  PEEL_FUZZ_CHECK(hit.T >= t0 - 1e-12 * (1.0 + std::abs(t0)));
+  PEEL_FUZZ_CHECK(hit.T <= t1 + 1e-12 * (1.0 + std::abs(t1)));
   glm::dvec3 normal(0.0);
   const glm::dvec3 h(Value(in, 1.0), Value(in, 1.0), Value(in, 1.0));
   if (vtkPeelMath::OutwardNormal(a + hit.T * d, h, opacity, normal))
   {
-    PEEL_MATH_CHECK(Finite(normal) && std::abs(glm::length(normal) - 1.0) < 1e-9);
+    PEEL_FUZZ_CHECK(Finite(normal) && std::abs(glm::length(normal) - 1.0) < 1e-9);
   }
 }
 }
