@@ -165,7 +165,14 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
   const glm::dvec3 z = glm::normalize(normal);
   // Below this |t| the view is taken to run along the normal.
   const double parallelTolerance = 1e-6;
-  glm::dvec3 t = viewVector - glm::dot(viewVector, z) * z;
+  // The view as a unit vector, so that the tolerance below does not depend
+  // on the length the caller passes (scaled first: no square overflows).
+  const double viewScale =
+    std::max(std::abs(viewVector.x), std::max(std::abs(viewVector.y), std::abs(viewVector.z)));
+  const glm::dvec3 view = (viewScale > 0.0 && std::isfinite(viewScale))
+    ? glm::normalize(viewVector / viewScale)
+    : viewVector;
+  glm::dvec3 t = view - glm::dot(view, z) * z;
   if (!(glm::length(t) > parallelTolerance))
   {
     // The previous axis scaled by its largest component, so that no square

@@ -110,6 +110,11 @@ int TestPeelMath(int, char*[])
     const glm::dvec3 view = 1e6 * z + glm::dvec3(2e-6, 0.0, 0.0);
     ViewDependentFrame(glm::dvec3(0.0), z, 1.0, glm::dvec3(1.0), view, glm::dvec3(0.0), &x);
     Check(std::abs(glm::dot(x, z)) < 1e-12, "a view close to the normal: x perpendicular to n");
+    // A short view vector 1.3e-5 rad off the normal: the tolerance applies
+    // to the unit view, so x still turns toward the viewer.
+    ViewDependentFrame(glm::dvec3(0.0), glm::dvec3(0, 0, 39.0), 1.0, glm::dvec3(1.0),
+      glm::dvec3(0.0, 1e-7, 0.00784314), glm::dvec3(-1, 0, 0), &x);
+    Check(x.y > 0.999, "a short view vector: x toward the viewer, not the previous axis");
   }
   return peeltest::Result();
 }
