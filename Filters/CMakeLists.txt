@@ -2,6 +2,7 @@ set(classes
   vtkPeel
   vtkPeelDeformFilter
   vtkPeelPhantomSource
+  vtkPeelFeatureField
   vtkPeelTemplateSource)
 
 vtk_module_add_module(PeelAway::Filters

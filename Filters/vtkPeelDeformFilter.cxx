@@ -8,6 +8,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
@@ -15,9 +16,11 @@
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkPeelDeformFilter);
@@ -28,6 +31,7 @@ namespace
 {
 using vtkPeelMatrix::ToGlm;
 using VolumeInterpolator = vtkPeelImageInterpolator::Interpolator<std::vector<double>>;
+using vtkPeelImageInterpolator::FeatureDistance;
 
 struct OutputWorker
 {
@@ -44,6 +48,7 @@ struct OutputWorker
   glm::dvec3 Spacing;
   float* Out;
   int Extent[6];
+  const FeatureDistance* Feature = nullptr;
 
   void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
   {
@@ -59,7 +64,13 @@ struct OutputWorker
       {
         const glm::dvec3 p = this->Origin + glm::dvec3(i, j, k) * this->Spacing;
         double value = this->EmptyValue;
-        if (this->HasPeel)
+        if (this->HasPeel && this->Feature)
+        {
+          value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
+            this->Grid, this->EmptyValue, *this->Volume, visible, nullptr, this->SmoothRegions,
+            this->ThesisRegions, *this->Feature);
+        }
+        else if (this->HasPeel)
         {
           value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
             this->Grid, this->EmptyValue, *this->Volume, visible, nullptr, this->SmoothRegions,
@@ -84,6 +95,8 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , Subdivision(1)
   , SmoothRegions(true)
   , MaximumNumberOfPoints(vtkIdType(1) << 28)
+  , Alignment(Axis)
+  , FeatureField(vtkPeelFeatureField::New())
 {
 }
 
@@ -92,6 +105,45 @@ vtkPeelDeformFilter::~vtkPeelDeformFilter()
 {
   this->SetPeel(nullptr);
   this->SetScalarOpacity(nullptr);
+  this->FeatureField->Delete();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPeelDeformFilter::GetAlignmentAsString()
+{
+  return this->Alignment == Feature ? "Feature" : "Axis";
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetFeatureMask(vtkImageData* mask)
+{
+  if (mask != this->FeatureField->GetMask())
+  {
+    this->FeatureField->SetMask(mask);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkPeelDeformFilter::GetFeatureMask()
+{
+  return this->FeatureField->GetMask();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetFeatureLabel(int label)
+{
+  if (label != this->FeatureField->GetLabel())
+  {
+    this->FeatureField->SetLabel(label);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::GetFeatureLabel()
+{
+  return this->FeatureField->GetLabel();
 }
 
 //------------------------------------------------------------------------------
@@ -105,6 +157,10 @@ vtkMTimeType vtkPeelDeformFilter::GetMTime()
   if (this->ScalarOpacity)
   {
     t = std::max(t, this->ScalarOpacity->GetMTime());
+  }
+  if (this->Alignment == Feature)
+  {
+    t = std::max(t, this->FeatureField->GetMTime());
   }
   return t;
 }
@@ -258,6 +314,21 @@ int vtkPeelDeformFilter::RequestData(
     return 0;
   }
 
+  FeatureDistance feature;
+  if (this->Alignment == Feature)
+  {
+    const std::string problem = this->FeatureField->Check(input);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("Cannot align the peel with the feature: " << problem << ".");
+      return 0;
+    }
+    vtkImageData* field = this->FeatureField->GetField();
+    feature.Field.SetGeometry(field);
+    feature.Field.Data.Values =
+      vtkUnsignedCharArray::FastDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
+  }
+
   VolumeInterpolator volume;
   volume.SetGeometry(input);
   double origin[3], spacing[3];
@@ -301,6 +372,7 @@ int vtkPeelDeformFilter::RequestData(
   worker.Out = values->GetPointer(0);
   std::copy(extent, extent + 6, worker.Extent);
   worker.HasPeel = false;
+  worker.Feature = this->Alignment == Feature ? &feature : nullptr;
   vtkImageData* templ = nullptr;
   if (this->Peel)
   {
@@ -347,4 +419,7 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Subdivision: " << this->Subdivision << "\n";
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
   os << indent << "MaximumNumberOfPoints: " << this->MaximumNumberOfPoints << "\n";
+  os << indent << "Alignment: " << this->GetAlignmentAsString() << "\n";
+  os << indent << "FeatureField:\n";
+  this->FeatureField->PrintSelf(os, indent.GetNextIndent());
 }

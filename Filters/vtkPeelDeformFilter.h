@@ -22,7 +22,7 @@
  * ParaView and distributed rendering. It is threaded with vtkSMPTools.
  *
  * @sa
- * vtkPeel vtkPeelVolumeMapper vtkPeelTemplateSource
+ * vtkPeel vtkPeelVolumeMapper vtkPeelTemplateSource vtkPeelFeatureField
  */
 
 #ifndef vtkPeelDeformFilter_h
@@ -32,6 +32,7 @@
 #include "vtkImageAlgorithm.h"
 
 class vtkPeel;
+class vtkPeelFeatureField;
 class vtkPiecewiseFunction;
 
 class PEELAWAYFILTERS_EXPORT vtkPeelDeformFilter : public vtkImageAlgorithm
@@ -102,7 +103,43 @@ public:
   vtkGetMacro(MaximumNumberOfPoints, vtkIdType);
   ///@}
 
-  /// The modification time includes the peel, its matrix and the opacity.
+  enum AlignmentModes
+  {
+    Axis = 0,
+    Feature = 1
+  };
+
+  ///@{
+  /**
+   * How the peel meets the feature of interest. Axis (the default): the
+   * template's regions alone decide. Feature: the peel is aligned with the
+   * feature (thesis Eq. 3.5, as vtkPeelVolumeMapper's): points inside the
+   * feature are never displaced, and displaced points whose source lies in
+   * it are empty, so the cut follows the feature's surface. Needs a usable
+   * feature mask; otherwise RequestData fails with an error that names the
+   * problem.
+   */
+  vtkSetClampMacro(Alignment, int, Axis, Feature);
+  vtkGetMacro(Alignment, int);
+  void SetAlignmentToAxis() { this->SetAlignment(Axis); }
+  void SetAlignmentToFeature() { this->SetAlignment(Feature); }
+  const char* GetAlignmentAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The feature of interest for Feature alignment: a label image on the
+   * input's grid (see vtkPeelFeatureField) and its label (default 1). The
+   * mask is never modified.
+   */
+  void SetFeatureMask(vtkImageData* mask);
+  vtkImageData* GetFeatureMask();
+  void SetFeatureLabel(int label);
+  int GetFeatureLabel();
+  ///@}
+
+  /// The modification time includes the peel, its matrix, the opacity and
+  /// the feature mask.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -119,6 +156,8 @@ protected:
   int Subdivision;
   bool SmoothRegions;
   vtkIdType MaximumNumberOfPoints;
+  int Alignment;
+  vtkPeelFeatureField* FeatureField;
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

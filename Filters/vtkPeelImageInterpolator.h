@@ -36,6 +36,13 @@ struct ArrayComponent
   }
 };
 
+/// The signed distance that vtkPeelFeatureField's encoded field stores.
+struct EncodedDistance
+{
+  const unsigned char* Values = nullptr;
+  double operator[](std::size_t id) const { return this->Values[id] / 16.0 - 8.0; }
+};
+
 template <typename Values>
 struct Interpolator
 {
@@ -102,6 +109,21 @@ struct Interpolator
     }
     value = sum;
     return true;
+  }
+};
+
+/**
+ * The signed distance (voxels, negative inside) of a data point to a
+ * feature of interest, from vtkPeelFeatureField's field: trilinear, as the
+ * shader's texture; points outside the field lie outside the feature.
+ */
+struct FeatureDistance
+{
+  Interpolator<EncodedDistance> Field;
+  double operator()(const glm::dvec3& p) const
+  {
+    double s;
+    return this->Field(p, s) ? s : 1.0;
   }
 };
 

@@ -29,6 +29,7 @@
 #include <glm/glm.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 namespace vtkPeelMath
 {
@@ -330,19 +331,49 @@ inline void FetchTemplate(
   region = static_cast<int>(at(nearest.x, nearest.y, nearest.z)[3] + 0.5f);
 }
 
+/// No feature of interest: every point lies outside it.
+struct NoFeature
+{
+  double operator()(const glm::dvec3&) const { return 1.0; }
+};
+
+/**
+ * Feature-aligned peeling (thesis Eq. 3.5): the region of a point in the
+ * box once the feature is taken into account. insideHere and insideSource
+ * say whether the point and its source lie in the feature. The feature is
+ * never displaced (region 0); displaced material whose source lies in the
+ * feature is empty (region 2; over untouched material, region 3, what lies
+ * below shows: region 0).
+ */
+inline int FeatureAlignedRegion(int region, bool insideHere, bool insideSource)
+{
+  const bool moved = region == Flap || region == FlapOver;
+  if (insideHere)
+  {
+    return Untouched;
+  }
+  if (moved && insideSource)
+  {
+    return region == FlapOver ? Untouched : Vacated;
+  }
+  return region;
+}
+
 /**
  * The template-aware sampling function f'(p) of DESIGN.md §3.3, on the CPU.
  * volume(p) returns f at data point p and whether p is inside the volume;
  * visible(value) says whether the transfer function gives value opacity
  * (region 3). Empty samples return emptyValue and set *source to Empty.
  * With smoothRegions the region comes from the region tests on (u', u' + D)
- * instead of the nearest grid point.
+ * instead of the nearest grid point. feature(q), if given, is the signed
+ * distance of data point q to a feature of interest (negative inside): the
+ * peel is then aligned with the feature (FeatureAlignedRegion).
  */
-template <typename VolumeFetch, typename Visible>
+template <typename VolumeFetch, typename Visible, typename Feature = NoFeature>
 double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
   const glm::dmat4& templateToData, const TemplateGrid& grid, double emptyValue,
   const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr,
-  bool smoothRegions = false, bool thesisRegions = false)
+  bool smoothRegions = false, bool thesisRegions = false, const Feature& feature = Feature())
 {
   SampleSource kind = SampleSource::Direct;
   double value = emptyValue;
@@ -377,6 +408,12 @@ double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
       {
         region = Flap;
       }
+    }
+    // feature(q): signed distance to the feature's surface, negative inside.
+    if (!std::is_same<Feature, NoFeature>::value)
+    {
+      const glm::dvec3 from = glm::dvec3(templateToData * glm::dvec4(u + displacement, 1.0));
+      region = FeatureAlignedRegion(region, feature(p) < 0.0, feature(from) < 0.0);
     }
     rule = SourceForRegion(region);
   }

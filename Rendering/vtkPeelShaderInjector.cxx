@@ -40,6 +40,12 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
     names.emplace_back("in_peelTransferFunction");
     names.emplace_back("in_peelOpacityUnitDistance");
   }
+  if (c.Feature)
+  {
+    names.emplace_back("in_peelFeature");
+    names.emplace_back("in_peelTexToFeature");
+    names.emplace_back("in_peelFeatureReach");
+  }
   return names;
 }
 
@@ -65,6 +71,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   else if (c.SmoothRegions)
   {
     defines += "#define PEEL_SMOOTH_REGIONS\n";
+  }
+  if (c.Feature)
+  {
+    defines += "#define PEEL_FEATURE\n";
   }
 
   std::vector<Replacement> r;
@@ -117,6 +127,11 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     r.push_back({ "uniform int in_peelTransferFunction;", false,
       "uniform sampler2D in_peelTransferFunction;", false });
   }
+  if (c.Feature)
+  {
+    r.push_back(
+      { "uniform int in_peelFeature;", false, "uniform sampler3D in_peelFeature;", false });
+  }
   return r;
 }
 
@@ -138,7 +153,8 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
   {
     // Declared now with a neutral value; the mapper sets the real values
     // before every render.
-    if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex")
+    if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex" ||
+      name == "in_peelTexToFeature")
     {
       float identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
       uniforms->SetUniformMatrix4x4(name.c_str(), identity);
@@ -153,7 +169,13 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
       const float zero[3] = { 0.f, 0.f, 0.f };
       uniforms->SetUniform3f(name.c_str(), zero);
     }
-    else if (name == "in_peelTemplate" || name == "in_peelTransferFunction")
+    else if (name == "in_peelFeatureReach")
+    {
+      const float zero[2] = { 0.f, 0.f };
+      uniforms->SetUniform2f(name.c_str(), zero);
+    }
+    else if (name == "in_peelTemplate" || name == "in_peelTransferFunction" ||
+      name == "in_peelFeature")
     {
       uniforms->SetUniformi(name.c_str(), 0);
     }
@@ -203,4 +225,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shade: " << this->Current.Shade << "\n";
   os << indent << "Analytic: " << this->Current.Analytic << "\n";
   os << indent << "SmoothRegions: " << this->Current.SmoothRegions << "\n";
+  os << indent << "Feature: " << this->Current.Feature << "\n";
 }

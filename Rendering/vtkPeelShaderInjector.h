@@ -41,11 +41,12 @@ public:
     bool Shade = false;
     bool Analytic = false;
     bool SmoothRegions = false;
+    bool Feature = false;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
         this->Shade == o.Shade && this->Analytic == o.Analytic &&
-        this->SmoothRegions == o.SmoothRegions;
+        this->SmoothRegions == o.SmoothRegions && this->Feature == o.Feature;
     }
   };
 

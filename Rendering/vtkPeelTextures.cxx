@@ -8,6 +8,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTextureObject.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <vector>
@@ -114,6 +115,45 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
 }
 
 //------------------------------------------------------------------------------
+bool vtkPeelTextures::UpdateFeature(vtkOpenGLRenderWindow* window, vtkImageData* field)
+{
+  auto* values =
+    field ? vtkUnsignedCharArray::SafeDownCast(field->GetPointData()->GetScalars()) : nullptr;
+  if (!values || values->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The feature field must have unsigned char point scalars.");
+    return false;
+  }
+  if (this->Feature && this->Feature->GetContext() != window)
+  {
+    this->Feature->ReleaseGraphicsResources(this->Feature->GetContext());
+    this->Feature = nullptr;
+  }
+  if (this->Feature && this->UploadedFeature == field &&
+    this->UploadedFeatureTime >= field->GetMTime())
+  {
+    return true;
+  }
+  int dims[3];
+  field->GetDimensions(dims);
+  if (!this->Feature)
+  {
+    this->Feature = MakeTexture(window);
+  }
+  if (!this->Feature->Create3DFromRaw(
+        dims[0], dims[1], dims[2], 1, VTK_UNSIGNED_CHAR, values->GetPointer(0)))
+  {
+    vtkErrorMacro("Could not create the 3D texture of the feature mask ("
+      << dims[0] << "x" << dims[1] << "x" << dims[2] << ").");
+    this->Feature = nullptr;
+    return false;
+  }
+  this->UploadedFeature = field;
+  this->UploadedFeatureTime = field->GetMTime();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPeelTextures::UpdateTransferFunction(vtkOpenGLRenderWindow* window,
   vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, const double range[2])
 {
@@ -172,6 +212,13 @@ void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
     this->TransferFunction->ReleaseGraphicsResources(window);
     this->TransferFunction = nullptr;
   }
+  if (this->Feature)
+  {
+    this->Feature->ReleaseGraphicsResources(window);
+    this->Feature = nullptr;
+  }
+  this->UploadedFeature = nullptr;
+  this->UploadedFeatureTime = 0;
   this->UploadedTemplate = nullptr;
   this->UploadedTemplateTime = 0;
   if (this->FailedWindow == window)
@@ -187,5 +234,6 @@ void vtkPeelTextures::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Template: " << this->Template.Get() << "\n";
   os << indent << "TransferFunction: " << this->TransferFunction.Get() << "\n";
+  os << indent << "Feature: " << this->Feature.Get() << "\n";
   os << indent << "NumberOfTemplateUploads: " << this->NumberOfTemplateUploads << "\n";
 }

@@ -1,12 +1,14 @@
 /**
  * @class   vtkPeelTextures
- * @brief   the GPU textures of a peel: template and peel transfer function
+ * @brief   the GPU textures of a peel: template, peel transfer function, feature
  *
  * vtkPeelTextures owns the 3D texture that holds a peel template (RGBA32F:
  * displacement and region, linear filtering for D; the shader reads the
  * region with texelFetch, so it is never blended) and the 2D table of the
  * separate transfer function for peeled material (colour and unit-distance
- * opacity over the volume's scalar range). Each is uploaded only when its
+ * opacity over the volume's scalar range), and the feature of interest's
+ * signed distance field (R8, linear filtering: vtkPeelFeatureField's
+ * encoding). Each is uploaded only when its
  * source changed, so animating the angle costs one template upload per
  * frame and nothing else.
  *
@@ -52,7 +54,14 @@ public:
   bool UpdateTransferFunction(vtkOpenGLRenderWindow* window, vtkColorTransferFunction* color,
     vtkPiecewiseFunction* opacity, const double range[2]);
 
+  /**
+   * Uploads a vtkPeelFeatureField's field (unsigned char point scalars) if
+   * it changed. Returns false, with an error, if it cannot be used.
+   */
+  bool UpdateFeature(vtkOpenGLRenderWindow* window, vtkImageData* field);
+
   vtkTextureObject* GetTemplateTexture() { return this->Template; }
+  vtkTextureObject* GetFeatureTexture() { return this->Feature; }
   vtkTextureObject* GetTransferFunctionTexture() { return this->TransferFunction; }
 
   /// How many times a template was uploaded (for tests and benchmarks).
@@ -70,6 +79,9 @@ private:
 
   vtkSmartPointer<vtkTextureObject> Template;
   vtkSmartPointer<vtkTextureObject> TransferFunction;
+  vtkSmartPointer<vtkTextureObject> Feature;
+  vtkImageData* UploadedFeature = nullptr; // identity only, never dereferenced
+  vtkMTimeType UploadedFeatureTime = 0;
   vtkImageData* UploadedTemplate = nullptr; // identity only, never dereferenced
   vtkMTimeType UploadedTemplateTime = 0;
   vtkImageData* RefusedTemplate = nullptr; // identity only, never dereferenced

@@ -120,6 +120,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , EmptyValue(std::nan(""))
   , SamplingMode(Template)
   , SmoothRegions(true)
+  , Alignment(Axis)
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , OriginalGeometry{}
@@ -127,6 +128,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , ShaderUpdated(false)
   , Partitioned(false)
   , TemplateActive(false)
+  , FeatureActive(false)
 {
   // The ray caster fires UpdateShaderEvent on every render that reuses its
   // shader, and not on the render that builds it: that counts the builds.
@@ -159,6 +161,67 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
 const char* vtkPeelVolumeMapper::GetSamplingModeAsString()
 {
   return this->SamplingMode == Analytic ? "Analytic" : "Template";
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPeelVolumeMapper::GetAlignmentAsString()
+{
+  return this->Alignment == Feature ? "Feature" : "Axis";
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetFeatureMask(vtkImageData* mask)
+{
+  // Not this->Modified(): the ray caster rebuilds its shader whenever the
+  // mapper is modified, and a new mask or label only needs a texture upload
+  // (the field's own modification time triggers it).
+  this->FeatureField->SetMask(mask);
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkPeelVolumeMapper::GetFeatureMask()
+{
+  return this->FeatureField->GetMask();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetFeatureLabel(int label)
+{
+  // Not this->Modified(), as for the mask.
+  this->FeatureField->SetLabel(label);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelVolumeMapper::GetFeatureLabel()
+{
+  return this->FeatureField->GetLabel();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeMapper::UseFeature(vtkOpenGLRenderWindow* window)
+{
+  if (this->Alignment != Feature)
+  {
+    this->FeatureProblem.clear();
+    return false;
+  }
+  std::string problem = this->FeatureField->Check(vtkImageData::SafeDownCast(this->GetInput()));
+  if (problem.empty() && !this->Textures->UpdateFeature(window, this->FeatureField->GetField()))
+  {
+    problem = "its texture could not be created";
+  }
+  if (!problem.empty())
+  {
+    if (problem != this->FeatureProblem)
+    {
+      vtkErrorMacro(
+        "Rendering the peel axis-aligned, not aligned with the feature: " << problem << ".");
+      this->FeatureProblem = problem;
+    }
+    return false;
+  }
+  this->FeatureProblem.clear();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -358,6 +421,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   configuration.Shade = vol->GetProperty()->GetShade(0) != 0;
   configuration.SeparateTransferFunction =
     this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
+  configuration.Feature = this->UseFeature(window);
   const double range[2] = { texture->ScalarRange[0][0], texture->ScalarRange[0][1] };
   if (configuration.SeparateTransferFunction)
   {
@@ -419,7 +483,7 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
   SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
   uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
-  this->SetGradientUniforms(uniforms, dataToTemplate);
+  this->SetGradientUniforms(uniforms, dataToTemplate, configuration.Feature);
   uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
 
@@ -442,6 +506,29 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     uniforms->SetUniformi("in_peelTransferFunction", transfer->GetTextureUnit());
     uniforms->SetUniformf("in_peelOpacityUnitDistance",
       static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
+  }
+  if (configuration.Feature)
+  {
+    // Volume texture coordinates -> the mask's point index -> the feature
+    // texture's coordinates (point-centred texels: (i + 0.5) / n).
+    vtkImageData* mask = this->FeatureField->GetMask();
+    int dims[3];
+    mask->GetDimensions(dims);
+    vtkNew<vtkMatrix4x4> indexToTex;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      indexToTex->SetElement(axis, axis, 1.0 / dims[axis]);
+      indexToTex->SetElement(axis, 3, 0.5 / dims[axis]);
+    }
+    vtkNew<vtkMatrix4x4> dataToFeature;
+    vtkMatrix4x4::Multiply4x4(indexToTex, mask->GetPhysicalToIndexMatrix(), dataToFeature);
+    vtkNew<vtkMatrix4x4> texToFeature;
+    vtkMatrix4x4::Multiply4x4(dataToFeature, texToData, texToFeature);
+    SetMatrixUniform(uniforms, "in_peelTexToFeature", texToFeature);
+    vtkTextureObject* feature = this->Textures->GetFeatureTexture();
+    feature->Activate();
+    uniforms->SetUniformi("in_peelFeature", feature->GetTextureUnit());
+    this->FeatureActive = true;
   }
   if (this->LastWarning == "matrix" || this->LastWarning == "float")
   {
@@ -529,7 +616,8 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate)
+void vtkPeelVolumeMapper::SetGradientUniforms(
+  vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate, bool feature)
 {
   // How far (template units, max norm) the gradient's fetches reach: one
   // voxel along each axis, plus, with the binary template, half a template
@@ -599,6 +687,29 @@ void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x
   }
   uniforms->SetUniformMatrix3x3("in_peelInverseRotation", rotation);
   uniforms->SetUniformMatrix3x3("in_peelGradientTransform", transform);
+
+  if (feature)
+  {
+    // How far the feature's signed distance (voxels; it changes by at most
+    // one per voxel step along an axis) can change between a sample and the
+    // gradient's neighbours: one voxel at the sample; at its source, the L1
+    // norm (in voxels) of a voxel step carried through the source map.
+    // Beyond these (plus the 8-bit filtering's rounding) the neighbours lie
+    // on the sample's side of the feature's surface and the fast gradient
+    // holds.
+    double source = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      double l1 = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        l1 += std::abs(jacobian[k][i] * spacing[i] / spacing[k]);
+      }
+      source = std::max(source, l1);
+    }
+    const float reach[2] = { 1.05f, static_cast<float>(std::min(source + 0.05, 1e6)) };
+    uniforms->SetUniform2f("in_peelFeatureReach", reach);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -660,6 +771,11 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->Textures->GetTemplateTexture()->Deactivate();
     this->TemplateActive = false;
   }
+  if (this->FeatureActive)
+  {
+    this->Textures->GetFeatureTexture()->Deactivate();
+    this->FeatureActive = false;
+  }
   if (peel)
   {
     if (this->Textures->GetTransferFunctionTexture() &&
@@ -688,5 +804,8 @@ void vtkPeelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "SamplingMode: " << this->GetSamplingModeAsString() << "\n";
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
+  os << indent << "Alignment: " << this->GetAlignmentAsString() << "\n";
+  os << indent << "FeatureField:\n";
+  this->FeatureField->PrintSelf(os, indent.GetNextIndent());
   os << indent << "NumberOfShaderBuilds: " << this->NumberOfShaderBuilds << "\n";
 }

@@ -21,7 +21,8 @@
  * Other inputs render without the peel, with a warning.
  *
  * @sa
- * vtkPeel vtkPeelDeformFilter vtkOpenGLGPUVolumeRayCastMapper
+ * vtkPeel vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement
+ * vtkOpenGLGPUVolumeRayCastMapper
  */
 
 #ifndef vtkPeelVolumeMapper_h
@@ -30,13 +31,17 @@
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkNew.h"                  // For vtkNew
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
-#include "vtkVolumeTexture.h" // For vtkVolumeTexture::VolumeBlock
+#include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>
+#include "vtkVolumeTexture.h"    // For vtkVolumeTexture::VolumeBlock
+
+#include <string> // For std::string
 
 class vtkColorTransferFunction;
 class vtkPeel;
 class vtkPeelShaderInjector;
 class vtkPeelTextures;
 class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkProp3D;
 class vtkUniforms;
@@ -115,6 +120,44 @@ public:
   vtkBooleanMacro(SmoothRegions, bool);
   ///@}
 
+  enum AlignmentModes
+  {
+    Axis = 0,
+    Feature = 1
+  };
+
+  ///@{
+  /**
+   * How the peel meets the feature of interest. Axis (the default): the
+   * template's regions alone decide. Feature: the peel is aligned with the
+   * feature mask's feature (thesis Eq. 3.5, DESIGN.md §3.3): samples inside
+   * the feature are never displaced, and displaced samples whose source lies
+   * in it are empty, so the cut follows the feature's surface (between
+   * voxels: see vtkPeelFeatureField). Needs a usable feature mask; without
+   * one the peel renders axis-aligned, with an error that names the
+   * problem. Changing it rebuilds the shader once.
+   */
+  vtkSetClampMacro(Alignment, int, Axis, Feature);
+  vtkGetMacro(Alignment, int);
+  void SetAlignmentToAxis() { this->SetAlignment(Axis); }
+  void SetAlignmentToFeature() { this->SetAlignment(Feature); }
+  const char* GetAlignmentAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The feature of interest for Feature alignment: a label image on the
+   * input's grid (single-component integer scalars; same dimensions,
+   * origin, spacing and direction) and the feature's label (default 1).
+   * The mask is never modified. Without Feature alignment it is not used,
+   * and the shader holds no mask fetch.
+   */
+  void SetFeatureMask(vtkImageData* mask);
+  vtkImageData* GetFeatureMask();
+  void SetFeatureLabel(int label);
+  int GetFeatureLabel();
+  ///@}
+
   ///@{
   /**
    * What empty space (the cut, and everything outside the volume) reads as
@@ -179,7 +222,11 @@ protected:
     vtkMatrix4x4* dataToTex, float rayBoxMin[3], float rayBoxMax[3]);
 
   /// Uniforms of the gradient's fast path and the template neighbourhood.
-  void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate);
+  void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate, bool feature);
+
+  /// Whether this render aligns the peel with a usable feature; says why
+  /// not (once per problem) if Feature alignment was asked for.
+  bool UseFeature(vtkOpenGLRenderWindow* window);
 
   vtkPeel* Peel;
   bool PeelEnabled;
@@ -188,6 +235,7 @@ protected:
   double EmptyValue;
   int SamplingMode;
   bool SmoothRegions;
+  int Alignment;
   vtkIdType NumberOfShaderBuilds;
 
 private:
@@ -196,6 +244,9 @@ private:
 
   vtkNew<vtkPeelShaderInjector> Injector;
   vtkNew<vtkPeelTextures> Textures;
+  vtkNew<vtkPeelFeatureField> FeatureField;
+  bool FeatureActive;
+  std::string FeatureProblem;
   double PeelBounds[6];
   double OriginalGeometry[24];
   double InstalledGeometry[24];

@@ -35,6 +35,7 @@ packages=(
   python3-dev python3-numpy
   xvfb xauth libgl1-mesa-dri mesa-utils
   clang-14 libclang-rt-14-dev valgrind
+  mricron-data
 )
 
 install_packages() {

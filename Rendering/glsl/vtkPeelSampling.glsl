@@ -65,6 +65,25 @@ int peelRegion(vec3 u, vec3 s)
 // (Loops inside the ray loop do not help there: their body costs once per
 // iteration even where no lane enters it.)
 
+#ifdef PEEL_FEATURE
+// The feature of interest (PEEL_FEATURE: Feature alignment only):
+// in_peelFeature (sampler3D, R8, linear) holds vtkPeelFeatureField's signed
+// max-norm distance to the feature's surface in voxels, negative inside,
+// encoded as v / 16 - 8; in_peelTexToFeature maps the volume's texture
+// coordinates to its own. Interpolated, its zero level falls between voxels.
+float peelFeatureDistance(vec3 texPos)
+{
+  vec3 m = (in_peelTexToFeature * vec4(texPos, 1.0)).xyz;
+  return texture3D(in_peelFeature, m).r * (255.0 / 16.0) - 8.0;
+}
+
+// By how much the last peelLocate's point (and its source, if displaced)
+// clear the feature's surface beyond the gradient's reach
+// (in_peelFeatureReach: at the point, at the source): where positive, every
+// neighbour of the gradient lies on the same side of it.
+float g_peelFeatureSlack = 0.0;
+#endif
+
 // The region of point texPos (0 untouched, 1 displaced, 2 empty, 3 flap or
 // what lies below, DESIGN.md section 3.2) and the position its value comes
 // from (texPos itself in regions 0 and 2). u is texPos in template space.
@@ -93,8 +112,21 @@ int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
 #endif
 #endif
   region = inBox ? region : 0;
+  vec3 displacedPos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
+#ifdef PEEL_FEATURE
+  // Aligned with the feature (thesis Eq. 3.5, vtkPeelMath::
+  // FeatureAlignedRegion): the feature is never displaced; displaced
+  // material whose source lies in it is empty, and over untouched material
+  // (region 3) what lies below shows.
+  float here = peelFeatureDistance(texPos);
+  float there = peelFeatureDistance(displacedPos);
+  bool moved = region == 1 || region == 3;
+  g_peelFeatureSlack = min(abs(here) - in_peelFeatureReach.x,
+    moved ? abs(there) - in_peelFeatureReach.y : 1.0);
+  region = here < 0.0 ? 0 : ((moved && there < 0.0) ? (region == 3 ? 0 : 2) : region);
+#endif
   bool displaced = region == 1 || region == 3;
-  sourcePos = displaced ? (in_peelTemplateToTex * vec4(s, 1.0)).xyz : texPos;
+  sourcePos = displaced ? displacedPos : texPos;
   return region;
 }
 
@@ -146,6 +178,9 @@ vec4 peelSampleVolume(vec3 texPos)
     g_peelFast = !near ||
       (outsideBox > 0.0 ? outsideBox > in_peelGradientReach
                         : peelBoundaryDistance(u, in_peelInverseRotation * u) > in_peelGradientReach);
+#ifdef PEEL_FEATURE
+    g_peelFast = g_peelFast && (!near || g_peelFeatureSlack > 0.0);
+#endif
     g_peelNear = near;
     g_peelFastRegion = region;
     g_peelSourcePos = sourcePos;

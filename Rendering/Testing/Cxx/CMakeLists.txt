@@ -4,6 +4,7 @@
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperClipping.cxx
+  TestPeelVolumeMapperFeature.cxx
   TestPeelVolumeMapperOutside.cxx
   TestPeelVolumeMapperPeeledTransferFunction.cxx
   TestPeelVolumeMapperViews.cxx)
@@ -16,6 +17,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperExtremeCases.cxx
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
+  TestPeelVolumeMapperFeatureBadInput.cxx
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx

@@ -70,6 +70,36 @@ inline void PlaceOnSurface(
   peel->SetDepth(depth * r);
 }
 
+/**
+ * Places an explore-mode peel on the phantom's outer surface straight above
+ * (+z) its inner feature, with the cut plane through the feature's centre
+ * and a box deep and wide enough to open the way down to it (x and z half
+ * extents = the depth, thesis §3.2.2; y 0.6 of it).
+ */
+inline void PlaceOverFeature(vtkPeel* peel, vtkPeelPhantomSource* phantom)
+{
+  double c[3], a[3], f[3], radius;
+  phantom->GetOuterEllipsoid(c, a);
+  vtkPeelPhantomSource::GetFeatureSphere(f, &radius);
+  double p[3] = { c[0] + a[0] * f[0], c[1] + a[1] * f[1], 0.0 };
+  double r2 = 0.0;
+  for (int i = 0; i < 2; ++i)
+  {
+    r2 += (p[i] - c[i]) * (p[i] - c[i]) / (a[i] * a[i]);
+  }
+  p[2] = c[2] + a[2] * std::sqrt(1.0 - r2);
+  double normal[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    normal[i] = (p[i] - c[i]) / (a[i] * a[i]);
+  }
+  const double depth = p[2] - (c[2] + a[2] * f[2]);
+  peel->SetSurfacePoint(p);
+  peel->SetNormal(normal);
+  peel->SetHalfExtents(depth, 0.6 * depth, depth);
+  peel->SetDepth(depth);
+}
+
 /// A volume with the phantom preset on the given mapper.
 inline vtkSmartPointer<vtkVolume> MakeVolume(vtkVolumeMapper* mapper)
 {

@@ -8,7 +8,8 @@
 //    default): no nearest-region fetch; binary regions: no region tests on
 //    the source position;
 //  - no shading: no gradient neighbours;
-//  - no feature mask (the mapper has none yet): no mask fetch.
+//  - no feature alignment (a mask set, or none): no mask fetch; with it,
+//    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
 // right text; each switch rebuilds the shader exactly once.
 #include "PeelShaderRecorder.h"
@@ -122,6 +123,26 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   mapper->SetSamplingModeToTemplate();
   text = render(1, "template again: one build");
   Check(text == defaultText, "template again: the same shader as before");
+
+  // A feature mask alone changes nothing; aligned with the feature, the
+  // shader reads the feature's field at the sample and at its source.
+  mapper->SetFeatureMask(scene.Phantom->GetLabelOutput());
+  mapper->SetFeatureLabel(vtkPeelPhantomSource::Feature);
+  text = render(0, "feature mask, axis alignment: no rebuild");
+  Check(text == defaultText, "feature mask, axis alignment: the shader as before");
+  mapper->SetAlignmentToFeature();
+  text = render(1, "feature alignment: one build");
+  Check(Contains(text, "uniform sampler3D in_peelFeature;") &&
+      Contains(text, "texture3D(in_peelFeature, m)") &&
+      Contains(text, "peelFeatureDistance(displacedPos)"),
+    "feature alignment: the feature's sampler and its fetches");
+  scene.Peel->SetAngle(80.0);
+  render(0, "feature alignment, angle: no rebuild");
+  mapper->SetFeatureLabel(vtkPeelPhantomSource::Bone);
+  render(0, "feature alignment, another label: no rebuild (a texture upload)");
+  mapper->SetAlignmentToAxis();
+  text = render(1, "axis alignment again: one build");
+  Check(text == defaultText, "axis alignment again: the shader as before, no mask fetch");
 
   // No shading: no gradient neighbours.
   scene.Volume->GetProperty()->ShadeOff();
