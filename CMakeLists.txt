@@ -43,7 +43,7 @@ find_package(MPI COMPONENTS C QUIET)
 # and those only the tests, examples and wrapping need.
 set(peelaway_vtk_runtime_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  CommonTransforms InteractionWidgets RenderingCore RenderingOpenGL2
+  CommonTransforms ImagingGeneral InteractionWidgets RenderingCore RenderingOpenGL2
   RenderingVolume RenderingVolumeOpenGL2)
 set(peelaway_vtk_components ${peelaway_vtk_runtime_components}
   ImagingCore IOImage InteractionStyle TestingCore

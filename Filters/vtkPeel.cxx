@@ -163,7 +163,15 @@ void vtkPeel::SetDepth(double depth)
 //------------------------------------------------------------------------------
 const char* vtkPeel::GetOrientationModeAsString()
 {
-  return this->OrientationMode == Fixed ? "Fixed" : "ViewDependent";
+  switch (this->OrientationMode)
+  {
+    case Fixed:
+      return "Fixed";
+    case ScreenAligned:
+      return "ScreenAligned";
+    default:
+      return "ViewDependent";
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -201,6 +209,12 @@ vtkMatrix4x4* vtkPeel::GetTemplateMatrix()
 //------------------------------------------------------------------------------
 bool vtkPeel::UpdateTemplateMatrix(const double viewVector[3])
 {
+  return this->UpdateTemplateMatrix(viewVector, nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeel::UpdateTemplateMatrix(const double viewVector[3], const double rightVector[3])
+{
   if (this->OrientationMode == Fixed)
   {
     if (!vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->FixedMatrix)))
@@ -216,11 +230,26 @@ bool vtkPeel::UpdateTemplateMatrix(const double viewVector[3])
     return false;
   }
   glm::dvec3 x;
-  const glm::dmat4 m = vtkPeelMath::ViewDependentFrame(
-    glm::dvec3(this->SurfacePoint[0], this->SurfacePoint[1], this->SurfacePoint[2]),
-    glm::dvec3(this->Normal[0], this->Normal[1], this->Normal[2]), this->Depth,
-    glm::dvec3(this->HalfExtents[0], this->HalfExtents[1], this->HalfExtents[2]), v,
-    glm::dvec3(this->PreviousXAxis[0], this->PreviousXAxis[1], this->PreviousXAxis[2]), &x);
+  const glm::dvec3 p0(this->SurfacePoint[0], this->SurfacePoint[1], this->SurfacePoint[2]);
+  const glm::dvec3 s(this->HalfExtents[0], this->HalfExtents[1], this->HalfExtents[2]);
+  const glm::dvec3 previous(this->PreviousXAxis[0], this->PreviousXAxis[1], this->PreviousXAxis[2]);
+  glm::dmat4 m;
+  if (this->OrientationMode == ScreenAligned)
+  {
+    if (!rightVector || !std::isfinite(rightVector[0]) || !std::isfinite(rightVector[1]) ||
+      !std::isfinite(rightVector[2]) || !(glm::length(v) > 0.0))
+    {
+      return false;
+    }
+    const glm::dvec3 right(rightVector[0], rightVector[1], rightVector[2]);
+    m = vtkPeelMath::ScreenAlignedFrame(p0, this->Depth, s, v, right, previous, &x);
+  }
+  else
+  {
+    m = vtkPeelMath::ViewDependentFrame(p0,
+      glm::dvec3(this->Normal[0], this->Normal[1], this->Normal[2]), this->Depth, s, v, previous,
+      &x);
+  }
   if (!vtkPeelMath::IsUsableTemplateMatrix(m))
   {
     return false;

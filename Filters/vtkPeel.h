@@ -42,7 +42,8 @@ public:
   enum OrientationModes
   {
     ViewDependent = 0,
-    Fixed = 1
+    Fixed = 1,
+    ScreenAligned = 2
   };
 
   ///@{
@@ -113,12 +114,16 @@ public:
 
   ///@{
   /**
-   * How M is obtained: ViewDependent (default) or Fixed.
+   * How M is obtained: ViewDependent (the default: explore mode), Fixed (the
+   * matrix given to SetTemplateMatrix) or ScreenAligned (presentation mode,
+   * as vtkPeelFeaturePlacement sets it: z toward the eye, x the camera's
+   * right, centre SurfacePoint - Depth z; the normal is not used).
    */
-  vtkSetClampMacro(OrientationMode, int, ViewDependent, Fixed);
+  vtkSetClampMacro(OrientationMode, int, ViewDependent, ScreenAligned);
   vtkGetMacro(OrientationMode, int);
   void SetOrientationModeToViewDependent() { this->SetOrientationMode(ViewDependent); }
   void SetOrientationModeToFixed() { this->SetOrientationMode(Fixed); }
+  void SetOrientationModeToScreenAligned() { this->SetOrientationMode(ScreenAligned); }
   const char* GetOrientationModeAsString();
   ///@}
 
@@ -143,6 +148,12 @@ public:
    * input or a singular matrix).
    */
   bool UpdateTemplateMatrix(const double viewVector[3]);
+
+  /**
+   * As above, with the camera's right vector in data space (needed by
+   * ScreenAligned mode, which fails without it; the other modes ignore it).
+   */
+  bool UpdateTemplateMatrix(const double viewVector[3], const double rightVector[3]);
 
   /**
    * The current template (updated on demand: regenerated only when the

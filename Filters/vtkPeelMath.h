@@ -209,6 +209,23 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
     glm::dvec4(halfExtents.z * z, 0.0), glm::dvec4(c, 1.0));
 }
 
+/**
+ * The screen-aligned frame of a presentation-mode peel (DESIGN.md §3.4):
+ * z = the unit view vector (toward the eye), x = the camera's right vector
+ * projected onto the plane normal to z, y = z cross x, centre
+ * c = p0 - d*z, so that the peel bends the same way on screen from every
+ * view. It is the view-dependent frame with the view vector as the normal
+ * and the right vector as the direction to keep (previousX where right runs
+ * along the view).
+ */
+inline glm::dmat4 ScreenAlignedFrame(const glm::dvec3& surfacePoint, double depth,
+  const glm::dvec3& halfExtents, const glm::dvec3& viewVector, const glm::dvec3& rightVector,
+  const glm::dvec3& previousX, glm::dvec3* xAxisOut = nullptr)
+{
+  return ViewDependentFrame(
+    surfacePoint, viewVector, depth, halfExtents, rightVector, previousX, xAxisOut);
+}
+
 /// True when the last row of the matrix is (0, 0, 0, 1): an affine map.
 inline bool IsAffine(const glm::dmat4& m)
 {

@@ -18,6 +18,7 @@ endforeach ()
 
 vtk_module_add_module(PeelAway::Rendering
   CLASSES
+    vtkPeelFeaturePlacement
     vtkPeelPicker
     vtkPeelTransferFunctionPresets
     vtkPeelVolumeMapper

@@ -251,11 +251,14 @@ double* vtkPeelVolumeMapper::GetBounds()
     // flap moves material about the hinge through the centre, stretching
     // distances from it by at most the box's aspect ratio: a box far larger
     // than the volume shows nothing beyond that.
+    // A screen-aligned box's centre turns about the surface point too.
     const double* p = this->Peel->GetSurfacePoint();
     const double* n = this->Peel->GetNormal();
     const double* s = this->Peel->GetHalfExtents();
-    const double d = this->Peel->GetDepth();
-    double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    const bool screen = this->Peel->GetOrientationMode() == vtkPeel::ScreenAligned;
+    const double d = screen ? 0.0 : this->Peel->GetDepth();
+    double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) +
+      (screen ? std::abs(this->Peel->GetDepth()) : 0.0);
     const double c[3] = { p[0] - d * n[0], p[1] - d * n[1], p[2] - d * n[2] };
     double reach = 0.0;
     for (int corner = 0; corner < 8; ++corner)
@@ -546,7 +549,18 @@ bool vtkPeelVolumeMapper::OrientPeel(vtkPeel* peel, vtkRenderer* ren, vtkProp3D*
   }
   double view[3];
   vtkPeelVolumeMapper::ComputeViewVector(ren, prop, peel->GetSurfacePoint(), view);
-  return peel->UpdateTemplateMatrix(view);
+  // The camera's right (direction of projection x view up) in data space,
+  // for ScreenAligned peels.
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double* dop = camera->GetDirectionOfProjection();
+  const double* up = camera->GetViewUp();
+  const double right[4] = { dop[1] * up[2] - dop[2] * up[1], dop[2] * up[0] - dop[0] * up[2],
+    dop[0] * up[1] - dop[1] * up[0], 0.0 };
+  vtkNew<vtkMatrix4x4> worldToData;
+  vtkMatrix4x4::Invert(prop->GetMatrix(), worldToData);
+  double rightData[4];
+  worldToData->MultiplyPoint(right, rightData);
+  return peel->UpdateTemplateMatrix(view, rightData);
 }
 
 //------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestPeelFeaturePlacement.cxx
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperBadInput.cxx
