@@ -174,6 +174,15 @@ if (BUILD_TESTING)
         "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
         "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/RenderPeelBadInput")
     set_tests_properties(PeelAway-ExampleRenderPeelBadInput PROPERTIES TIMEOUT 300)
+    # The automatic peel of an atlas region of Colin27 (mricron-data).
+    add_test(NAME PeelAway-ExampleRenderFeaturePeel
+      COMMAND "${CMAKE_COMMAND}" -E env
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "${PEELAWAY_PYTHON_EXECUTABLE}"
+        "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderFeaturePeel.py"
+        "${CMAKE_SOURCE_DIR}/Examples/Python/RenderFeaturePeel.py"
+        "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/RenderFeaturePeel")
+    set_tests_properties(PeelAway-ExampleRenderFeaturePeel PROPERTIES TIMEOUT 600)
     # The example under valgrind's memcheck: nothing that starts in PeelAway.
     find_program(PEELAWAY_VALGRIND valgrind)
     if (PEELAWAY_VALGRIND)

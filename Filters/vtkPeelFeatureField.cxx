@@ -250,9 +250,49 @@ bool vtkPeelFeatureField::UpdateField()
 
   int dims[3];
   this->Mask->GetDimensions(dims);
-  std::vector<std::uint8_t> toFeature, toOutside;
-  Distance(inside.data(), 1, dims, toFeature);
-  Distance(inside.data(), 0, dims, toOutside);
+  // The feature's index extent: beyond it, grown by the clamp distance,
+  // every voxel is outside at the clamp, so only that box is computed.
+  const vtkIdType nx = dims[0], ny = dims[1];
+  std::vector<int> slices(6 * static_cast<std::size_t>(dims[2]));
+  vtkSMPTools::For(0, dims[2],
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        int* e = slices.data() + 6 * k;
+        e[0] = e[2] = VTK_INT_MAX;
+        e[1] = e[3] = -1;
+        for (vtkIdType j = 0; j < ny; ++j)
+        {
+          const std::uint8_t* row = inside.data() + nx * (j + ny * k);
+          for (vtkIdType i = 0; i < nx; ++i)
+          {
+            if (row[i])
+            {
+              e[0] = std::min(e[0], static_cast<int>(i));
+              e[1] = std::max(e[1], static_cast<int>(i));
+              e[2] = std::min(e[2], static_cast<int>(j));
+              e[3] = std::max(e[3], static_cast<int>(j));
+            }
+          }
+        }
+      }
+    });
+  int extent[6] = { VTK_INT_MAX, -1, VTK_INT_MAX, -1, VTK_INT_MAX, -1 };
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    const int* e = slices.data() + 6 * k;
+    if (e[1] >= 0)
+    {
+      extent[0] = std::min(extent[0], e[0]);
+      extent[1] = std::max(extent[1], e[1]);
+      extent[2] = std::min(extent[2], e[2]);
+      extent[3] = std::max(extent[3], e[3]);
+      extent[4] = std::min(extent[4], k);
+      extent[5] = k;
+    }
+  }
+  std::copy(extent, extent + 6, this->FeatureExtent);
 
   auto field = vtkSmartPointer<vtkImageData>::New();
   field->CopyStructure(this->Mask);
@@ -260,17 +300,47 @@ bool vtkPeelFeatureField::UpdateField()
   encoded->SetName("FeatureDistance");
   encoded->SetNumberOfTuples(n);
   std::uint8_t* out = encoded->GetPointer(0);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType begin, vtkIdType end)
+  // s = 0.5 - d inside, d - 0.5 outside; stored as (s + 8) * 16.
+  const auto far = static_cast<std::uint8_t>(128 + 16 * Clamp - 8);
+  std::fill(out, out + n, far);
+  if (this->FeatureVoxels > 0)
+  {
+    int lo[3], sub[3];
+    for (int axis = 0; axis < 3; ++axis)
     {
-      for (vtkIdType i = begin; i < end; ++i)
+      lo[axis] = std::max(0, extent[2 * axis] - Clamp);
+      sub[axis] = std::min(dims[axis] - 1, extent[2 * axis + 1] + Clamp) - lo[axis] + 1;
+    }
+    const vtkIdType count = static_cast<vtkIdType>(sub[0]) * sub[1] * sub[2];
+    std::vector<std::uint8_t> box(static_cast<std::size_t>(count));
+    auto forRows = [&](auto&& body)
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(sub[1]) * sub[2],
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType row = begin; row < end; ++row)
+          {
+            const vtkIdType j = row % sub[1], k = row / sub[1];
+            body(row * sub[0], lo[0] + nx * (lo[1] + j + ny * (lo[2] + k)));
+          }
+        });
+    };
+    forRows([&](vtkIdType to, vtkIdType from)
+      { std::copy(inside.begin() + from, inside.begin() + from + sub[0], box.begin() + to); });
+    std::vector<std::uint8_t> toFeature, toOutside;
+    Distance(box.data(), 1, sub, toFeature);
+    Distance(box.data(), 0, sub, toOutside);
+    forRows(
+      [&](vtkIdType at, vtkIdType to)
       {
-        // s = 0.5 - d inside, d - 0.5 outside; stored as (s + 8) * 16.
-        const int d = inside[i] ? toOutside[i] : toFeature[i];
-        const int s16 = inside[i] ? 8 - 16 * d : 16 * d - 8;
-        out[i] = static_cast<std::uint8_t>(128 + s16);
-      }
-    });
+        for (int i = 0; i < sub[0]; ++i)
+        {
+          const bool in = box[at + i] != 0;
+          const int d = in ? toOutside[at + i] : toFeature[at + i];
+          out[to + i] = static_cast<std::uint8_t>(in ? 136 - 16 * d : 120 + 16 * d);
+        }
+      });
+  }
   field->GetPointData()->SetScalars(encoded);
   this->Field = field;
   this->FieldTime = this->GetMTime();
@@ -287,6 +357,16 @@ vtkImageData* vtkPeelFeatureField::GetField()
 vtkIdType vtkPeelFeatureField::GetNumberOfFeatureVoxels()
 {
   return this->Check(nullptr).empty() ? this->FeatureVoxels : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelFeatureField::GetFeatureExtent(int extent[6])
+{
+  const bool usable = this->Check(nullptr).empty();
+  for (int i = 0; i < 6; ++i)
+  {
+    extent[i] = usable ? this->FeatureExtent[i] : (i % 2 ? -1 : 0);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -18,7 +18,9 @@
  * by at most one per voxel step along an axis, so its magnitude tells how
  * far a point is from the surface: the mapper's gradients skip the full
  * rule's differences away from it. The field is stored as unsigned char,
- * value v encoding v / 16 - 8 exactly at the voxels.
+ * value v encoding v / 16 - 8 exactly at the voxels. Only the feature's
+ * bounding box grown by MaximumDistance is computed (beyond it every voxel
+ * is outside at the clamp), so a small feature in a large mask is cheap.
  *
  * The label image must be a single-component integer image on the volume's
  * grid (same dimensions, origin, spacing and direction); Check() says what
@@ -85,6 +87,10 @@ public:
   /// Number of voxels of the label in the mask (0 without a usable mask).
   vtkIdType GetNumberOfFeatureVoxels();
 
+  /// The index extent of the label's voxels (empty, 0 -1 ..., without a
+  /// usable mask).
+  void GetFeatureExtent(int extent[6]);
+
   /// The signed distance (voxels) that an encoded field value stands for.
   static double Decode(double encoded) { return encoded / 16.0 - 8.0; }
 
@@ -107,6 +113,7 @@ private:
   vtkSmartPointer<vtkImageData> Field;
   vtkMTimeType FieldTime = 0;
   vtkIdType FeatureVoxels = 0;
+  int FeatureExtent[6] = { 0, -1, 0, -1, 0, -1 };
 };
 
 #endif

@@ -13,11 +13,14 @@
 #include "vtkPeelMatrix.h"
 #include "vtkPeelPickMath.h"
 #include "vtkPeelPlacementMath.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkProp3D.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <chrono>
@@ -237,26 +240,10 @@ bool vtkPeelFeaturePlacement::UpdateFeatureGeometry()
   field->GetDimensions(dims);
   const auto* values =
     vtkUnsignedCharArray::SafeDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
-  int lo[3] = { dims[0], dims[1], dims[2] }, hi[3] = { -1, -1, -1 };
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      const unsigned char* row = values + static_cast<vtkIdType>(dims[0]) * (j + dims[1] * k);
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        if (row[i] < 128) // a negative distance: inside
-        {
-          const int ijk[3] = { i, j, k };
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            lo[axis] = std::min(lo[axis], ijk[axis]);
-            hi[axis] = std::max(hi[axis], ijk[axis]);
-          }
-        }
-      }
-    }
-  }
+  int extent[6];
+  this->Feature->GetFeatureExtent(extent);
+  const int lo[3] = { extent[0], extent[2], extent[4] };
+  const int hi[3] = { extent[1], extent[3], extent[5] };
   const double* origin = field->GetOrigin();
   const double* spacing = field->GetSpacing();
   for (int axis = 0; axis < 3; ++axis)
@@ -354,9 +341,31 @@ bool vtkPeelFeaturePlacement::Update()
   double threshold = 0.5; // a label image: any non-zero label
   if (this->SurfaceImage)
   {
-    double range[2];
-    surfaceScalars->GetRange(range, 0);
-    threshold = std::isnan(this->SurfaceValue) ? 0.5 * (range[0] + range[1]) : this->SurfaceValue;
+    threshold = this->SurfaceValue;
+    if (std::isnan(threshold))
+    {
+      // What the prop draws: where its opacity first rises above 0.
+      auto* volume = vtkVolume::SafeDownCast(this->Prop);
+      vtkPiecewiseFunction* opacity =
+        volume && volume->GetProperty() ? volume->GetProperty()->GetScalarOpacity(0) : nullptr;
+      double node[4], previous = 0.0;
+      for (int i = 0; opacity && i < opacity->GetSize(); ++i)
+      {
+        opacity->GetNodeValue(i, node);
+        if (node[1] > 0.0)
+        {
+          threshold = i > 0 ? previous : node[0];
+          break;
+        }
+        previous = node[0];
+      }
+    }
+    if (std::isnan(threshold))
+    {
+      double range[2];
+      surfaceScalars->GetRange(range, 0);
+      threshold = 0.5 * (range[0] + range[1]);
+    }
   }
 
   // data -> NDC and back.

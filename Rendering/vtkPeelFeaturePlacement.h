@@ -70,7 +70,9 @@ public:
    * The image whose value SurfaceValue marks the outer surface (usually the
    * rendered volume, on the label image's grid or not) and that value.
    * Default none: the first non-zero label is the surface. NaN (the
-   * default value) means the middle of the surface image's scalar range.
+   * default value) means where the prop's scalar opacity first rises above
+   * 0 (what it draws), or, without a vtkVolume prop, the middle of the
+   * surface image's scalar range.
    */
   virtual void SetSurfaceImage(vtkImageData* image);
   vtkGetObjectMacro(SurfaceImage, vtkImageData);

@@ -18,3 +18,14 @@ target_link_libraries(BenchPeelAccuracy PRIVATE
   VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchPeelAccuracy
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# Features of interest (issue 5): visibility of automatically revealed
+# features, placement time, and the cost of feature-aligned peels.
+add_executable(BenchPeelFeaturePlacement BenchPeelFeaturePlacement.cxx)
+target_include_directories(BenchPeelFeaturePlacement PRIVATE
+  "${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx" "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(BenchPeelFeaturePlacement PRIVATE
+  PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
+  VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS BenchPeelFeaturePlacement
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -3,7 +3,9 @@
 // run: a small volume (1 to 12 points per axis) of any scalar type with any
 // values (NaN and infinities included), any origin, spacing and extent, a
 // vtkPeel in Fixed mode with any matrix or in ViewDependent mode with any
-// placement and view, any angle, subdivision and empty value. Nothing here
+// placement and view (ScreenAligned too), any angle, subdivision and empty
+// value, and sometimes a feature mask (any image, or labels on the volume's
+// grid) with Feature alignment. Nothing here
 // may crash, hang or trip a sanitizer: bad input must end in vtkErrorMacro.
 // The outputs are checked too (the template's regions and displacements, the
 // deformed volume's size and the values it may hold).
@@ -17,10 +19,12 @@
 #include "vtkObject.h"
 #include "vtkPeel.h"
 #include "vtkPeelDeformFilter.h"
+#include "vtkPeelFeatureField.h"
 #include "vtkPeelTemplateSource.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -230,13 +234,24 @@ void ConsumePeel(FuzzedDataProvider& in, vtkPeel* peel)
       ConsumeDouble(in, 0.0, 10.0), ConsumeDouble(in, 0.0, 10.0), ConsumeDouble(in, 0.0, 10.0));
     peel->SetDepth(ConsumeDouble(in, -5.0, 10.0));
   }
-  // One or more views (the previous x axis is kept across views).
+  // One or more views (the previous x axis is kept across views); some
+  // screen-aligned, with a camera right vector.
   const int views = in.ConsumeIntegralInRange<int>(0, 3);
   for (int i = 0; i < views; ++i)
   {
     const double v[3] = { ConsumeDouble(in, -1.0, 1.0), ConsumeDouble(in, -1.0, 1.0),
       ConsumeDouble(in, -1.0, 1.0) };
-    peel->UpdateTemplateMatrix(v);
+    if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+    {
+      const double right[3] = { ConsumeDouble(in, -1.0, 1.0), ConsumeDouble(in, -1.0, 1.0),
+        ConsumeDouble(in, -1.0, 1.0) };
+      peel->SetOrientationModeToScreenAligned();
+      peel->UpdateTemplateMatrix(v, right);
+    }
+    else
+    {
+      peel->UpdateTemplateMatrix(v);
+    }
   }
   double bounds[6];
   peel->GetTemplateBounds(bounds);
@@ -268,6 +283,56 @@ void FuzzDeformFilter(FuzzedDataProvider& in)
       opacity->AddPoint(ConsumeDouble(in, -100.0, 100.0), ConsumeDouble(in, 0.0, 1.0));
     }
     filter->SetScalarOpacity(opacity);
+  }
+  // Sometimes a feature mask: on the volume's grid (integer labels of any
+  // type) or any other image, aligned with the feature or not.
+  vtkSmartPointer<vtkImageData> mask;
+  int label = 0;
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+  {
+    mask = ConsumeVolume(in);
+    if (in.ConsumeBool() && mask->GetPointData()->GetScalars())
+    {
+      // The volume's grid, with the mask's values as far as they go.
+      auto onGrid = vtkSmartPointer<vtkImageData>::New();
+      onGrid->CopyStructure(volume);
+      vtkSmartPointer<vtkDataArray> labels;
+      labels.TakeReference(mask->GetPointData()->GetScalars()->NewInstance());
+      labels->SetNumberOfTuples(onGrid->GetNumberOfPoints());
+      vtkDataArray* from = mask->GetPointData()->GetScalars();
+      for (vtkIdType id = 0; id < labels->GetNumberOfTuples(); ++id)
+      {
+        const vtkIdType n = from->GetNumberOfTuples();
+        labels->SetComponent(id, 0, n ? from->GetComponent(id % n, 0) : 0.0);
+      }
+      onGrid->GetPointData()->SetScalars(labels);
+      mask = onGrid;
+    }
+    label = ConsumeInt(in, -2, 4);
+    filter->SetFeatureMask(mask);
+    filter->SetFeatureLabel(label);
+    filter->SetAlignment(ConsumeInt(in, 0, 1));
+    // The field's values are the encoded signed distances (v / 16 - 8,
+    // half-integers in [-5.5, 5.5]), negative exactly on the label's voxels.
+    vtkNew<vtkPeelFeatureField> field;
+    field->SetMask(mask);
+    field->SetLabel(label);
+    vtkImageData* f = field->GetField();
+    if (f)
+    {
+      auto* codes = vtkUnsignedCharArray::SafeDownCast(f->GetPointData()->GetScalars());
+      vtkDataArray* labels = mask->GetPointData()->GetScalars();
+      PEEL_FUZZ_CHECK(codes && codes->GetNumberOfTuples() == mask->GetNumberOfPoints());
+      vtkIdType inside = 0;
+      for (vtkIdType id = 0; id < codes->GetNumberOfTuples(); ++id)
+      {
+        const int v = codes->GetValue(id);
+        PEEL_FUZZ_CHECK(v >= 40 && v <= 216 && v % 16 == 8);
+        PEEL_FUZZ_CHECK((v < 128) == (labels->GetComponent(id, 0) == label));
+        inside += v < 128;
+      }
+      PEEL_FUZZ_CHECK(inside == field->GetNumberOfFeatureVoxels() && inside > 0);
+    }
   }
   // Run twice, the second time after a change of view (a new matrix).
   const int runs = in.ConsumeBool() ? 2 : 1;

@@ -6,6 +6,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelMath.cxx
   TestPeelPhantomSource.cxx
   TestPeelPickMath.cxx
+  TestPeelPlacementMath.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (PeelTestCheck.h).

@@ -155,5 +155,35 @@ int TestPeel(int, char*[])
   int dims[3];
   peel->GetTemplate()->GetDimensions(dims);
   Check(dims[0] == 8 && dims[1] == 9 && dims[2] == 10, "the template has the resolution");
+  // ScreenAligned (presentation mode): z = the view vector, x = the camera's
+  // right projected normal to it, centre p0 - d z; the normal is not used.
+  vtkNew<vtkPeel> screen;
+  screen->SetOrientationModeToScreenAligned();
+  Check(std::string(screen->GetOrientationModeAsString()) == "ScreenAligned", "the mode's name");
+  screen->SetSurfacePoint(10.0, 0.0, 0.0);
+  screen->SetNormal(0.0, 0.0, 1.0);
+  screen->SetHalfExtents(2.0, 3.0, 4.0);
+  screen->SetDepth(5.0);
+  const double toEye[3] = { 1.0, 0.0, 0.0 };
+  Check(!screen->UpdateTemplateMatrix(toEye), "ScreenAligned needs the right vector");
+  const double right[3] = { 0.2, 1.0, 0.0 }; // not normal to the view: projected
+  Check(screen->UpdateTemplateMatrix(toEye, right), "ScreenAligned with a right vector");
+  const double screenExpected[4][3] = { { 0, 2, 0 }, { 0, 0, 3 }, { 4, 0, 0 }, { 5, 0, 0 } };
+  error = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      error =
+        std::max(error, std::abs(Column(screen->GetTemplateMatrix(), c, r) - screenExpected[c][r]));
+    }
+  }
+  Check(error < 1e-12, "screen-aligned frame: x = right, y = z cross x, z = view, centre p0 - d z");
+  const double alongView[3] = { 3.0, 0.0, 0.0 };
+  Check(screen->UpdateTemplateMatrix(toEye, alongView) &&
+      std::abs(Column(screen->GetTemplateMatrix(), 0, 1) - 2.0) < 1e-12,
+    "a right vector along the view keeps the previous x axis");
+  const double nan[3] = { std::nan(""), 0.0, 0.0 };
+  Check(!screen->UpdateTemplateMatrix(toEye, nan), "a non-finite right vector is refused");
   return peeltest::Result();
 }

@@ -124,6 +124,32 @@ int TestPeelFeatureField(int, char*[])
     wrong == 0, "the field equals the brute-force distances (" + std::to_string(wrong) + " off)");
   Check(peeltest::HashScalars(noisy) == before, "the mask is not modified");
 
+  // A small feature in a larger mask: only its box grown by the clamp is
+  // computed; everywhere the field equals the brute force too.
+  auto sparse = MakeMask(30, 24, 26);
+  Labels(sparse)[14 + 30 * (9 + 24 * 17)] = 4;
+  Labels(sparse)[15 + 30 * (10 + 24 * 17)] = 4;
+  field->SetMask(sparse);
+  field->SetLabel(4);
+  wrong = 0;
+  for (int k = 0; k < 26; ++k)
+  {
+    for (int j = 0; j < 24; ++j)
+    {
+      for (int i = 0; i < 30; ++i)
+      {
+        wrong += FieldAt(field, i, j, k) != Expected(sparse, 4, i, j, k);
+      }
+    }
+  }
+  Check(
+    wrong == 0, "a small feature: the brute-force distances (" + std::to_string(wrong) + " off)");
+  int extent[6];
+  field->GetFeatureExtent(extent);
+  Check(extent[0] == 14 && extent[1] == 15 && extent[2] == 9 && extent[3] == 10 &&
+      extent[4] == 17 && extent[5] == 17,
+    "the feature's extent");
+
   // The clamp: far from a one-voxel feature.
   auto large = MakeMask(20, 20, 20);
   Labels(large)[0] = 1;

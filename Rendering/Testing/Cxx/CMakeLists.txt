@@ -3,6 +3,7 @@
 # compares with vtkTesting (thresholded error 0.05, against VTK's default of
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
+  TestPeelFeaturePlacementColin27.cxx
   TestPeelVolumeMapperClipping.cxx
   TestPeelVolumeMapperFeature.cxx
   TestPeelVolumeMapperOutside.cxx

@@ -96,8 +96,7 @@ int TestPeelFeaturePlacement(int, char*[])
       placement->SetCenterMode(mode);
       Check(placement->Update(), "the placement succeeds");
       times.push_back(placement->GetLastPlacementTime());
-      auto peeledImage = peeltest::Grab(window);
-      const auto shown = peeltest::MeasureVisibility(footprint, peeledImage);
+      const auto shown = peeltest::MeasureVisibility(footprint, peeltest::Grab(window));
       const double* s = peel->GetHalfExtents();
       const double box = 8.0 * s[0] * s[1] * s[2];
       std::printf("view (%g, %g), %s centre: %lld footprint pixels, visible %.2f%% (without "
