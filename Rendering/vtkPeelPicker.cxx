@@ -6,6 +6,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
@@ -13,6 +14,7 @@
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -135,10 +137,24 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     peelMapper->GetSamplingMode() == vtkPeelVolumeMapper::Analytic;
   const bool thesis = peel->GetThesisRegions();
   auto visible = [&](double v) { return peeledOpacity->GetValue(v) > 0.0; };
+  // Aligned with the feature as the mapper draws it, where it can.
+  vtkPeelFeatureField* field = peelMapper->GetFeatureField();
+  const bool aligned =
+    peelMapper->GetAlignment() == vtkPeelVolumeMapper::Feature && field->Check(data).empty();
+  vtkPeelImageInterpolator::FeatureDistance feature;
+  if (aligned)
+  {
+    vtkImageData* f = field->GetField();
+    feature.Field.SetGeometry(f);
+    feature.Field.Data.Values =
+      vtkUnsignedCharArray::SafeDownCast(f->GetPointData()->GetScalars())->GetPointer(0);
+  }
   auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
   {
-    return vtkPeelMath::SamplePeeled(
-      p, dataToTemplate, templateToData, grid, empty, volume, visible, &source, smooth, thesis);
+    return aligned ? vtkPeelMath::SamplePeeled(p, dataToTemplate, templateToData, grid, empty,
+                       volume, visible, &source, smooth, thesis, feature)
+                   : vtkPeelMath::SamplePeeled(p, dataToTemplate, templateToData, grid, empty,
+                       volume, visible, &source, smooth, thesis);
   };
   auto sampleOpacity = [&](const glm::dvec3& p)
   {

@@ -158,6 +158,10 @@ public:
   int GetFeatureLabel();
   ///@}
 
+  /// The feature field the mapper aligns the peel with (its mask and label
+  /// are the ones set above): vtkPeelPicker picks with the same rules.
+  vtkPeelFeatureField* GetFeatureField() { return this->FeatureField; }
+
   ///@{
   /**
    * What empty space (the cut, and everything outside the volume) reads as

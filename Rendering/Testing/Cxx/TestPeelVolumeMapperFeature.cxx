@@ -11,12 +11,14 @@
 //  - the feature's texture coordinates: on a phantom with anisotropic
 //    spacing and a shifted origin, a peel aligned with the bone shell
 //    agrees with the CPU as well;
+//  - vtkPeelPicker picks the feature-aligned peel as it is drawn;
 //  - the density and the mask are not modified.
 #include "PeelRegressionTest.h"
 #include "PeelTestExtreme.h"
 
 #include "vtkCamera.h"
 #include "vtkExtractVOI.h"
+#include "vtkPeelPicker.h"
 
 namespace
 {
@@ -146,6 +148,58 @@ int TestPeelVolumeMapperFeature(int argc, char* argv[])
       "the GPU feature-aligned peel matches the CPU reference");
     Check(control.BlockRMSE > 5.4 && control.BlockRMSE > 2.0 * local.BlockRMSE,
       "the comparison tells the feature-aligned peel from the axis-aligned one");
+    if (grid == 0)
+    {
+      // vtkPeelPicker picks with the mapper's rules: through the opening,
+      // at the feature's top, it hits the feature's dome when aligned, and
+      // the cut through it (deeper) when not.
+      double c[3], a[3], f[3], radius;
+      source->GetOuterEllipsoid(c, a);
+      vtkPeelPhantomSource::GetFeatureSphere(f, &radius);
+      // A point of the feature's dome inside the opening (half a radius
+      // along the peel's x axis from the hinge, which runs over the
+      // feature's centre).
+      rig.Render(0);
+      vtkMatrix4x4* m = rig.Peel->GetTemplateMatrix();
+      double x[3] = { m->GetElement(0, 0), m->GetElement(1, 0), m->GetElement(2, 0) };
+      const double xl = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      double top[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        top[i] = c[i] + a[i] * f[i] + 0.5 * radius * a[i] * x[i] / xl;
+      }
+      top[2] += 0.8 * radius * a[2];
+      rig.Render(0);
+      rig.Renderer->SetWorldPoint(top[0], top[1], top[2], 1.0);
+      rig.Renderer->WorldToDisplay();
+      double pixel[3];
+      rig.Renderer->GetDisplayPoint(pixel); // a copy: Pick moves the renderer's
+      vtkNew<vtkPeelPicker> picker;
+      double z[2];
+      for (int alignment : { vtkPeelVolumeMapper::Feature, vtkPeelVolumeMapper::Axis })
+      {
+        rig.Mapper->SetAlignment(alignment);
+        rig.Render(0);
+        picker->Pick(pixel[0], pixel[1], 0.0, rig.Renderer);
+        // The hit's normalised radius in the feature's ellipsoid (1 on its
+        // surface).
+        const double* q = picker->GetPickPosition();
+        double r2 = 0.0;
+        for (int i = 0; i < 3; ++i)
+        {
+          const double d = (q[i] - c[i] - a[i] * f[i]) / (radius * a[i]);
+          r2 += d * d;
+        }
+        z[alignment == vtkPeelVolumeMapper::Feature ? 0 : 1] = std::sqrt(r2);
+        Check(picker->GetPeelPicked(), "the pick goes through the peel");
+      }
+      std::cout << "pick toward the feature's dome: normalised radius " << z[0] << " aligned, "
+                << z[1] << " axis-aligned\n";
+      Check(std::abs(z[0] - 1.0) < 0.15 && z[1] < 0.8,
+        "the picker sees the feature-aligned peel: the dome when aligned, the cut inside the "
+        "feature when not");
+      rig.Mapper->SetAlignmentToFeature();
+    }
     Check(rig.Errors->GetErrorMessage().empty(), "no errors");
   }
 
