@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <vector>
 
-vtkStandardNewMacro(vtkPeelTextures);
+// A factory may override it (tests do, to play an OpenGL without float 3D
+// textures).
+vtkObjectFactoryNewMacro(vtkPeelTextures);
 
 namespace
 {
@@ -98,8 +100,7 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
   {
     this->Template = MakeTexture(window);
   }
-  if (!this->Template->Create3DFromRaw(
-        dims[0], dims[1], dims[2], 4, VTK_FLOAT, values->GetPointer(0)))
+  if (!this->CreateTemplateTexture(this->Template, dims, values->GetPointer(0)))
   {
     vtkErrorMacro("Could not create the 3D float texture for the peel template ("
       << dims[0] << "x" << dims[1] << "x" << dims[2]
@@ -112,6 +113,13 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
   this->UploadedTemplateTime = peelTemplate->GetMTime();
   ++this->NumberOfTemplateUploads;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelTextures::CreateTemplateTexture(
+  vtkTextureObject* texture, const int dims[3], float* values)
+{
+  return texture->Create3DFromRaw(dims[0], dims[1], dims[2], 4, VTK_FLOAT, values);
 }
 
 //------------------------------------------------------------------------------

@@ -12,7 +12,9 @@
  * source changed, so animating the angle costs one template upload per
  * frame and nothing else.
  *
- * This is a private helper of vtkPeelVolumeMapper.
+ * This is a private helper of vtkPeelVolumeMapper. It is created through
+ * the object factory, so that a test can play an OpenGL that lacks float
+ * 3D textures.
  *
  * @sa
  * vtkPeelVolumeMapper vtkTextureObject
@@ -21,6 +23,7 @@
 #ifndef vtkPeelTextures_h
 #define vtkPeelTextures_h
 
+#include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
@@ -31,7 +34,7 @@ class vtkPiecewiseFunction;
 class vtkTextureObject;
 class vtkWindow;
 
-class vtkPeelTextures : public vtkObject
+class PEELAWAYRENDERING_EXPORT vtkPeelTextures : public vtkObject
 {
 public:
   static vtkPeelTextures* New();
@@ -72,6 +75,10 @@ public:
 protected:
   vtkPeelTextures();
   ~vtkPeelTextures() override;
+
+  /// Creates the RGBA32F 3D texture of the template; false where this
+  /// OpenGL cannot (a subclass can play such an OpenGL).
+  virtual bool CreateTemplateTexture(vtkTextureObject* texture, const int dims[3], float* values);
 
 private:
   vtkPeelTextures(const vtkPeelTextures&) = delete;

@@ -143,8 +143,17 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   onTextureError->SetCallback(
     [](vtkObject*, unsigned long, void* self, void* message)
     {
-      vtkErrorWithObjectMacro(static_cast<vtkPeelVolumeMapper*>(self),
-        "Rendering without the peel: " << static_cast<const char*>(message));
+      // The event carries VTK's whole report ("ERROR: In file, line ...\n
+      // class (address): text"): keep the text.
+      std::string text = message ? static_cast<const char*>(message) : "";
+      const std::size_t at = text.find("): ");
+      text = at == std::string::npos ? text : text.substr(at + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      vtkErrorWithObjectMacro(
+        static_cast<vtkPeelVolumeMapper*>(self), "Rendering without the peel: " << text);
     });
   this->Textures->AddObserver(vtkCommand::ErrorEvent, onTextureError);
 }

@@ -20,6 +20,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
   TestPeelVolumeMapperFeatureBadInput.cxx
+  TestPeelVolumeMapperNoFloatTextures.cxx
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx
