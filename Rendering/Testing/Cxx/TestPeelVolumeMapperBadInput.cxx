@@ -3,7 +3,9 @@
 // gives a message that names the problem, renders without crashing and
 // without a non-finite pixel, and leaves the input as it was. A peeled
 // render and a deformation of good input leave it as it was too (the
-// scalars are hashed byte for byte before and after).
+// scalars are hashed byte for byte before and after). A damaged template
+// (wrong components, no array) gives both an error and the mapper draws the
+// stock image.
 #include "PeelTestExtreme.h"
 
 #include "vtkExecutive.h"
@@ -107,5 +109,50 @@ int TestPeelVolumeMapperBadInput(int, char*[])
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(8, 8, 8);
   Case("an image without scalars", noScalars, "No scalars", "no point scalars");
+
+  // A damaged template (its array replaced by three components, then
+  // removed): the mapper draws the stock image, and both say what is wrong.
+  for (int damage = 0; damage < 2; ++damage)
+  {
+    auto image = MakeImage(17, 17, 17, 1.0, 1.0, 1.0);
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(image);
+    peeltest::Rig rig(producer, 64);
+    rig.Deform->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, rig.Errors);
+    rig.Peel->SetSurfacePoint(8.0, 8.0, 16.0);
+    rig.Peel->SetHalfExtents(6.0, 5.0, 6.0);
+    rig.Peel->SetDepth(4.0);
+    rig.Peel->SetAngle(100.0);
+    rig.Renderer->ResetCamera();
+    auto stock = rig.Render(1);
+    vtkImageData* peelTemplate = rig.Peel->GetTemplate();
+    if (damage == 0)
+    {
+      vtkNew<vtkFloatArray> three;
+      three->SetNumberOfComponents(3);
+      three->SetNumberOfTuples(peelTemplate->GetNumberOfPoints());
+      three->Fill(0.0);
+      peelTemplate->GetPointData()->SetScalars(three);
+    }
+    else
+    {
+      peelTemplate->GetPointData()->SetScalars(nullptr);
+    }
+    peelTemplate->Modified();
+    const auto peeled = rig.Render(0);
+    Check(peeltest::FinitePixels(rig.Window), "a damaged template: finite pixels");
+    const std::string mapper = rig.Errors->GetErrorMessage();
+    rig.Errors->Clear();
+    rig.Deform->Update();
+    const std::string filter = rig.Errors->GetErrorMessage();
+    const char* what = damage == 0 ? "a 3-component template" : "a template without its array";
+    std::cout << what << ": mapper: " << mapper.substr(mapper.rfind("): ") + 3)
+              << "filter: " << filter.substr(filter.rfind("): ") + 3);
+    Check(mapper.find("4-component float scalars") != std::string::npos,
+      std::string(what) + ": the mapper's error names the problem");
+    Check(filter.find("no 4-component float array") != std::string::npos,
+      std::string(what) + ": the filter's error names the problem");
+    Check(peeltest::Compare(peeled, stock).Max == 0, std::string(what) + ": the stock image");
+  }
   return peeltest::Result();
 }
