@@ -278,13 +278,76 @@ int vtkPeelDeformFilter::RequestInformation(
 
 //------------------------------------------------------------------------------
 int vtkPeelDeformFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Displaced samples can come from anywhere in the input: ask for all of it.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int whole[6];
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int whole[6], piece[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), piece);
+  double origin[3], spacing[3];
+  inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  inInfo->Get(vtkDataObject::SPACING(), spacing);
+  // The default empty value is the minimum over the whole input, and
+  // without a usable peel there is nothing to bound: the whole input.
+  const glm::dmat4 m = this->Peel ? ToGlm(this->Peel->GetTemplateMatrix()) : glm::dmat4(0.0);
+  if (!this->Peel || std::isnan(this->EmptyValue) || !vtkPeelMath::IsUsableTemplateMatrix(m))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+    return 1;
+  }
+  // The piece reads the input at its own points and, inside the template
+  // box, at their sources M R^-1 M^-1 p: the bounds of both, grown by the
+  // interpolation's voxel, are all it needs (the pre-image of the piece).
+  double need[6], box[6];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double step = spacing[axis] / this->Subdivision;
+    need[2 * axis] = origin[axis] + piece[2 * axis] * step;
+    need[2 * axis + 1] = origin[axis] + piece[2 * axis + 1] * step;
+  }
+  this->Peel->GetTemplateBounds(box);
+  bool overlaps = true;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    box[2 * axis] = std::max(box[2 * axis], need[2 * axis]);
+    box[2 * axis + 1] = std::min(box[2 * axis + 1], need[2 * axis + 1]);
+    overlaps = overlaps && box[2 * axis] <= box[2 * axis + 1];
+  }
+  if (overlaps)
+  {
+    const glm::dmat4 toSource = glm::inverse(
+      vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(this->Peel->GetAngle())));
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec4 p(
+        box[(corner & 1) ? 1 : 0], box[(corner & 2) ? 3 : 2], box[(corner & 4) ? 5 : 4], 1.0);
+      const glm::dvec4 q = toSource * p;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        need[2 * axis] = std::min(need[2 * axis], q[axis]);
+        need[2 * axis + 1] = std::max(need[2 * axis + 1], q[axis]);
+      }
+    }
+  }
+  int extent[6];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double lo = std::floor((need[2 * axis] - origin[axis]) / spacing[axis]) - 1.0;
+    const double hi = std::ceil((need[2 * axis + 1] - origin[axis]) / spacing[axis]) + 1.0;
+    // Within the whole extent; a piece that reads nothing of the input (all
+    // of it empty) still gets one voxel, so that the input is not empty.
+    const double first = whole[2 * axis], last = whole[2 * axis + 1];
+    extent[2 * axis] = static_cast<int>(std::min(std::max(lo, first), last));
+    extent[2 * axis + 1] =
+      static_cast<int>(std::max(std::min(hi, last), static_cast<double>(extent[2 * axis])));
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+    {
+      extent[2 * axis] = whole[2 * axis];
+      extent[2 * axis + 1] = whole[2 * axis + 1];
+    }
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
 }
 
@@ -317,7 +380,16 @@ int vtkPeelDeformFilter::RequestData(
   FeatureDistance feature;
   if (this->Alignment == Feature)
   {
-    const std::string problem = this->FeatureField->Check(input);
+    // Against the whole input's grid: a streamed piece is part of it.
+    vtkNew<vtkImageData> grid;
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    grid->SetExtent(whole);
+    grid->SetOrigin(input->GetOrigin());
+    grid->SetSpacing(input->GetSpacing());
+    grid->SetDirectionMatrix(input->GetDirectionMatrix());
+    const std::string problem = this->FeatureField->Check(grid);
     if (!problem.empty())
     {
       vtkErrorMacro("Cannot align the peel with the feature: " << problem << ".");

@@ -54,7 +54,9 @@ public:
   ///@{
   /**
    * Value written where the peel leaves empty space and outside the input.
-   * NaN (the default) means the minimum of the input's scalar range.
+   * NaN (the default) means the minimum of the input's scalar range, which
+   * needs the whole input; with a value set the filter streams (see
+   * RequestUpdateExtent).
    */
   vtkSetMacro(EmptyValue, double);
   vtkGetMacro(EmptyValue, double);
@@ -147,6 +149,14 @@ protected:
   ~vtkPeelDeformFilter() override;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /**
+   * Asks only for the input that the requested output piece reads: its own
+   * points and, inside the template box, their sources through the peel
+   * (the pre-image of the piece), grown by one voxel for the interpolation.
+   * So the filter works piece by piece, and in parallel, without the whole
+   * volume. Without a peel, or with the default EmptyValue (NaN: the input's
+   * minimum), it asks for the whole input.
+   */
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

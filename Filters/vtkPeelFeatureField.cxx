@@ -188,7 +188,8 @@ std::string vtkPeelFeatureField::Check(vtkImageData* volume)
     const double* vs = volume->GetSpacing();
     const double* mo = mask->GetOrigin();
     const double* vo = volume->GetOrigin();
-    bool same = std::equal(md, md + 3, vd);
+    // The same points: the same extent (not only as many points) too.
+    bool same = std::equal(mask->GetExtent(), mask->GetExtent() + 6, volume->GetExtent());
     for (int axis = 0; axis < 3; ++axis)
     {
       const double tolerance = 1e-6 * std::abs(vs[axis]);

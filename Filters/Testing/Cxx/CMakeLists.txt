@@ -2,6 +2,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeel.cxx
   TestPeelDeformFilter.cxx
+  TestPeelDeformFilterStreaming.cxx
   TestPeelFeatureField.cxx
   TestPeelMath.cxx
   TestPeelPhantomSource.cxx
