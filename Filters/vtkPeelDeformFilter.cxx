@@ -97,6 +97,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , MaximumNumberOfPoints(vtkIdType(1) << 28)
   , Alignment(Axis)
   , FeatureField(vtkPeelFeatureField::New())
+  , ViewVector{ 0.0, 0.0, 0.0 }
 {
 }
 
@@ -215,6 +216,19 @@ int vtkPeelDeformFilter::RequestInformation(
     extent[2 * axis] *= this->Subdivision;
     extent[2 * axis + 1] *= this->Subdivision;
   }
+  const bool hasView = this->ViewVector[0] != 0.0 || this->ViewVector[1] != 0.0 ||
+    this->ViewVector[2] != 0.0;
+  if (this->Peel && hasView && this->Peel->GetOrientationMode() == vtkPeel::ViewDependent)
+  {
+    const double* v = this->ViewVector;
+    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double unit[3] = { v[0] / length, v[1] / length, v[2] / length };
+    if (!this->Peel->UpdateTemplateMatrix(unit))
+    {
+      vtkErrorMacro("Cannot orient the peel for the view vector (" << v[0] << ", " << v[1] << ", "
+                                                                   << v[2] << ").");
+    }
+  }
   if (this->Peel && vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->Peel->GetTemplateMatrix())))
   {
     // Grow the extent on the input's lattice to hold the template box. A box
@@ -272,6 +286,8 @@ int vtkPeelDeformFilter::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  // Pieces (ParaView's ranks) are computed as sub-extents.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
   return 1;
 }
@@ -348,6 +364,11 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
     }
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  // The extent is the request: not a piece of a split that the source
+  // would make of its own (ParaView's ranks ask for pieces).
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   return 1;
 }
 
@@ -492,6 +513,8 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
   os << indent << "MaximumNumberOfPoints: " << this->MaximumNumberOfPoints << "\n";
   os << indent << "Alignment: " << this->GetAlignmentAsString() << "\n";
+  os << indent << "ViewVector: (" << this->ViewVector[0] << ", " << this->ViewVector[1] << ", "
+     << this->ViewVector[2] << ")\n";
   os << indent << "FeatureField:\n";
   this->FeatureField->PrintSelf(os, indent.GetNextIndent());
 }

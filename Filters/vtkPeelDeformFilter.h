@@ -105,6 +105,18 @@ public:
   vtkGetMacro(MaximumNumberOfPoints, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * The view for pipelines without a camera (ParaView, batch runs): when it
+   * is not zero, the filter orients a ViewDependent peel for this view
+   * vector (from the surface point toward the eye, data space) before it
+   * runs, as vtkPeelVolumeMapper does for its camera. Default (0, 0, 0):
+   * the peel's current matrix is used as it is.
+   */
+  vtkSetVector3Macro(ViewVector, double);
+  vtkGetVector3Macro(ViewVector, double);
+  ///@}
+
   enum AlignmentModes
   {
     Axis = 0,
@@ -168,6 +180,7 @@ protected:
   vtkIdType MaximumNumberOfPoints;
   int Alignment;
   vtkPeelFeatureField* FeatureField;
+  double ViewVector[3];
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

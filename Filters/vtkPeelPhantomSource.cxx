@@ -303,6 +303,8 @@ int vtkPeelPhantomSource::RequestInformation(
     outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
     outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
     vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 1);
+    // Pieces (ParaView's ranks) are computed as sub-extents.
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   }
   return 1;
 }

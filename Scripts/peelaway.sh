@@ -4,10 +4,13 @@
 #   Scripts/peelaway.sh demo    install packages, build, render the default
 #                               phantom to build/peelaway.png
 #   Scripts/peelaway.sh test    install packages, build, run the test suite,
-#                               then the sanitizer tests and the fuzzer (below)
+#                               then the sanitizer tests, the fuzzer and the
+#                               ParaView plugin's tests (below)
 #   Scripts/peelaway.sh build   install packages and build only
 #   Scripts/peelaway.sh sanitize  install packages, then only the sanitizer
 #                               tests and the fuzzer of `test`
+#   Scripts/peelaway.sh plugin  install packages, build, then build and test
+#                               the ParaView plugin (in $BUILD_DIR-paraview)
 #
 # Packages are installed with apt-get when the script runs as root (as on a
 # fresh machine or CI); otherwise it uses sudo if the packages are missing.
@@ -19,7 +22,10 @@
 # $BUILD_DIR-asan and runs them, then builds the libFuzzer target (clang,
 # PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
 # of Testing/Fuzz/corpus, and the math target for half as long. Any
-# sanitizer report fails the script.
+# sanitizer report fails the script. Last it builds the ParaView plugin
+# against Debian's ParaView 5.11, unpacked (not installed) into
+# $BUILD_DIR-paraview/root, and runs its pvpython and pvbatch (2 MPI ranks)
+# tests.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -116,10 +122,53 @@ run_fuzzer() {
   done
 }
 
+# The ParaView plugin (issue 7), in $BUILD_DIR-paraview: Debian's paraview,
+# paraview-dev and python3-paraview unpacked with dpkg -x into root/ (never
+# installed: python3-paraview conflicts with python3-vtk9), the plugin
+# built against them (Module/ParaView), then its tests: pvpython against the
+# VTK build's results, and 2 MPI ranks of pvbatch.
+plugin_packages=(
+  openmpi-bin python3-mpi4py python3-six libavcodec59 libavformat59 libavutil57
+  libswscale6 libdouble-conversion3 libgdal32 libgl2ps1.4 libglew2.2 libhdf5-openmpi-103-1
+  libnetcdf19 libtheora0 libogg0 libopengl0 libxcursor1 libpython3.11
+)
+run_plugin() {
+  packages=("${plugin_packages[@]}")
+  install_packages
+  local dir="$build_dir-paraview"
+  mkdir -p "$dir"
+  dir="$(cd "$dir" && pwd)"
+  local root="$dir/root"
+  if [ ! -x "$root/usr/bin/pvbatch" ]; then
+    mkdir -p "$dir/debs"
+    (cd "$dir/debs" && apt-get download paraview paraview-dev python3-paraview)
+    local deb
+    for deb in "$dir"/debs/*.deb; do dpkg -x "$deb" "$root"; done
+  fi
+  cmake -S Module/ParaView -B "$dir/build" -DCMAKE_BUILD_TYPE=Release \
+    -DParaView_DIR="$root/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11" \
+    -DPython3_EXECUTABLE="$python"
+  cmake --build "$dir/build" -j "$jobs"
+  local plugin="$dir/build/lib/PeelAway/PeelAway.so" out="$dir/Testing"
+  local tests="$here/Module/ParaView/Testing"
+  mkdir -p "$out"
+  PYTHONPATH="$build_dir/lib/python3/dist-packages:$tests" "$python" \
+    "$tests/peelaway_reference.py" "$out/reference"
+  PYTHONPATH="$tests" "$root/usr/bin/pvpython" "$tests/TestPeelAwayPlugin.py" \
+    "$plugin" "$out/reference"
+  local mpi=(mpiexec --oversubscribe -n 2)
+  [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
+  "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
+    "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
+    "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log"
+  grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log"
+}
+
 case "${1:-}" in
   demo) install_packages; build; demo ;;
-  test) install_packages; build; run_tests; run_sanitizer_tests; run_fuzzer ;;
+  test) install_packages; build; run_tests; run_sanitizer_tests; run_fuzzer; run_plugin ;;
+  plugin) install_packages; build; run_plugin ;;
   build) install_packages; build ;;
   sanitize) install_packages; run_sanitizer_tests; run_fuzzer ;;
-  *) echo "usage: $0 demo|test|build|sanitize" >&2; exit 2 ;;
+  *) echo "usage: $0 demo|test|build|sanitize|plugin" >&2; exit 2 ;;
 esac

@@ -1,0 +1,23 @@
+# The PeelAway ParaView plugin (issue 7): the Filters module's sources
+# built against ParaView 5.11's own VTK (9.2), in a build directory of its
+# own. Scripts/peelaway.sh plugin unpacks Debian's paraview packages into
+# build-paraview/root (python3-paraview conflicts with python3-vtk9, so they
+# are never installed) and configures this project with
+#   -DParaView_DIR=<root>/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11
+cmake_minimum_required(VERSION 3.12)
+project(PeelAwayParaView LANGUAGES C CXX)
+
+# Only the components a server-side plugin needs: ParaView's default list
+# includes its Qt client, which needs Qt's development files.
+find_package(ParaView REQUIRED COMPONENTS
+  RemotingServerManager RemotingApplication VTKExtensionsCore ProcessXML WrapClientServer)
+find_package(glm REQUIRED)
+include(GNUInstallDirs)
+set(BUILD_SHARED_LIBS ON)
+set(BUILD_TESTING OFF)
+
+paraview_plugin_scan(
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+  PROVIDES_PLUGINS plugins
+  ENABLE_BY_DEFAULT ON)
+paraview_plugin_build(PLUGINS ${plugins})

@@ -1,0 +1,75 @@
+"""The PeelAway ParaView plugin in pvpython (issue 7): it loads, its
+sources and the Peel Deform filter run on the phantom, and their outputs
+equal what PeelAway's VTK build computes (peelaway_reference.py) value for
+value.
+
+    pvpython TestPeelAwayPlugin.py <PeelAway.so> <reference folder>
+"""
+
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import peelaway_plugin_scene as scene
+
+
+def read(path):
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def compare(what, got, expected):
+    """Number of failures: extents and values must be equal."""
+    if tuple(got.GetExtent()) != tuple(expected.GetExtent()):
+        print(f"FAILED: {what}: extent {got.GetExtent()} against {expected.GetExtent()}")
+        return 1
+    a = vtk_to_numpy(got.GetPointData().GetScalars())
+    b = vtk_to_numpy(expected.GetPointData().GetScalars())
+    if a.shape != b.shape:
+        print(f"FAILED: {what}: {a.shape} values against {b.shape}")
+        return 1
+    differing = int((a != b).sum())
+    print(f"{what}: {a.size} values, {differing} differ from the VTK build's, extent "
+          f"{got.GetExtent()}")
+    if differing:
+        print(f"FAILED: {what}: max difference {abs(a.astype(float) - b).max()}")
+        return 1
+    return 0
+
+
+def main(plugin, folder):
+    LoadPlugin(plugin, remote=False, ns=globals())
+    names = globals()
+    phantom = names["PeelPhantom"](Dimensions=scene.DIMENSIONS)
+    template = names["PeelTemplate"](Resolution=scene.TEMPLATE_RESOLUTION,
+                                      Angle=scene.PEEL["Angle"])
+    deform = names["PeelDeform"](Input=phantom)
+    for name, value in scene.PEEL.items():
+        setattr(deform.Peel, name, value)
+    deform.Peel.TemplateResolution = scene.TEMPLATE_RESOLUTION
+    deform.ViewVector = scene.VIEW_VECTOR
+    deform.EmptyValue = scene.EMPTY_VALUE
+    failures = 0
+    for what, proxy, file in (("phantom", phantom, "phantom.vti"),
+                              ("template", template, "template.vti"),
+                              ("deformed phantom", deform, "deformed.vti")):
+        proxy.UpdatePipeline()
+        failures += compare(what, servermanager.Fetch(proxy), read(f"{folder}/{file}"))
+    # The properties reach the filter: another angle, another output.
+    deform.Peel.Angle = 60.0
+    deform.UpdatePipeline()
+    other = vtk_to_numpy(servermanager.Fetch(deform).GetPointData().GetScalars())
+    same = vtk_to_numpy(read(f"{folder}/deformed.vti").GetPointData().GetScalars())
+    if other.shape == same.shape and (other == same).all():
+        print("FAILED: the peel's angle does not reach the filter")
+        failures += 1
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))

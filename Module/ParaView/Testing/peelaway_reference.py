@@ -1,0 +1,54 @@
+"""VTK side of the plugin tests: the phantom, the peel template and the
+deformed phantom computed with PeelAway's VTK build (Debian's VTK 9.1),
+written as .vti files for the ParaView tests to compare with.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
+        Module/ParaView/Testing/peelaway_reference.py <folder>
+"""
+
+import os
+import sys
+
+import peelaway
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+import peelaway_plugin_scene as scene
+
+
+def write(image, path):
+    writer = vtkXMLImageDataWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(path)
+    if not writer.Write():
+        raise SystemExit(f"error: could not write {path}")
+
+
+def main(folder):
+    os.makedirs(folder, exist_ok=True)
+    phantom = peelaway.vtkPeelPhantomSource()
+    phantom.SetDimensions(*scene.DIMENSIONS)
+    phantom.Update()
+    template = peelaway.vtkPeelTemplateSource()
+    template.SetResolution(*scene.TEMPLATE_RESOLUTION)
+    template.SetAngle(scene.PEEL["Angle"])
+    template.Update()
+    peel = peelaway.vtkPeel()
+    peel.SetTemplateResolution(*scene.TEMPLATE_RESOLUTION)
+    for name, value in scene.PEEL.items():
+        getattr(peel, "Set" + name)(value) if not isinstance(value, list) else \
+            getattr(peel, "Set" + name)(*value)
+    deform = peelaway.vtkPeelDeformFilter()
+    deform.SetInputConnection(phantom.GetOutputPort(0))
+    deform.SetPeel(peel)
+    deform.SetViewVector(*scene.VIEW_VECTOR)
+    deform.SetEmptyValue(scene.EMPTY_VALUE)
+    deform.Update()
+    write(phantom.GetOutput(0), os.path.join(folder, "phantom.vti"))
+    write(template.GetOutput(), os.path.join(folder, "template.vti"))
+    write(deform.GetOutput(), os.path.join(folder, "deformed.vti"))
+    print("wrote", folder, "deformed extent", deform.GetOutput().GetExtent())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))
