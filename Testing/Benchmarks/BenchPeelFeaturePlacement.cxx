@@ -51,21 +51,12 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   return image;
 }
 
-/// Orbit the camera about the image's centre: azimuth about +z from the -y
-/// side, then elevation.
+/// Orbit the camera about the image's centre (PeelTestScene.h's Orbit).
 void View(vtkRenderer* renderer, vtkImageData* image, double azimuth, double elevation)
 {
   double c[3];
   image->GetCenter(c);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0], c[1] - 1.0, c[2]);
-  camera->SetViewUp(0, 0, 1);
-  camera->Azimuth(azimuth);
-  camera->Elevation(elevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
-  camera->Zoom(1.2);
+  peeltest::Orbit(renderer, c, azimuth, elevation, 1.2);
 }
 
 double BoxVolume(vtkPeel* peel)

@@ -153,23 +153,31 @@ struct Scene
   }
 };
 
-/// Looks at the phantom's centre from the given azimuth and elevation
-/// (degrees) about its +z axis, up = +z.
-inline void LookAt(
-  vtkRenderer* renderer, vtkPeelPhantomSource* phantom, double azimuth, double elevation)
+/// Looks at centre from the given azimuth and elevation (degrees) about
+/// the +z axis, from the -y side, up = +z; frames the renderer's visible
+/// props and zooms by zoom.
+inline void Orbit(
+  vtkRenderer* renderer, const double centre[3], double azimuth, double elevation, double zoom)
 {
-  double c[3], a[3];
-  phantom->GetOuterEllipsoid(c, a);
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0], c[1] - 1.0, c[2]);
+  camera->SetFocalPoint(centre[0], centre[1], centre[2]);
+  camera->SetPosition(centre[0], centre[1] - 1.0, centre[2]);
   camera->SetViewUp(0, 0, 1);
   camera->Azimuth(azimuth);
   camera->Elevation(elevation);
   camera->OrthogonalizeViewUp();
   renderer->ResetCamera();
-  camera->Zoom(1.25);
+  camera->Zoom(zoom);
   renderer->ResetCameraClippingRange();
+}
+
+/// Looks at the phantom's centre (Orbit, zoom 1.25).
+inline void LookAt(
+  vtkRenderer* renderer, vtkPeelPhantomSource* phantom, double azimuth, double elevation)
+{
+  double c[3], a[3];
+  phantom->GetOuterEllipsoid(c, a);
+  Orbit(renderer, c, azimuth, elevation, 1.25);
 }
 
 /// The window's pixels (RGB) after a render.

@@ -85,15 +85,7 @@ int TestPeelFeaturePlacementColin27(int argc, char* argv[])
   renderer->AddVolume(aloneVolume); // frames the head
   double c[3];
   ch2->GetCenter(c);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0], c[1] - 1.0, c[2]);
-  camera->SetViewUp(0, 0, 1);
-  camera->Azimuth(-60.0);
-  camera->Elevation(25.0);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
-  camera->Zoom(1.3);
+  peeltest::Orbit(renderer, c, -60.0, 25.0, 1.3);
 
   vtkNew<vtkPeelFeaturePlacement> placement;
   placement->SetLabelImage(aal);
