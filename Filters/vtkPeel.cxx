@@ -29,6 +29,9 @@ vtkPeel::vtkPeel()
   , HalfExtents{ 10.0, 10.0, 10.0 }
   , Depth(5.0)
   , OrientationMode(ViewDependent)
+  , BoxPosition{ 0.0, 0.0, 0.0 }
+  , BoxRotation{ 0.0, 0.0, 0.0 }
+  , BoxScale{ 1.0, 1.0, 1.0 }
   , PreviousXAxis{ 0.0, 0.0, 0.0 }
 {
 }
@@ -201,6 +204,45 @@ void vtkPeel::SetTemplateMatrix(vtkMatrix4x4* matrix)
 }
 
 //------------------------------------------------------------------------------
+void vtkPeel::SetBoxPosition(double x, double y, double z)
+{
+  this->BoxPosition[0] = x;
+  this->BoxPosition[1] = y;
+  this->BoxPosition[2] = z;
+  this->ApplyBox();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetBoxRotation(double x, double y, double z)
+{
+  this->BoxRotation[0] = x;
+  this->BoxRotation[1] = y;
+  this->BoxRotation[2] = z;
+  this->ApplyBox();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetBoxScale(double x, double y, double z)
+{
+  this->BoxScale[0] = x;
+  this->BoxScale[1] = y;
+  this->BoxScale[2] = z;
+  this->ApplyBox();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::ApplyBox()
+{
+  const glm::dmat4 m = vtkPeelMath::BoxFrame(
+    glm::dvec3(this->BoxPosition[0], this->BoxPosition[1], this->BoxPosition[2]),
+    glm::dvec3(this->BoxRotation[0], this->BoxRotation[1], this->BoxRotation[2]),
+    glm::dvec3(this->BoxScale[0], this->BoxScale[1], this->BoxScale[2]));
+  vtkNew<vtkMatrix4x4> matrix;
+  FromGlm(m, matrix);
+  this->SetTemplateMatrix(matrix); // checks it, says what is wrong
+}
+
+//------------------------------------------------------------------------------
 vtkMatrix4x4* vtkPeel::GetTemplateMatrix()
 {
   return this->CurrentMatrix;
@@ -361,6 +403,10 @@ void vtkPeel::PrintSelf(ostream& os, vtkIndent indent)
      << this->HalfExtents[2] << ")\n";
   os << indent << "Depth: " << this->Depth << "\n";
   os << indent << "OrientationMode: " << this->GetOrientationModeAsString() << "\n";
+  os << indent << "Box: position (" << this->BoxPosition[0] << ", " << this->BoxPosition[1] << ", "
+     << this->BoxPosition[2] << "), rotation (" << this->BoxRotation[0] << ", "
+     << this->BoxRotation[1] << ", " << this->BoxRotation[2] << "), scale (" << this->BoxScale[0]
+     << ", " << this->BoxScale[1] << ", " << this->BoxScale[2] << ")\n";
   os << indent << "TemplateMatrix:\n";
   this->CurrentMatrix->PrintSelf(os, indent.GetNextIndent());
 }

@@ -134,6 +134,24 @@ public:
    */
   void SetTemplateMatrix(vtkMatrix4x4* matrix);
 
+  ///@{
+  /**
+   * The Fixed mode's matrix as a box, the way ParaView's box widget
+   * (InteractiveBox) gives one: the unit box [0, 1]^3 scaled by BoxScale,
+   * rotated by BoxRotation (degrees: about z, then x, then y, as vtkProp3D)
+   * and moved to BoxPosition; the template box lies on it. Setting any of
+   * the three sets the template matrix from all three (SetTemplateMatrix's
+   * checks apply: a zero scale is rejected). Defaults 0, 0 and 1: not
+   * applied until one is set.
+   */
+  void SetBoxPosition(double x, double y, double z);
+  vtkGetVector3Macro(BoxPosition, double);
+  void SetBoxRotation(double x, double y, double z);
+  vtkGetVector3Macro(BoxRotation, double);
+  void SetBoxScale(double x, double y, double z);
+  vtkGetVector3Macro(BoxScale, double);
+  ///@}
+
   /**
    * The matrix used by the last UpdateTemplateMatrix (in Fixed mode: the
    * matrix given to SetTemplateMatrix). Identity before the first update.
@@ -189,9 +207,13 @@ protected:
   double HalfExtents[3];
   double Depth;
   int OrientationMode;
+  double BoxPosition[3];
+  double BoxRotation[3];
+  double BoxScale[3];
 
 private:
   vtkPeel(const vtkPeel&) = delete;
+  void ApplyBox();
   void operator=(const vtkPeel&) = delete;
 
   vtkNew<vtkPeelTemplateSource> TemplateSource;

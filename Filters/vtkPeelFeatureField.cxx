@@ -84,8 +84,9 @@ void Distance(const std::uint8_t* inside, std::uint8_t target, const int dims[3]
       }
     });
   // y, then z: min over the window of max(offset, distance so far).
-  auto pass = [&](const std::vector<std::uint8_t>& from, std::vector<std::uint8_t>& to,
-                vtkIdType stride, vtkIdType count)
+  // (The axis is said, not inferred from the stride: with one row per
+  // slice, the y and z strides are equal.)
+  auto pass = [&](const std::vector<std::uint8_t>& from, std::vector<std::uint8_t>& to, bool alongY)
   {
     vtkSMPTools::For(0, nz,
       [&](vtkIdType zBegin, vtkIdType zEnd)
@@ -95,7 +96,9 @@ void Distance(const std::uint8_t* inside, std::uint8_t target, const int dims[3]
           for (vtkIdType y = 0; y < ny; ++y)
           {
             const vtkIdType row = z * slice + y * nx;
-            const vtkIdType index = stride == nx ? y : z;
+            const vtkIdType index = alongY ? y : z;
+            const vtkIdType stride = alongY ? nx : slice;
+            const vtkIdType count = alongY ? ny : nz;
             std::uint8_t* result = to.data() + row;
             std::copy(from.begin() + row, from.begin() + row + nx, result);
             for (int offset = 1; offset < Clamp; ++offset)
@@ -119,8 +122,8 @@ void Distance(const std::uint8_t* inside, std::uint8_t target, const int dims[3]
         }
       });
   };
-  pass(along, out, nx, ny);
-  pass(out, along, slice, nz);
+  pass(along, out, true);
+  pass(out, along, false);
   out.swap(along);
 }
 

@@ -226,6 +226,39 @@ inline glm::dmat4 ScreenAlignedFrame(const glm::dvec3& surfacePoint, double dept
     surfacePoint, viewVector, depth, halfExtents, rightVector, previousX, xAxisOut);
 }
 
+/**
+ * A template matrix from a box given as ParaView's box widget gives it
+ * (vtkPVTransform's convention): the unit box [0, 1]^3 scaled by scale,
+ * rotated by rotation (degrees: about z, then x, then y, as vtkProp3D) and
+ * moved to position. The template box [-1, 1]^3 then lies on that box.
+ */
+inline glm::dmat4 BoxFrame(
+  const glm::dvec3& position, const glm::dvec3& rotationDegrees, const glm::dvec3& scale)
+{
+  auto rotation = [](int axis, double degrees)
+  {
+    const PeelAngle<double> a = AngleFromDegrees<double>(degrees);
+    glm::dmat4 r(1.0);
+    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    r[i][i] = a.Cos;
+    r[j][j] = a.Cos;
+    r[i][j] = a.Sin;
+    r[j][i] = -a.Sin;
+    return r;
+  };
+  glm::dmat4 t(1.0);
+  t[3] = glm::dvec4(position, 1.0);
+  glm::dmat4 s(1.0);
+  s[0][0] = scale.x;
+  s[1][1] = scale.y;
+  s[2][2] = scale.z;
+  // [-1, 1]^3 onto [0, 1]^3.
+  glm::dmat4 unit(0.5);
+  unit[3] = glm::dvec4(0.5, 0.5, 0.5, 1.0);
+  return t * rotation(2, rotationDegrees.z) * rotation(0, rotationDegrees.x) *
+    rotation(1, rotationDegrees.y) * s * unit;
+}
+
 /// True when the last row of the matrix is (0, 0, 0, 1): an affine map.
 inline bool IsAffine(const glm::dmat4& m)
 {

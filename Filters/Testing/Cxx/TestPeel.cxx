@@ -185,5 +185,27 @@ int TestPeel(int, char*[])
     "a right vector along the view keeps the previous x axis");
   const double nan[3] = { std::nan(""), 0.0, 0.0 };
   Check(!screen->UpdateTemplateMatrix(toEye, nan), "a non-finite right vector is refused");
+  // A box as ParaView's box widget gives it: the unit box scaled, rotated
+  // (z, then x, then y) and moved; the template box lies on it.
+  vtkNew<vtkPeel> boxed;
+  boxed->SetOrientationModeToFixed();
+  boxed->SetBoxScale(4.0, 6.0, 8.0);
+  boxed->SetBoxRotation(0.0, 0.0, 90.0);
+  boxed->SetBoxPosition(10.0, 20.0, 30.0);
+  double corner[4];
+  const double low[4] = { -1.0, -1.0, -1.0, 1.0 }, high[4] = { 1.0, 1.0, 1.0, 1.0 };
+  boxed->GetTemplateMatrix()->MultiplyPoint(low, corner);
+  Check(
+    std::abs(corner[0] - 10.0) + std::abs(corner[1] - 20.0) + std::abs(corner[2] - 30.0) < 1e-12,
+    "box: the template's low corner at the box's position");
+  boxed->GetTemplateMatrix()->MultiplyPoint(high, corner);
+  // Rotated 90 degrees about z: the scaled x edge (4) runs along +y, the y
+  // edge (6) along -x.
+  Check(std::abs(corner[0] - 4.0) + std::abs(corner[1] - 24.0) + std::abs(corner[2] - 38.0) < 1e-12,
+    "box: the far corner scaled, rotated about z and moved");
+  vtkNew<vtkTest::ErrorObserver> boxErrors;
+  boxed->AddObserver(vtkCommand::ErrorEvent, boxErrors);
+  boxed->SetBoxScale(0.0, 1.0, 1.0);
+  Check(boxErrors->GetError(), "box: a zero scale is rejected with an error");
   return peeltest::Result();
 }

@@ -15,6 +15,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -144,6 +145,36 @@ int TestPeelFeatureField(int, char*[])
   }
   Check(
     wrong == 0, "a small feature: the brute-force distances (" + std::to_string(wrong) + " off)");
+  // One row per slice, and one slice: the y and z passes must not mix up
+  // their strides (found by PeelFuzz).
+  const std::array<std::array<int, 3>, 3> thinDims = { { { 7, 1, 9 }, { 8, 5, 1 }, { 1, 6, 4 } } };
+  for (const auto& d : thinDims)
+  {
+    auto thin = MakeMask(d[0], d[1], d[2]);
+    int* t = Labels(thin);
+    for (vtkIdType i = 0; i < thin->GetNumberOfPoints(); i += 3)
+    {
+      t[i] = 5;
+    }
+    field->SetMask(thin);
+    field->SetLabel(5);
+    int off = 0;
+    for (int k = 0; k < d[2]; ++k)
+    {
+      for (int j = 0; j < d[1]; ++j)
+      {
+        for (int i = 0; i < d[0]; ++i)
+        {
+          off += FieldAt(field, i, j, k) != Expected(thin, 5, i, j, k);
+        }
+      }
+    }
+    Check(off == 0,
+      "a mask of " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+        std::to_string(d[2]) + ": the brute-force distances (" + std::to_string(off) + " off)");
+  }
+  field->SetMask(sparse);
+  field->SetLabel(4);
   int extent[6];
   field->GetFeatureExtent(extent);
   Check(extent[0] == 14 && extent[1] == 15 && extent[2] == 9 && extent[3] == 10 &&

@@ -63,6 +63,48 @@
           the thesis does.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OrientationMode" command="SetOrientationMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="View Dependent" />
+          <Entry value="1" text="Fixed (box)" />
+        </EnumerationDomain>
+        <Documentation short_help="View Dependent: the flap bends away from the view vector; Fixed: the box below.">
+          View Dependent orients the peel for the filter's view vector from
+          the surface point, normal, half extents and depth; Fixed places the
+          template box on the box given by Box Position, Box Rotation and Box
+          Scale (the box widget).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BoxPosition" command="SetBoxPosition" number_of_elements="3"
+        default_values="0 0 0">
+        <Documentation short_help="Fixed mode: the box's corner (position of the unit box's origin).">
+          Fixed mode: where the box's unit-box origin lies.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoxRotation" command="SetBoxRotation" number_of_elements="3"
+        default_values="0 0 0">
+        <Documentation short_help="Fixed mode: the box's rotation in degrees (about z, then x, then y).">
+          Fixed mode: the box's orientation, degrees about z, then x, then y.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoxScale" command="SetBoxScale" number_of_elements="3"
+        default_values="1 1 1">
+        <Documentation short_help="Fixed mode: the box's size along its axes.">
+          Fixed mode: the box's edge lengths; the hinge runs along its y axis
+          through its middle, the flap is its +x, +z quarter.
+        </Documentation>
+      </DoubleVectorProperty>
+      <!-- In the GUI: a box widget in the render view places the Fixed peel. -->
+      <PropertyGroup label="Peel Box" panel_widget="InteractiveBox">
+        <Property function="Position" name="BoxPosition" />
+        <Property function="Rotation" name="BoxRotation" />
+        <Property function="Scale" name="BoxScale" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+            property="OrientationMode" value="1" />
+        </Hints>
+      </PropertyGroup>
       <!-- In the GUI: a handle in the render view moves the surface point. -->
       <PropertyGroup label="Surface Point" panel_widget="InteractiveHandle">
         <Property function="WorldPosition" name="SurfacePoint" />

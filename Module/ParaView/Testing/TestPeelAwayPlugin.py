@@ -1,7 +1,7 @@
 """The PeelAway ParaView plugin in pvpython (issue 7): it loads, its
-sources and the Peel Deform filter run on the phantom, and their outputs
-equal what PeelAway's VTK build computes (peelaway_reference.py) value for
-value.
+sources and the Peel Deform filter run on the phantom, view-dependent and
+placed by a box (the box widget's properties), and their outputs equal what
+PeelAway's VTK build computes (peelaway_reference.py) value for value.
 
     pvpython TestPeelAwayPlugin.py <PeelAway.so> <reference folder>
 """
@@ -60,6 +60,17 @@ def main(plugin, folder):
                               ("deformed phantom", deform, "deformed.vti")):
         proxy.UpdatePipeline()
         failures += compare(what, servermanager.Fetch(proxy), read(f"{folder}/{file}"))
+    # Fixed mode, placed by the box (the box widget's properties).
+    boxed = names["PeelDeform"](Input=phantom)
+    boxed.Peel.Angle = scene.PEEL["Angle"]
+    boxed.Peel.TemplateResolution = scene.TEMPLATE_RESOLUTION
+    boxed.Peel.OrientationMode = "Fixed (box)"
+    for name, value in scene.BOX.items():
+        setattr(boxed.Peel, name, value)
+    boxed.EmptyValue = scene.EMPTY_VALUE
+    boxed.UpdatePipeline()
+    failures += compare("deformed phantom, fixed box", servermanager.Fetch(boxed),
+                        read(f"{folder}/deformed_box.vti"))
     # The properties reach the filter: another angle, another output.
     deform.Peel.Angle = 60.0
     deform.UpdatePipeline()

@@ -13,3 +13,6 @@ PEEL = {
 }
 VIEW_VECTOR = [0.3, -0.6, 0.74]
 EMPTY_VALUE = 0.0
+# The Fixed mode's box (as ParaView's box widget gives it).
+BOX = {"BoxPosition": [8.0, 6.0, 14.0], "BoxRotation": [0.0, 10.0, 30.0],
+       "BoxScale": [24.0, 20.0, 22.0]}
