@@ -71,6 +71,20 @@ def main(plugin, folder):
     boxed.UpdatePipeline()
     failures += compare("deformed phantom, fixed box", servermanager.Fetch(boxed),
                         read(f"{folder}/deformed_box.vti"))
+    # The box widget's property group, as the GUI's pqBoxPropertyWidget
+    # reads it: InteractiveBox with Position, Rotation and Scale.
+    peel_proxy = boxed.Peel.SMProxy
+    groups = [peel_proxy.GetPropertyGroup(i) for i in range(peel_proxy.GetNumberOfPropertyGroups())]
+    box = [g for g in groups if g.GetPanelWidget() == "InteractiveBox"]
+    functions = {}
+    if box:
+        for i in range(box[0].GetNumberOfProperties()):
+            functions[box[0].GetFunction(box[0].GetProperty(i))] = \
+                peel_proxy.GetPropertyName(box[0].GetProperty(i))
+    print(f"box widget group: {functions}")
+    if functions != {"Position": "BoxPosition", "Rotation": "BoxRotation", "Scale": "BoxScale"}:
+        print("FAILED: the peel's InteractiveBox group does not link Position, Rotation, Scale")
+        failures += 1
     # The properties reach the filter: another angle, another output.
     deform.Peel.Angle = 60.0
     deform.UpdatePipeline()
