@@ -57,6 +57,13 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
     dims[2] < 2 ||
     values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
   {
+    if (peelTemplate && this->RefusedTemplate == peelTemplate &&
+      this->RefusedTemplateTime >= peelTemplate->GetMTime())
+    {
+      return false; // said so already
+    }
+    this->RefusedTemplate = peelTemplate;
+    this->RefusedTemplateTime = peelTemplate ? peelTemplate->GetMTime() : 0;
     vtkErrorMacro("The peel template must be a grid of at least 2x2x2 points with 4-component "
                   "float scalars (displacement, region).");
     return false;

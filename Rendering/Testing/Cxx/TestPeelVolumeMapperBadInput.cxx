@@ -141,7 +141,10 @@ int TestPeelVolumeMapperBadInput(int, char*[])
     peelTemplate->Modified();
     const auto peeled = rig.Render(0);
     Check(peeltest::FinitePixels(rig.Window), "a damaged template: finite pixels");
+    rig.Render(0);
     const std::string mapper = rig.Errors->GetErrorMessage();
+    Check(mapper.find("4-component") == mapper.rfind("4-component"),
+      "a damaged template: the error is given once, not every frame");
     rig.Errors->Clear();
     rig.Deform->Update();
     const std::string filter = rig.Errors->GetErrorMessage();
