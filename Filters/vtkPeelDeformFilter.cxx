@@ -99,6 +99,19 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   , FeatureField(vtkPeelFeatureField::New())
   , ViewVector{ 0.0, 0.0, 0.0 }
 {
+  // Port 1: the optional feature mask (label image).
+  this->SetNumberOfInputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -216,8 +229,8 @@ int vtkPeelDeformFilter::RequestInformation(
     extent[2 * axis] *= this->Subdivision;
     extent[2 * axis + 1] *= this->Subdivision;
   }
-  const bool hasView = this->ViewVector[0] != 0.0 || this->ViewVector[1] != 0.0 ||
-    this->ViewVector[2] != 0.0;
+  const bool hasView =
+    this->ViewVector[0] != 0.0 || this->ViewVector[1] != 0.0 || this->ViewVector[2] != 0.0;
   if (this->Peel && hasView && this->Peel->GetOrientationMode() == vtkPeel::ViewDependent)
   {
     const double* v = this->ViewVector;
@@ -298,6 +311,15 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // The feature mask (port 1) is read whole: the feature's field needs it.
+  if (vtkInformation* maskInfo = inputVector[1]->GetInformationObject(0))
+  {
+    int maskWhole[6];
+    maskInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), maskWhole);
+    maskInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), maskWhole, 6);
+    maskInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    maskInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  }
   int whole[6], piece[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), piece);
@@ -399,6 +421,10 @@ int vtkPeelDeformFilter::RequestData(
   }
 
   FeatureDistance feature;
+  if (vtkImageData* connected = vtkImageData::GetData(inputVector[1]))
+  {
+    this->FeatureField->SetMask(connected); // the pipeline's mask wins
+  }
   if (this->Alignment == Feature)
   {
     // Against the whole input's grid: a streamed piece is part of it.

@@ -144,8 +144,11 @@ public:
   /**
    * The feature of interest for Feature alignment: a label image on the
    * input's grid (see vtkPeelFeatureField) and its label (default 1). The
-   * mask is never modified.
+   * mask is never modified. It can also come through the pipeline, on the
+   * optional input port 1 (SetFeatureMaskConnection; it then takes the place
+   * of a mask set here, and is asked for whole).
    */
+  void SetFeatureMaskConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetFeatureMask(vtkImageData* mask);
   vtkImageData* GetFeatureMask();
   void SetFeatureLabel(int label);
@@ -160,6 +163,7 @@ protected:
   vtkPeelDeformFilter();
   ~vtkPeelDeformFilter() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /**
    * Asks only for the input that the requested output piece reads: its own

@@ -95,6 +95,20 @@ int TestPeelDeformFilterStreaming(int, char*[])
     deform->Update();
     vtkNew<vtkImageData> whole;
     whole->DeepCopy(deform->GetOutput());
+    if (variant == 1)
+    {
+      // The mask through the pipeline (input port 1) gives the same output.
+      vtkNew<vtkPeelDeformFilter> piped;
+      piped->SetInputConnection(phantom->GetOutputPort(0));
+      piped->SetFeatureMaskConnection(phantom->GetOutputPort(1));
+      piped->SetPeel(peel);
+      piped->SetEmptyValue(0.0);
+      piped->SetFeatureLabel(vtkPeelPhantomSource::Bone);
+      piped->SetAlignmentToFeature();
+      piped->Update();
+      Check(Differences(whole, piped->GetOutput()) == 0,
+        "the feature mask on input port 1: the same output as SetFeatureMask");
+    }
     int we[6];
     whole->GetExtent(we);
     const char* name =

@@ -185,6 +185,40 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
         <Documentation>A single-component image volume.</Documentation>
       </InputProperty>
+      <InputProperty name="FeatureMask" command="SetInputConnection" port_index="1"
+        label="Feature Mask">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Hints>
+          <Optional />
+        </Hints>
+        <Documentation short_help="Optional label image on the input's grid: the feature the peel is aligned with.">
+          A label image on the input's grid (integer labels). With Alignment
+          set to Feature, the feature with Feature Label is never cut or
+          displaced.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="FeatureLabel" command="SetFeatureLabel" number_of_elements="1"
+        default_values="1">
+        <Documentation short_help="The feature's label in the feature mask.">The label of the feature in the feature mask.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Alignment" command="SetAlignment" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Axis" />
+          <Entry value="1" text="Feature" />
+        </EnumerationDomain>
+        <Documentation short_help="Axis: the template alone decides; Feature: the peel follows the feature's surface.">
+          Axis: the template's regions alone decide. Feature: points inside
+          the feature are never displaced, and displaced points whose source
+          lies in it are empty (thesis Eq. 3.5).
+        </Documentation>
+      </IntVectorProperty>
       <ProxyProperty name="Peel" command="SetPeel" label="Peel">
         <ProxyListDomain name="proxy_list">
           <Proxy group="peelaway_peels" name="Peel" />

@@ -1,6 +1,7 @@
 """The PeelAway ParaView plugin in pvpython (issue 7): it loads, its
-sources and the Peel Deform filter run on the phantom, view-dependent and
-placed by a box (the box widget's properties), and their outputs equal what
+sources and the Peel Deform filter run on the phantom, view-dependent,
+aligned with a feature of its labels and placed by a box (the box widget's
+properties), and their outputs equal what
 PeelAway's VTK build computes (peelaway_reference.py) value for value.
 
     pvpython TestPeelAwayPlugin.py <PeelAway.so> <reference folder>
@@ -9,7 +10,7 @@ PeelAway's VTK build computes (peelaway_reference.py) value for value.
 import sys
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin
+from paraview.simple import LoadPlugin, OutputPort
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -60,6 +61,26 @@ def main(plugin, folder):
                               ("deformed phantom", deform, "deformed.vti")):
         proxy.UpdatePipeline()
         failures += compare(what, servermanager.Fetch(proxy), read(f"{folder}/{file}"))
+    # Aligned with a feature of the phantom's labels (its second port).
+    aligned = names["PeelDeform"](Input=OutputPort(phantom, 0),
+                                  FeatureMask=OutputPort(phantom, 1))
+    for name, value in scene.PEEL.items():
+        setattr(aligned.Peel, name, value)
+    aligned.Peel.TemplateResolution = scene.TEMPLATE_RESOLUTION
+    aligned.ViewVector = scene.VIEW_VECTOR
+    aligned.EmptyValue = scene.EMPTY_VALUE
+    aligned.FeatureLabel = scene.FEATURE_LABEL
+    aligned.Alignment = "Feature"
+    aligned.UpdatePipeline()
+    failures += compare("deformed phantom, feature-aligned", servermanager.Fetch(aligned),
+                        read(f"{folder}/deformed_feature.vti"))
+    plain = vtk_to_numpy(read(f"{folder}/deformed.vti").GetPointData().GetScalars())
+    feature = vtk_to_numpy(servermanager.Fetch(aligned).GetPointData().GetScalars())
+    changed = int((plain != feature).sum()) if plain.shape == feature.shape else -1
+    print(f"feature alignment changes {changed} values")
+    if changed <= 0:
+        print("FAILED: the feature alignment does not reach the filter")
+        failures += 1
     # Fixed mode, placed by the box (the box widget's properties).
     boxed = names["PeelDeform"](Input=phantom)
     boxed.Peel.Angle = scene.PEEL["Angle"]

@@ -16,3 +16,5 @@ EMPTY_VALUE = 0.0
 # The Fixed mode's box (as ParaView's box widget gives it).
 BOX = {"BoxPosition": [8.0, 6.0, 14.0], "BoxRotation": [0.0, 10.0, 30.0],
        "BoxScale": [24.0, 20.0, 22.0]}
+# The feature for feature-aligned peels: the phantom's bone shell.
+FEATURE_LABEL = 4
