@@ -158,7 +158,9 @@ run_plugin() {
     "$plugin" "$out/reference"
   local mpi=(mpiexec --oversubscribe -n 2)
   [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
-  "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
+  # (pvbatch waits for ever where it finds no display to render with: the
+  # timeout turns that into a failure.)
+  timeout 300 "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
     "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
     "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log"
   grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log"
