@@ -25,7 +25,7 @@
 # sanitizer report fails the script. Last it builds the ParaView plugin
 # against Debian's ParaView 5.11, unpacked (not installed) into
 # $BUILD_DIR-paraview/root, and runs its pvpython and pvbatch (2 MPI ranks)
-# tests.
+# tests and a smoke test of its box widget in the paraview GUI.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -126,14 +126,19 @@ run_fuzzer() {
 # paraview-dev and python3-paraview unpacked with dpkg -x into root/ (never
 # installed: python3-paraview conflicts with python3-vtk9), the plugin
 # built against them (Module/ParaView), then its tests: pvpython against the
-# VTK build's results, and 2 MPI ranks of pvbatch.
+# VTK build's results, 2 MPI ranks of pvbatch, and the Qt GUI (paraview).
 plugin_packages=(
   openmpi-bin python3-mpi4py python3-six libavcodec59 libavformat59 libavutil57
   libswscale6 libdouble-conversion3 libgdal32 libgl2ps1.4 libglew2.2 libhdf5-openmpi-103-1
   libnetcdf19 libtheora0 libogg0 libopengl0 libxcursor1 libpython3.11
 )
+# What the unpacked paraview (the Qt GUI) needs beyond those: Qt 5 (Core,
+# Gui, Widgets, Network also come with libvtk9-dev; Help and OpenGL do not),
+# and x11-apps for xwd, its screen capture.
+plugin_gui_packages=(libqt5core5a libqt5gui5 libqt5widgets5 libqt5network5 libqt5help5
+  libqt5opengl5 x11-apps)
 run_plugin() {
-  packages=("${plugin_packages[@]}")
+  packages=("${plugin_packages[@]}" "${plugin_gui_packages[@]}")
   install_packages
   local dir="$build_dir-paraview"
   mkdir -p "$dir"
@@ -164,6 +169,15 @@ run_plugin() {
     "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
     "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log"
   grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log"
+  # The GUI loads the plugin and shows the Peel's box widget for the active
+  # Peel Deform (TestPeelAwayPluginGUI.py; screen captures in $out/gui). Its
+  # settings go to $out/gui/config, not to ~/.config.
+  rm -rf "$out/gui"
+  "${xvfb[@]}" env PEELAWAY_PLUGIN="$plugin" PEELAWAY_GUI_OUTPUT="$out/gui" \
+    XDG_CONFIG_HOME="$out/gui/config" timeout -k 10 120 "$root/usr/bin/paraview" --dr \
+    --data-directory="$tests" --script="$tests/TestPeelAwayPluginGUI.py" \
+    --test-script="$tests/TestPeelAwayPluginGUI.xml" --exit 2>&1 | tee "$out/gui.log"
+  grep -q "TestPeelAwayPluginGUI: passed" "$out/gui.log"
 }
 
 case "${1:-}" in
