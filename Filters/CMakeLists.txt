@@ -2,6 +2,7 @@ set(classes
   vtkPeel
   vtkPeelDeformFilter
   vtkPeelPhantomSource
+  vtkPeelStack
   vtkPeelFeatureField
   vtkPeelTemplateSource)
 

@@ -96,6 +96,40 @@ bool vtkPeel::GetThesisRegions()
 }
 
 //------------------------------------------------------------------------------
+void vtkPeel::SetTemplateType(int type)
+{
+  const vtkMTimeType before = this->TemplateSource->GetMTime();
+  this->TemplateSource->SetTemplateType(type);
+  if (this->TemplateSource->GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeel::GetTemplateType()
+{
+  return this->TemplateSource->GetTemplateType();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeel::SetCurlFraction(double fraction)
+{
+  const vtkMTimeType before = this->TemplateSource->GetMTime();
+  this->TemplateSource->SetCurlFraction(fraction);
+  if (this->TemplateSource->GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkPeel::GetCurlFraction()
+{
+  return this->TemplateSource->GetCurlFraction();
+}
+
+//------------------------------------------------------------------------------
 void vtkPeel::SetSurfacePoint(double x, double y, double z)
 {
   if (!AllFinite(x, y, z))
@@ -349,6 +383,22 @@ void vtkPeel::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
   {
     return;
   }
+  double box[6];
+  this->GetTemplateBounds(box);
+  if (!this->IsRigid())
+  {
+    // A curling flap moves material within the box (its sources lie in the
+    // box): the box bounds it.
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
+      {
+        bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+        bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
+      }
+    }
+    return;
+  }
   // Material inside the template box comes from the volume through the
   // flap's motion: the box's part outside the motion's image of the volume
   // stays empty, however large the box.
@@ -367,8 +417,6 @@ void vtkPeel::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
       moved[2 * axis + 1] = std::max(moved[2 * axis + 1], q[axis]);
     }
   }
-  double box[6];
-  this->GetTemplateBounds(box);
   for (int axis = 0; axis < 3; ++axis)
   {
     const double lo = std::max(box[2 * axis], moved[2 * axis]);
@@ -395,6 +443,8 @@ void vtkPeel::PrintSelf(ostream& os, vtkIndent indent)
   const int* r = this->TemplateSource->GetResolution();
   os << indent << "TemplateResolution: (" << r[0] << ", " << r[1] << ", " << r[2] << ")\n";
   os << indent << "ThesisRegions: " << (this->GetThesisRegions() ? "On" : "Off") << "\n";
+  os << indent << "TemplateType: " << this->TemplateSource->GetTemplateTypeAsString() << "\n";
+  os << indent << "CurlFraction: " << this->GetCurlFraction() << "\n";
   os << indent << "SurfacePoint: (" << this->SurfacePoint[0] << ", " << this->SurfacePoint[1]
      << ", " << this->SurfacePoint[2] << ")\n";
   os << indent << "Normal: (" << this->Normal[0] << ", " << this->Normal[1] << ", "

@@ -74,6 +74,25 @@ public:
 
   ///@{
   /**
+   * The flap's motion, forwarded to the template source: Rigid (the
+   * default) or Curl (the flap bends progressively from the hinge like
+   * skin; vtkPeelTemplateSource), with the part of the angle it bends by
+   * (CurlFraction, default 0.5, range [0.05, 1]). A curling peel needs the
+   * template: vtkPeelVolumeMapper's Analytic mode renders it in Template
+   * mode.
+   */
+  void SetTemplateType(int type);
+  int GetTemplateType();
+  void SetTemplateTypeToRigid() { this->SetTemplateType(0); }
+  void SetTemplateTypeToCurl() { this->SetTemplateType(1); }
+  void SetCurlFraction(double fraction);
+  double GetCurlFraction();
+  /// Whether the flap turns as a rigid plate (its source map is linear).
+  bool IsRigid() { return this->GetTemplateType() == 0; }
+  ///@}
+
+  ///@{
+  /**
    * The clicked surface point p0 in data space. Default (0, 0, 0). Non-finite
    * values are rejected with an error.
    */
@@ -192,9 +211,10 @@ public:
    * The axis-aligned bounds (data space) of everything the peel can show of
    * a volume with the given bounds under the current matrix: the volume's
    * bounds united with the part of the template box that the flap can carry
-   * the volume's material into. However large the template box, nothing
-   * outside these bounds is drawn, so renderers and vtkPeelDeformFilter need
-   * look no further. Without a usable matrix: the volume's bounds.
+   * the volume's material into (a curling flap: the template box). However
+   * large the template box, nothing outside these bounds is drawn, so
+   * renderers and vtkPeelDeformFilter need look no further. Without a usable
+   * matrix: the volume's bounds.
    */
   void GetPeeledBounds(const double volumeBounds[6], double bounds[6]);
 

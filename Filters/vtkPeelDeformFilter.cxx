@@ -12,6 +12,7 @@
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
+#include "vtkPeelStack.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -24,7 +25,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkPeelDeformFilter);
-vtkCxxSetObjectMacro(vtkPeelDeformFilter, Peel, vtkPeel);
 vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 
 namespace
@@ -37,13 +37,9 @@ struct OutputWorker
 {
   const VolumeInterpolator* Volume;
   vtkPiecewiseFunction* Opacity;
-  bool HasPeel;
-  glm::dmat4 DataToTemplate;
-  glm::dmat4 TemplateToData;
-  vtkPeelMath::TemplateGrid Grid;
+  std::vector<vtkPeelMath::PeelStage> Stages;
   double EmptyValue;
   bool SmoothRegions;
-  bool ThesisRegions;
   glm::dvec3 Origin;
   glm::dvec3 Spacing;
   float* Out;
@@ -55,6 +51,7 @@ struct OutputWorker
     const vtkIdType nx = this->Extent[1] - this->Extent[0] + 1;
     const vtkIdType ny = this->Extent[3] - this->Extent[2] + 1;
     auto visible = [this](double v) { return !this->Opacity || this->Opacity->GetValue(v) > 0.0; };
+    const int count = static_cast<int>(this->Stages.size());
     for (vtkIdType row = rowBegin; row < rowEnd; ++row)
     {
       const int j = this->Extent[2] + static_cast<int>(row % ny);
@@ -64,17 +61,15 @@ struct OutputWorker
       {
         const glm::dvec3 p = this->Origin + glm::dvec3(i, j, k) * this->Spacing;
         double value = this->EmptyValue;
-        if (this->HasPeel && this->Feature)
+        if (count > 0 && this->Feature)
         {
-          value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
-            this->Grid, this->EmptyValue, *this->Volume, visible, nullptr, this->SmoothRegions,
-            this->ThesisRegions, *this->Feature);
+          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
+            *this->Volume, visible, nullptr, this->SmoothRegions, *this->Feature);
         }
-        else if (this->HasPeel)
+        else if (count > 0)
         {
-          value = vtkPeelMath::SamplePeeled(p, this->DataToTemplate, this->TemplateToData,
-            this->Grid, this->EmptyValue, *this->Volume, visible, nullptr, this->SmoothRegions,
-            this->ThesisRegions);
+          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
+            *this->Volume, visible, nullptr, this->SmoothRegions);
         }
         else if (!(*this->Volume)(p, value))
         {
@@ -89,7 +84,7 @@ struct OutputWorker
 
 //------------------------------------------------------------------------------
 vtkPeelDeformFilter::vtkPeelDeformFilter()
-  : Peel(nullptr)
+  : Peels(vtkPeelStack::New())
   , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , Subdivision(1)
@@ -117,9 +112,63 @@ int vtkPeelDeformFilter::FillInputPortInformation(int port, vtkInformation* info
 //------------------------------------------------------------------------------
 vtkPeelDeformFilter::~vtkPeelDeformFilter()
 {
-  this->SetPeel(nullptr);
+  this->Peels->Delete();
   this->SetScalarOpacity(nullptr);
   this->FeatureField->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetPeel(vtkPeel* peel)
+{
+  const vtkMTimeType before = this->Peels->vtkObject::GetMTime();
+  this->Peels->SetPeel(peel);
+  if (this->Peels->vtkObject::GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPeel* vtkPeelDeformFilter::GetPeel(int i)
+{
+  return this->Peels->GetPeel(i);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelDeformFilter::AddPeel(vtkPeel* peel)
+{
+  const bool added = this->Peels->AddPeel(peel);
+  if (added)
+  {
+    this->Modified();
+  }
+  return added;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::RemovePeel(vtkPeel* peel)
+{
+  if (this->Peels->IndexOf(peel) >= 0)
+  {
+    this->Peels->RemovePeel(peel);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::RemoveAllPeels()
+{
+  if (this->Peels->GetNumberOfPeels() > 0)
+  {
+    this->Peels->RemoveAllPeels();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::GetNumberOfPeels()
+{
+  return this->Peels->GetNumberOfPeels();
 }
 
 //------------------------------------------------------------------------------
@@ -164,10 +213,7 @@ int vtkPeelDeformFilter::GetFeatureLabel()
 vtkMTimeType vtkPeelDeformFilter::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  if (this->Peel)
-  {
-    t = std::max({ t, this->Peel->GetMTime(), this->Peel->GetTemplateMatrix()->GetMTime() });
-  }
+  t = std::max(t, this->Peels->GetMTime());
   if (this->ScalarOpacity)
   {
     t = std::max(t, this->ScalarOpacity->GetMTime());
@@ -231,27 +277,50 @@ int vtkPeelDeformFilter::RequestInformation(
   }
   const bool hasView =
     this->ViewVector[0] != 0.0 || this->ViewVector[1] != 0.0 || this->ViewVector[2] != 0.0;
-  if (this->Peel && hasView && this->Peel->GetOrientationMode() == vtkPeel::ViewDependent)
+  for (int i = 0; hasView && i < this->Peels->GetNumberOfPeels(); ++i)
   {
+    vtkPeel* peel = this->Peels->GetPeel(i);
+    if (peel->GetOrientationMode() != vtkPeel::ViewDependent)
+    {
+      continue;
+    }
     const double* v = this->ViewVector;
     const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     const double unit[3] = { v[0] / length, v[1] / length, v[2] / length };
-    if (!this->Peel->UpdateTemplateMatrix(unit))
+    if (!peel->UpdateTemplateMatrix(unit))
     {
-      vtkErrorMacro("Cannot orient the peel for the view vector (" << v[0] << ", " << v[1] << ", "
-                                                                   << v[2] << ").");
+      vtkErrorMacro("Cannot orient peel " << i << " for the view vector (" << v[0] << ", " << v[1]
+                                          << ", " << v[2] << ").");
     }
   }
-  if (this->Peel && vtkPeelMath::IsUsableTemplateMatrix(ToGlm(this->Peel->GetTemplateMatrix())))
+  // The template boxes of the usable peels.
+  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool usable = false;
+  for (int i = 0; i < this->Peels->GetNumberOfPeels(); ++i)
   {
-    // Grow the extent on the input's lattice to hold the template box. A box
-    // far larger than the input (beyond twice its largest size on a side)
-    // is held only as far as the flap can carry the input's material into
-    // it, which is all that can be non-empty there; and never more than
-    // 4096 points beyond the input.
-    double box[6], peeled[6];
-    this->Peel->GetTemplateBounds(box);
-    this->Peel->GetPeeledBounds(inputBounds, peeled);
+    vtkPeel* peel = this->Peels->GetPeel(i);
+    if (vtkPeelMath::IsUsableTemplateMatrix(ToGlm(peel->GetTemplateMatrix())))
+    {
+      double b[6];
+      peel->GetTemplateBounds(b);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        box[2 * axis] = std::min(box[2 * axis], b[2 * axis]);
+        box[2 * axis + 1] = std::max(box[2 * axis + 1], b[2 * axis + 1]);
+      }
+      usable = true;
+    }
+  }
+  if (usable)
+  {
+    // Grow the extent on the input's lattice to hold the template boxes. A
+    // box far larger than the input (beyond twice its largest size on a
+    // side) is held only as far as the flaps can carry the input's material
+    // into it, which is all that can be non-empty there; and never more
+    // than 4096 points beyond the input.
+    double peeled[6];
+    this->Peels->GetPeeledBounds(inputBounds, peeled);
     int largest = 1;
     for (int axis = 0; axis < 3; ++axis)
     {
@@ -327,35 +396,60 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
   // The default empty value is the minimum over the whole input, and
-  // without a usable peel there is nothing to bound: the whole input.
-  const glm::dmat4 m = this->Peel ? ToGlm(this->Peel->GetTemplateMatrix()) : glm::dmat4(0.0);
-  if (!this->Peel || std::isnan(this->EmptyValue) || !vtkPeelMath::IsUsableTemplateMatrix(m))
+  // without a peel there is nothing to bound: the whole input.
+  const int count = this->Peels->GetNumberOfPeels();
+  if (count == 0 || std::isnan(this->EmptyValue))
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
     return 1;
   }
-  // The piece reads the input at its own points and, inside the template
-  // box, at their sources M R^-1 M^-1 p: the bounds of both, grown by the
-  // interpolation's voxel, are all it needs (the pre-image of the piece).
-  double need[6], box[6];
+  // The piece reads the input at its own points and, inside each template
+  // box, at their sources M R^-1 M^-1 p; the peels apply one after the
+  // other, so from the top: what peel k reads is what the peels below it
+  // must show. The bounds of all of it, grown by the interpolation's voxel,
+  // are all the piece needs (the pre-image of the piece). Peels without a
+  // usable matrix are left out, as RequestData leaves them out.
+  double need[6];
   for (int axis = 0; axis < 3; ++axis)
   {
     const double step = spacing[axis] / this->Subdivision;
     need[2 * axis] = origin[axis] + piece[2 * axis] * step;
     need[2 * axis + 1] = origin[axis] + piece[2 * axis + 1] * step;
   }
-  this->Peel->GetTemplateBounds(box);
-  bool overlaps = true;
-  for (int axis = 0; axis < 3; ++axis)
+  for (int i = count - 1; i >= 0; --i)
   {
-    box[2 * axis] = std::max(box[2 * axis], need[2 * axis]);
-    box[2 * axis + 1] = std::min(box[2 * axis + 1], need[2 * axis + 1]);
-    overlaps = overlaps && box[2 * axis] <= box[2 * axis + 1];
-  }
-  if (overlaps)
-  {
+    vtkPeel* peel = this->Peels->GetPeel(i);
+    const glm::dmat4 m = ToGlm(peel->GetTemplateMatrix());
+    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+    {
+      continue;
+    }
+    double box[6];
+    peel->GetTemplateBounds(box);
+    bool overlaps = true;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      box[2 * axis] = std::max(box[2 * axis], need[2 * axis]);
+      box[2 * axis + 1] = std::min(box[2 * axis + 1], need[2 * axis + 1]);
+      overlaps = overlaps && box[2 * axis] <= box[2 * axis + 1];
+    }
+    if (!overlaps)
+    {
+      continue;
+    }
+    if (!peel->IsRigid())
+    {
+      // A curling flap's sources lie in its box: all of the box.
+      peel->GetTemplateBounds(box);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        need[2 * axis] = std::min(need[2 * axis], box[2 * axis]);
+        need[2 * axis + 1] = std::max(need[2 * axis + 1], box[2 * axis + 1]);
+      }
+      continue;
+    }
     const glm::dmat4 toSource = glm::inverse(
-      vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(this->Peel->GetAngle())));
+      vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle())));
     for (int corner = 0; corner < 8; ++corner)
     {
       const glm::dvec4 p(
@@ -487,37 +581,14 @@ int vtkPeelDeformFilter::RequestData(
   worker.Opacity = this->ScalarOpacity;
   worker.EmptyValue = empty;
   worker.SmoothRegions = this->SmoothRegions;
-  worker.ThesisRegions = this->Peel && this->Peel->GetThesisRegions();
   worker.Out = values->GetPointer(0);
   std::copy(extent, extent + 6, worker.Extent);
-  worker.HasPeel = false;
   worker.Feature = this->Alignment == Feature ? &feature : nullptr;
-  vtkImageData* templ = nullptr;
-  if (this->Peel)
+  std::vector<std::string> problems;
+  worker.Stages = this->Peels->GetStages(&problems);
+  for (const std::string& problem : problems)
   {
-    const glm::dmat4 m = ToGlm(this->Peel->GetTemplateMatrix());
-    templ = this->Peel->GetTemplate();
-    auto* data = templ ? vtkFloatArray::SafeDownCast(templ->GetPointData()->GetScalars()) : nullptr;
-    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
-    {
-      vtkErrorMacro("The peel's template matrix is not finite and invertible; passing the "
-                    "input through without the peel.");
-    }
-    else if (!data || data->GetNumberOfComponents() != 4)
-    {
-      vtkErrorMacro("The peel's template has no 4-component float array; passing the input "
-                    "through without the peel.");
-    }
-    else
-    {
-      int dims[3];
-      templ->GetDimensions(dims);
-      worker.HasPeel = true;
-      worker.TemplateToData = m;
-      worker.DataToTemplate = glm::inverse(m);
-      worker.Grid.Values = data->GetPointer(0);
-      worker.Grid.Size = glm::ivec3(dims[0], dims[1], dims[2]);
-    }
+    vtkErrorMacro(<< problem << "; it is left out.");
   }
   const vtkIdType rows =
     static_cast<vtkIdType>(extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
@@ -532,7 +603,8 @@ int vtkPeelDeformFilter::RequestData(
 void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "Peels:\n";
+  this->Peels->PrintSelf(os, indent.GetNextIndent());
   os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "Subdivision: " << this->Subdivision << "\n";

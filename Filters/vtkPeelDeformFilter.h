@@ -18,11 +18,14 @@
  * are float, named like the input's. The matrix used is the peel's current one (GetTemplateMatrix):
  * the last view-dependent matrix, or the fixed matrix.
  *
+ * With several peels (AddPeel) each applies to what the earlier ones left,
+ * the rules of vtkPeelMath::SamplePeeledStack and of the mapper.
+ *
  * This is the reference for the GPU mapper's image tests and the path for
  * ParaView and distributed rendering. It is threaded with vtkSMPTools.
  *
  * @sa
- * vtkPeel vtkPeelVolumeMapper vtkPeelTemplateSource vtkPeelFeatureField
+ * vtkPeel vtkPeelStack vtkPeelVolumeMapper vtkPeelTemplateSource vtkPeelFeatureField
  */
 
 #ifndef vtkPeelDeformFilter_h
@@ -33,6 +36,7 @@
 
 class vtkPeel;
 class vtkPeelFeatureField;
+class vtkPeelStack;
 class vtkPiecewiseFunction;
 
 class PEELAWAYFILTERS_EXPORT vtkPeelDeformFilter : public vtkImageAlgorithm
@@ -44,11 +48,21 @@ public:
 
   ///@{
   /**
-   * The peel to apply. Without a peel the input is passed through unchanged
-   * (resampled to float).
+   * The peels to apply, in order: each applies to the volume as the peels
+   * added before it left it (vtkPeelStack), as vtkPeelVolumeMapper applies
+   * them. SetPeel makes a peel the only one (null: none); GetPeel() is the
+   * first. AddPeel refuses a null peel, one already applied and more than
+   * vtkPeelStack::GetMaximumNumberOfPeels(), with an error. Without a peel
+   * the input is passed through unchanged (resampled to float).
    */
-  virtual void SetPeel(vtkPeel* peel);
-  vtkGetObjectMacro(Peel, vtkPeel);
+  void SetPeel(vtkPeel* peel);
+  vtkPeel* GetPeel() { return this->GetPeel(0); }
+  vtkPeel* GetPeel(int i);
+  bool AddPeel(vtkPeel* peel);
+  void RemovePeel(vtkPeel* peel);
+  void RemoveAllPeels();
+  int GetNumberOfPeels();
+  vtkPeelStack* GetPeels() { return this->Peels; }
   ///@}
 
   ///@{
@@ -155,8 +169,8 @@ public:
   int GetFeatureLabel();
   ///@}
 
-  /// The modification time includes the peel, its matrix, the opacity and
-  /// the feature mask.
+  /// The modification time includes the peels, their matrices, the opacity
+  /// and the feature mask.
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -167,7 +181,7 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /**
    * Asks only for the input that the requested output piece reads: its own
-   * points and, inside the template box, their sources through the peel
+   * points and, inside each template box, their sources through the peels
    * (the pre-image of the piece), grown by one voxel for the interpolation.
    * So the filter works piece by piece, and in parallel, without the whole
    * volume. Without a peel, or with the default EmptyValue (NaN: the input's
@@ -176,7 +190,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkPeel* Peel;
+  vtkPeelStack* Peels;
   vtkPiecewiseFunction* ScalarOpacity;
   double EmptyValue;
   int Subdivision;

@@ -148,6 +148,115 @@ TemplateSample<T> EvaluateRigidPeel(
 }
 
 /**
+ * The curling peel (DESIGN.md §3.5): the flap bends progressively from the
+ * hinge like skin instead of turning as a rigid plate. Of the angle phi
+ * (radians), the part c phi (c the curl fraction, in (0, 1]) bends the flap
+ * along its length and the rest turns it about the hinge as the rigid peel
+ * does, so that the tip turns by phi as the rigid flap's does.
+ *
+ * Bending, in the flap's x-z plane (y is kept): with kappa = c phi and
+ * R = 1 / kappa, the flap point (x, z) goes to
+ *
+ *   C + rho (sin theta, -cos theta),  C = (0, R), theta = kappa x,
+ *   rho = R exp(-kappa z):
+ *
+ * the cut (z = 0) rolls onto the circle of radius R about C keeping its
+ * length (a sheet bent without stretching), each layer above it onto a
+ * smaller circle, closer to the centre, so that no two layers meet however
+ * thick the flap (a plate bent linearly, rho = R - z, folds where z > R).
+ * The map is the complex exponential, conformal, with the closed-form
+ * inverse below; kappa -> 0 gives the identity.
+ */
+struct CurlParameters
+{
+  double Kappa = 0.0;     // c phi: the bending part of the angle
+  PeelAngle<double> Turn; // (1 - c) phi: the rigid part, about the hinge
+};
+
+inline CurlParameters MakeCurl(double degrees, double fraction)
+{
+  CurlParameters curl;
+  const double phi = degrees * (3.14159265358979323846 / 180.0);
+  curl.Kappa = fraction * phi;
+  curl.Turn = AngleFromDegrees<double>((1.0 - fraction) * degrees);
+  return curl;
+}
+
+/// The curl's forward map of a flap point (where the flap carries it).
+inline glm::dvec3 CurlFlap(const glm::dvec3& s, const CurlParameters& curl)
+{
+  const double k = curl.Kappa;
+  glm::dvec3 bent = s;
+  if (k > 0.0)
+  {
+    // Written without cancellation for small kappa: x' = e^(-kz) sin(kx) / k,
+    // z' = (1 - e^(-kz) cos(kx)) / k.
+    const double theta = k * s.x;
+    const double decay = std::exp(-k * s.z);
+    const double half = std::sin(0.5 * theta);
+    bent.x = decay * std::sin(theta) / k;
+    bent.z = (-std::expm1(-k * s.z) * std::cos(theta) + 2.0 * half * half) / k;
+  }
+  return RotateAboutHinge(bent, curl.Turn);
+}
+
+/**
+ * The source of template point u under the curl: the inverse of CurlFlap
+ * wherever that is the flap's, and a continuous extension elsewhere, so
+ * that D = s - u is smooth for trilinear interpolation: the angle about C
+ * is measured with its branch cut in the middle of the angles the flap
+ * never reaches, where the source is lifted above the flap (z >= 2) on both
+ * sides of the cut, and the source's height is held at 3 near the centre C
+ * (the logarithm's singularity); both lie outside the flap F.
+ */
+inline glm::dvec3 CurlSource(const glm::dvec3& u, const CurlParameters& curl)
+{
+  const glm::dvec3 q = InverseRotateAboutHinge(u, curl.Turn);
+  const double k = curl.Kappa;
+  if (!(k > 0.0))
+  {
+    return q;
+  }
+  const double pi = 3.14159265358979323846;
+  // The point relative to C, scaled by kappa: (k q.x, 1 - k q.z) = k rho
+  // (sin theta, cos theta).
+  const double a = k * q.x, c = -k * q.z, b = 1.0 + c;
+  double theta = std::atan2(a, b);
+  const double cut = pi + 0.5 * k; // between the flap's angles [0, k] and 2 pi
+  theta = theta < cut - 2.0 * pi ? theta + 2.0 * pi : theta;
+  // -log(k rho) / k, as -log1p(k rho^2 k - 1) / 2k without cancellation.
+  const double kr2m1 = a * a + c * c + 2.0 * c; // (k rho)^2 - 1, without cancellation
+  double z = kr2m1 > -1.0 ? -0.5 * std::log1p(kr2m1) / k : 3.0;
+  z = std::min(z, 3.0);
+  // Lift the source near the branch cut, smoothly: weight 1 at the cut, 0
+  // from half-way to the flap's angles on.
+  const double gap = cut - k; // angular distance from the flap to the cut
+  const double toCut = std::min(cut - theta, theta - (cut - 2.0 * pi));
+  const double t = std::max(0.0, 1.0 - toCut / (0.5 * gap));
+  const double w = t * t * (3.0 - 2.0 * t);
+  z = (1.0 - w) * z + w * std::max(z, 2.0);
+  return glm::dvec3(theta / k, q.y, z);
+}
+
+/**
+ * Evaluates the curling template at template point u' (DESIGN.md §3.2's
+ * regions with s = CurlSource(u')).
+ */
+inline TemplateSample<double> EvaluateCurlPeel(
+  const glm::dvec3& target, const CurlParameters& curl, bool thesisRegions)
+{
+  const glm::dvec3 source = CurlSource(target, curl);
+  TemplateSample<double> sample;
+  sample.Displacement = source - target;
+  sample.Area = Classify(target, source);
+  if (thesisRegions && sample.Area == FlapOver)
+  {
+    sample.Area = Flap;
+  }
+  return sample;
+}
+
+/**
  * The view-dependent frame of an explore-mode peel (DESIGN.md §3.4).
  * surfacePoint p0 and outward unit normal n are in data space, viewVector is
  * the unit vector from p0 toward the eye (parallel projection: minus the
@@ -410,14 +519,122 @@ inline int FeatureAlignedRegion(int region, bool insideHere, bool insideSource)
 }
 
 /**
- * The template-aware sampling function f'(p) of DESIGN.md §3.3, on the CPU.
- * volume(p) returns f at data point p and whether p is inside the volume;
- * visible(value) says whether the transfer function gives value opacity
- * (region 3). Empty samples return emptyValue and set *source to Empty.
- * With smoothRegions the region comes from the region tests on (u', u' + D)
- * instead of the nearest grid point. feature(q), if given, is the signed
- * distance of data point q to a feature of interest (negative inside): the
- * peel is then aligned with the feature (FeatureAlignedRegion).
+ * One peel of a stack (DESIGN.md §3.5, several peels at once): its
+ * template-to-data matrix M, M^-1, its template grid and whether region 3
+ * reads as 1 (the thesis's regions).
+ */
+struct PeelStage
+{
+  glm::dmat4 DataToTemplate = glm::dmat4(1.0);
+  glm::dmat4 TemplateToData = glm::dmat4(1.0);
+  TemplateGrid Grid;
+  bool ThesisRegions = false;
+};
+
+namespace detail
+{
+/**
+ * f_k(p): the volume seen through stages 0..k of a stack, each applied to
+ * what the stages below it show (f_-1 = f). kind says where the value came
+ * from: Displaced if any stage on the way moved it.
+ */
+template <typename VolumeFetch, typename Visible, typename Feature>
+double SampleStage(int k, const glm::dvec3& p, const PeelStage* stages, double emptyValue,
+  const VolumeFetch& volume, const Visible& visible, bool smoothRegions, const Feature& feature,
+  SampleSource& kind)
+{
+  if (k < 0)
+  {
+    // f outside the volume is empty.
+    double v;
+    if (volume(p, v))
+    {
+      kind = SampleSource::Direct;
+      return v;
+    }
+    kind = SampleSource::Empty;
+    return emptyValue;
+  }
+  const PeelStage& stage = stages[k];
+  const glm::dvec3 u = glm::dvec3(stage.DataToTemplate * glm::dvec4(p, 1.0));
+  if (!InBox(u))
+  {
+    return SampleStage(k - 1, p, stages, emptyValue, volume, visible, smoothRegions, feature, kind);
+  }
+  int region;
+  glm::dvec3 displacement;
+  FetchTemplate(stage.Grid, u, displacement, region);
+  if (smoothRegions)
+  {
+    // Regions from the interpolated source position: boundaries between
+    // texels, as the shader's smooth mode decides them.
+    region = Classify(u, u + displacement);
+    if (stage.ThesisRegions && region == FlapOver)
+    {
+      region = Flap;
+    }
+  }
+  const glm::dvec3 from = glm::dvec3(stage.TemplateToData * glm::dvec4(u + displacement, 1.0));
+  // feature(q): signed distance to the feature's surface, negative inside.
+  if (!std::is_same<Feature, NoFeature>::value)
+  {
+    region = FeatureAlignedRegion(region, feature(p) < 0.0, feature(from) < 0.0);
+  }
+  const SampleSource rule = SourceForRegion(region);
+  if (rule == SampleSource::Empty)
+  {
+    kind = SampleSource::Empty;
+    return emptyValue;
+  }
+  if (rule == SampleSource::Direct)
+  {
+    return SampleStage(k - 1, p, stages, emptyValue, volume, visible, smoothRegions, feature, kind);
+  }
+  const double moved =
+    SampleStage(k - 1, from, stages, emptyValue, volume, visible, smoothRegions, feature, kind);
+  kind = kind == SampleSource::Empty ? kind : SampleSource::Displaced;
+  // Region 3: the flap only where it is visible, else what lies below.
+  if (rule == SampleSource::Layered && (kind == SampleSource::Empty || !visible(moved)))
+  {
+    return SampleStage(k - 1, p, stages, emptyValue, volume, visible, smoothRegions, feature, kind);
+  }
+  return moved;
+}
+} // namespace detail
+
+/**
+ * The template-aware sampling function f'(p) of DESIGN.md §3.3 for a stack
+ * of count peels, on the CPU. Stage k applies to what stages 0..k-1 show:
+ * the later peel samples through the earlier ones, so a later peel can open
+ * the floor (or the flap) of an earlier one. volume(p) returns f at data
+ * point p and whether p is inside the volume; visible(value) says whether
+ * the transfer function gives displaced material opacity (region 3). Empty
+ * samples return emptyValue and set *source to Empty. With smoothRegions
+ * each region comes from the region tests on (u', u' + D) instead of the
+ * nearest grid point. feature(q), if given, is the signed distance of data
+ * point q to a feature of interest (negative inside): every peel is then
+ * aligned with the feature (FeatureAlignedRegion).
+ */
+template <typename VolumeFetch, typename Visible, typename Feature = NoFeature>
+double SamplePeeledStack(const glm::dvec3& p, const PeelStage* stages, int count, double emptyValue,
+  const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr,
+  bool smoothRegions = false, const Feature& feature = Feature())
+{
+  SampleSource kind = SampleSource::Direct;
+  const double value = detail::SampleStage(
+    count - 1, p, stages, emptyValue, volume, visible, smoothRegions, feature, kind);
+  if (source)
+  {
+    *source = kind;
+  }
+  return value;
+}
+
+/**
+ * The template-aware sampling function f'(p) of DESIGN.md §3.3 for one
+ * peel, on the CPU (SamplePeeledStack with one stage). With thesisRegions
+ * region 3 reads as 1 in smooth mode (the template holds the regions
+ * otherwise).
  */
 template <typename VolumeFetch, typename Visible, typename Feature = NoFeature>
 double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
@@ -425,72 +642,13 @@ double SamplePeeled(const glm::dvec3& p, const glm::dmat4& dataToTemplate,
   const VolumeFetch& volume, const Visible& visible, SampleSource* source = nullptr,
   bool smoothRegions = false, bool thesisRegions = false, const Feature& feature = Feature())
 {
-  SampleSource kind = SampleSource::Direct;
-  double value = emptyValue;
-  // f outside the volume is empty.
-  auto read = [&](const glm::dvec3& q, SampleSource as)
-  {
-    double v;
-    if (volume(q, v))
-    {
-      kind = as;
-      value = v;
-    }
-    else
-    {
-      kind = SampleSource::Empty;
-      value = emptyValue;
-    }
-  };
-  const glm::dvec3 u = glm::dvec3(dataToTemplate * glm::dvec4(p, 1.0));
-  SampleSource rule = SampleSource::Direct;
-  glm::dvec3 displacement(0.0);
-  if (InBox(u))
-  {
-    int region;
-    FetchTemplate(grid, u, displacement, region);
-    if (smoothRegions)
-    {
-      // Regions from the interpolated source position: boundaries between
-      // texels, as the shader's smooth mode decides them.
-      region = Classify(u, u + displacement);
-      if (thesisRegions && region == FlapOver)
-      {
-        region = Flap;
-      }
-    }
-    // feature(q): signed distance to the feature's surface, negative inside.
-    if (!std::is_same<Feature, NoFeature>::value)
-    {
-      const glm::dvec3 from = glm::dvec3(templateToData * glm::dvec4(u + displacement, 1.0));
-      region = FeatureAlignedRegion(region, feature(p) < 0.0, feature(from) < 0.0);
-    }
-    rule = SourceForRegion(region);
-  }
-  switch (rule)
-  {
-    case SampleSource::Direct:
-      read(p, SampleSource::Direct);
-      break;
-    case SampleSource::Empty:
-      kind = SampleSource::Empty;
-      value = emptyValue;
-      break;
-    case SampleSource::Displaced:
-    case SampleSource::Layered:
-      read(glm::dvec3(templateToData * glm::dvec4(u + displacement, 1.0)), SampleSource::Displaced);
-      // Region 3: the flap only where it is visible, else what lies below.
-      if (rule == SampleSource::Layered && (kind == SampleSource::Empty || !visible(value)))
-      {
-        read(p, SampleSource::Direct);
-      }
-      break;
-  }
-  if (source)
-  {
-    *source = kind;
-  }
-  return value;
+  PeelStage stage;
+  stage.DataToTemplate = dataToTemplate;
+  stage.TemplateToData = templateToData;
+  stage.Grid = grid;
+  stage.ThesisRegions = thesisRegions;
+  return SamplePeeledStack(
+    p, &stage, 1, emptyValue, volume, visible, source, smoothRegions, feature);
 }
 
 } // namespace vtkPeelMath

@@ -40,6 +40,8 @@ struct TemplateFiller
   int Resolution[3];
   vtkPeelMath::PeelAngle<double> Angle;
   bool ThesisRegions;
+  bool Curl = false;
+  vtkPeelMath::CurlParameters CurlShape;
 
   void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
   {
@@ -54,7 +56,9 @@ struct TemplateFiller
       {
         const glm::dvec3 u(GridCoordinate(i, this->Resolution[0]),
           GridCoordinate(j, this->Resolution[1]), GridCoordinate(k, this->Resolution[2]));
-        const auto sample = vtkPeelMath::EvaluateRigidPeel(u, this->Angle, this->ThesisRegions);
+        const auto sample = this->Curl
+          ? vtkPeelMath::EvaluateCurlPeel(u, this->CurlShape, this->ThesisRegions)
+          : vtkPeelMath::EvaluateRigidPeel(u, this->Angle, this->ThesisRegions);
         out[0] = static_cast<float>(sample.Displacement.x);
         out[1] = static_cast<float>(sample.Displacement.y);
         out[2] = static_cast<float>(sample.Displacement.z);
@@ -71,8 +75,16 @@ vtkPeelTemplateSource::vtkPeelTemplateSource()
   : Resolution{ 64, 64, 64 }
   , Angle(90.0)
   , ThesisRegions(false)
+  , TemplateType(Rigid)
+  , CurlFraction(0.5)
 {
   this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPeelTemplateSource::GetTemplateTypeAsString()
+{
+  return this->TemplateType == Curl ? "Curl" : "Rigid";
 }
 
 //------------------------------------------------------------------------------
@@ -142,6 +154,8 @@ void vtkPeelTemplateSource::ExecuteDataWithInformation(
   std::copy(this->Resolution, this->Resolution + 3, filler.Resolution);
   filler.Angle = vtkPeelMath::AngleFromDegrees<double>(this->Angle);
   filler.ThesisRegions = this->ThesisRegions;
+  filler.Curl = this->TemplateType == Curl;
+  filler.CurlShape = vtkPeelMath::MakeCurl(this->Angle, this->CurlFraction);
 
   const vtkIdType rows = static_cast<vtkIdType>(filler.Extent[3] - filler.Extent[2] + 1) *
     (filler.Extent[5] - filler.Extent[4] + 1);
@@ -159,4 +173,6 @@ void vtkPeelTemplateSource::PrintSelf(ostream& os, vtkIndent indent)
      << this->Resolution[2] << ")\n";
   os << indent << "Angle: " << this->Angle << "\n";
   os << indent << "ThesisRegions: " << (this->ThesisRegions ? "On" : "Off") << "\n";
+  os << indent << "TemplateType: " << this->GetTemplateTypeAsString() << "\n";
+  os << indent << "CurlFraction: " << this->CurlFraction << "\n";
 }

@@ -1,6 +1,6 @@
 /**
  * @class   vtkPeelTemplateSource
- * @brief   samples the inverse displacement and region mask of a rigid peel
+ * @brief   samples the inverse displacement and region mask of a peel
  *
  * vtkPeelTemplateSource is a source (no inputs) that samples the rigid peel
  * template of the view-dependent peel-away on a regular grid spanning
@@ -13,6 +13,11 @@
  * interpolation of D is exact) and the region A: 0 untouched, 1 flap, 2
  * vacated (the cut), 3 flap lying over untouched material. With
  * ThesisRegions on, region 3 is written as 1, as in the thesis.
+ *
+ * With TemplateType Curl the flap bends progressively from the hinge like
+ * skin instead of turning as a rigid plate (vtkPeelMath::CurlFlap): D is
+ * then the curl's closed-form inverse, smooth but not linear, so trilinear
+ * interpolation of D is close rather than exact.
  *
  * The sampling is threaded with vtkSMPTools and honours the requested update
  * extent, so the source streams. The math lives in vtkPeelMath.h.
@@ -64,6 +69,34 @@ public:
   vtkBooleanMacro(ThesisRegions, bool);
   ///@}
 
+  enum TemplateTypes
+  {
+    Rigid = 0,
+    Curl = 1
+  };
+
+  ///@{
+  /**
+   * The flap's motion: Rigid (the default: the thesis's rotation about the
+   * hinge) or Curl (the flap bends along its length, see vtkPeelMath.h).
+   */
+  vtkSetClampMacro(TemplateType, int, Rigid, Curl);
+  vtkGetMacro(TemplateType, int);
+  void SetTemplateTypeToRigid() { this->SetTemplateType(Rigid); }
+  void SetTemplateTypeToCurl() { this->SetTemplateType(Curl); }
+  const char* GetTemplateTypeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Curl only: the part of the angle by which the flap bends along its
+   * length; the rest turns it about the hinge. 1 curls it all, from a flat
+   * start at the hinge. Default 0.5, range [0.05, 1].
+   */
+  vtkSetClampMacro(CurlFraction, double, 0.05, 1.0);
+  vtkGetMacro(CurlFraction, double);
+  ///@}
+
   /// Name of the output point-data array.
   static const char* GetTemplateArrayName() { return "PeelTemplate"; }
 
@@ -81,6 +114,8 @@ protected:
   int Resolution[3];
   double Angle;
   bool ThesisRegions;
+  int TemplateType;
+  double CurlFraction;
 
 private:
   vtkPeelTemplateSource(const vtkPeelTemplateSource&) = delete;

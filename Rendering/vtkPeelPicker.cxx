@@ -11,6 +11,7 @@
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPeelPickMath.h"
+#include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -76,21 +77,15 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   double t2, vtkProp3D* prop, vtkAbstractVolumeMapper* mapper)
 {
   auto* peelMapper = vtkPeelVolumeMapper::SafeDownCast(mapper);
-  vtkPeel* peel = peelMapper ? peelMapper->GetPeel() : nullptr;
   auto* data = vtkImageData::SafeDownCast(mapper->GetDataSetInput());
   vtkDataArray* scalars = data ? data->GetPointData()->GetScalars() : nullptr;
-  vtkImageData* peelTemplate = peel ? peel->GetTemplate() : nullptr;
-  auto* templateValues = peelTemplate
-    ? vtkFloatArray::SafeDownCast(peelTemplate->GetPointData()->GetScalars())
-    : nullptr;
-  const glm::dmat4 templateToData =
-    peel ? vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()) : glm::dmat4(1.0);
-  if (!peelMapper || !peelMapper->GetPeelEnabled() || !peel || !scalars ||
+  // The peels as the mapper draws them (those without a usable matrix or
+  // template are left out there too).
+  const std::vector<vtkPeelMath::PeelStage> stages =
+    peelMapper ? peelMapper->GetPeels()->GetStages() : std::vector<vtkPeelMath::PeelStage>();
+  if (!peelMapper || !peelMapper->GetPeelEnabled() || stages.empty() || !scalars ||
     scalars->GetNumberOfComponents() != 1 ||
-    scalars->GetNumberOfTuples() != data->GetNumberOfPoints() || !templateValues ||
-    templateValues->GetNumberOfComponents() != 4 ||
-    templateValues->GetNumberOfTuples() != peelTemplate->GetNumberOfPoints() ||
-    !vtkPeelMath::IsUsableTemplateMatrix(templateToData))
+    scalars->GetNumberOfTuples() != data->GetNumberOfPoints())
   {
     // Not drawn with a peel: the stock picker's rules.
     return this->Superclass::IntersectVolumeWithLine(p1, p2, t1, t2, prop, mapper);
@@ -105,15 +100,19 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     return VTK_DOUBLE_MAX;
   }
 
-  // The rays of the renderer cover the volume's box and the template's.
+  // The rays of the renderer cover the volume's box and the templates'.
   const glm::dvec3 a(p1[0], p1[1], p1[2]), b(p2[0], p2[1], p2[2]);
-  double bounds[6], templateBounds[6];
+  double bounds[6];
   data->GetBounds(bounds);
-  peel->GetTemplateBounds(templateBounds);
-  for (int axis = 0; axis < 3; ++axis)
+  for (int i = 0; i < peelMapper->GetNumberOfPeels(); ++i)
   {
-    bounds[2 * axis] = std::min(bounds[2 * axis], templateBounds[2 * axis]);
-    bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], templateBounds[2 * axis + 1]);
+    double templateBounds[6];
+    peelMapper->GetPeel(i)->GetTemplateBounds(templateBounds);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], templateBounds[2 * axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], templateBounds[2 * axis + 1]);
+    }
   }
   if (!ClipToBox(a, b, bounds, t1, t2))
   {
@@ -125,17 +124,10 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   volume.Data.Array = scalars;
   volume.SetGeometry(data);
   const glm::dvec3 origin = volume.Origin, spacing = volume.Spacing;
-  vtkPeelMath::TemplateGrid grid;
-  grid.Values = templateValues->GetPointer(0);
-  int dims[3];
-  peelTemplate->GetDimensions(dims);
-  grid.Size = glm::ivec3(dims[0], dims[1], dims[2]);
-  const glm::dmat4 dataToTemplate = glm::inverse(templateToData);
   const double empty =
     std::isnan(peelMapper->GetEmptyValue()) ? scalars->GetRange(0)[0] : peelMapper->GetEmptyValue();
   const bool smooth = peelMapper->GetSmoothRegions() ||
     peelMapper->GetSamplingMode() == vtkPeelVolumeMapper::Analytic;
-  const bool thesis = peel->GetThesisRegions();
   auto visible = [&](double v) { return peeledOpacity->GetValue(v) > 0.0; };
   // Aligned with the feature as the mapper draws it, where it can.
   vtkPeelFeatureField* field = peelMapper->GetFeatureField();
@@ -151,10 +143,11 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   }
   auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
   {
-    return aligned ? vtkPeelMath::SamplePeeled(p, dataToTemplate, templateToData, grid, empty,
-                       volume, visible, &source, smooth, thesis, feature)
-                   : vtkPeelMath::SamplePeeled(p, dataToTemplate, templateToData, grid, empty,
-                       volume, visible, &source, smooth, thesis);
+    const int count = static_cast<int>(stages.size());
+    return aligned ? vtkPeelMath::SamplePeeledStack(
+                       p, stages.data(), count, empty, volume, visible, &source, smooth, feature)
+                   : vtkPeelMath::SamplePeeledStack(
+                       p, stages.data(), count, empty, volume, visible, &source, smooth);
   };
   auto sampleOpacity = [&](const glm::dvec3& p)
   {

@@ -25,11 +25,13 @@ vtkPeelShaderInjector::~vtkPeelShaderInjector()
 std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configuration& c)
 {
   std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
-    "in_peelEmptyRaw", "in_peelNearMargin", "in_peelGradientReach", "in_peelInverseRotation",
-    "in_peelGradientTransform", "in_peelRayBoxMin", "in_peelRayBoxMax" };
+    "in_peelEmptyRaw", "in_peelGradientReach", "in_peelInverseRotation", "in_peelGradientTransform",
+    "in_peelRayBoxMin", "in_peelRayBoxMax" };
   if (!c.Analytic)
   {
     names.emplace_back("in_peelTemplate");
+    names.emplace_back("in_peelTemplatePoints");
+    names.emplace_back("in_peelTemplateOrigin");
   }
   if (c.Analytic || c.SmoothRegions)
   {
@@ -39,6 +41,10 @@ std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configurat
   {
     names.emplace_back("in_peelTransferFunction");
     names.emplace_back("in_peelOpacityUnitDistance");
+  }
+  if (c.Curl)
+  {
+    names.emplace_back("in_peelRigid");
   }
   if (c.Feature)
   {
@@ -55,7 +61,7 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
 {
   // Features the shader is specialised for: what a scene does not use is not
   // in its shader.
-  std::string defines;
+  std::string defines = "#define PEEL_COUNT " + std::to_string(c.PeelCount) + "\n";
   if (c.SeparateTransferFunction)
   {
     defines += "#define PEEL_SEPARATE_TRANSFER_FUNCTION\n";
@@ -75,6 +81,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   if (c.Feature)
   {
     defines += "#define PEEL_FEATURE\n";
+  }
+  if (c.Curl)
+  {
+    defines += "#define PEEL_CURL\n";
   }
 
   std::vector<Replacement> r;
@@ -149,39 +159,55 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
   this->Remove();
 
   vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
+  const int n = c.PeelCount;
+  std::vector<float> identities(16 * n, 0.f);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int d = 0; d < 4; ++d)
+    {
+      identities[16 * i + 5 * d] = 1.f;
+    }
+  }
+  const std::vector<float> zeros(4 * n, 0.f);
   for (const std::string& name : GetUniformNames(c))
   {
     // Declared now with a neutral value; the mapper sets the real values
-    // before every render.
-    if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex" ||
-      name == "in_peelTexToFeature")
+    // before every render. Per-peel values are arrays of n.
+    const char* key = name.c_str();
+    if (name == "in_peelTexToFeature")
     {
-      float identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-      uniforms->SetUniformMatrix4x4(name.c_str(), identity);
+      uniforms->SetUniformMatrix4x4(key, identities.data());
     }
-    else if (name == "in_peelInverseRotation" || name == "in_peelGradientTransform")
+    else if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex" ||
+      name == "in_peelInverseRotation" || name == "in_peelGradientTransform")
     {
-      float identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
-      uniforms->SetUniformMatrix3x3(name.c_str(), identity);
+      uniforms->SetUniformMatrix4x4v(key, n, identities.data());
     }
     else if (name == "in_peelRayBoxMin" || name == "in_peelRayBoxMax")
     {
-      const float zero[3] = { 0.f, 0.f, 0.f };
-      uniforms->SetUniform3f(name.c_str(), zero);
+      uniforms->SetUniform3f(key, zeros.data());
+    }
+    else if (name == "in_peelTemplatePoints" || name == "in_peelTemplateOrigin")
+    {
+      uniforms->SetUniform3fv(key, n, reinterpret_cast<const float(*)[3]>(zeros.data()));
     }
     else if (name == "in_peelFeatureReach")
     {
-      const float zero[2] = { 0.f, 0.f };
-      uniforms->SetUniform2f(name.c_str(), zero);
+      uniforms->SetUniform2fv(key, n, reinterpret_cast<const float(*)[2]>(zeros.data()));
+    }
+    else if (name == "in_peelGradientReach" || name == "in_peelThesisRegions" ||
+      name == "in_peelRigid")
+    {
+      uniforms->SetUniform1fv(key, n, zeros.data());
     }
     else if (name == "in_peelTemplate" || name == "in_peelTransferFunction" ||
       name == "in_peelFeature")
     {
-      uniforms->SetUniformi(name.c_str(), 0);
+      uniforms->SetUniformi(key, 0);
     }
     else
     {
-      uniforms->SetUniformf(name.c_str(), name == "in_peelOpacityUnitDistance" ? 1.f : 0.f);
+      uniforms->SetUniformf(key, name == "in_peelOpacityUnitDistance" ? 1.f : 0.f);
     }
     this->InstalledUniforms.push_back(name);
   }
@@ -226,4 +252,6 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Analytic: " << this->Current.Analytic << "\n";
   os << indent << "SmoothRegions: " << this->Current.SmoothRegions << "\n";
   os << indent << "Feature: " << this->Current.Feature << "\n";
+  os << indent << "PeelCount: " << this->Current.PeelCount << "\n";
+  os << indent << "Curl: " << this->Current.Curl << "\n";
 }

@@ -42,11 +42,16 @@ public:
     bool Analytic = false;
     bool SmoothRegions = false;
     bool Feature = false;
+    /// How many peels are applied (the shader's per-peel arrays and loops).
+    int PeelCount = 1;
+    /// Whether one of them curls (vtkPeel::IsRigid false).
+    bool Curl = false;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
         this->Shade == o.Shade && this->Analytic == o.Analytic &&
-        this->SmoothRegions == o.SmoothRegions && this->Feature == o.Feature;
+        this->SmoothRegions == o.SmoothRegions && this->Feature == o.Feature &&
+        this->PeelCount == o.PeelCount && this->Curl == o.Curl;
     }
   };
 
@@ -64,7 +69,8 @@ public:
   bool IsInstalled() const { return this->Installed; }
 
   /// Names of the custom uniforms a configuration uses (all of them are set
-  /// by the mapper every frame).
+  /// by the mapper every frame). Those that hold one value per peel are
+  /// arrays of PeelCount values.
   static std::vector<std::string> GetUniformNames(const Configuration& configuration);
 
 protected:

@@ -9,6 +9,7 @@
 #include "vtkPointData.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <vector>
@@ -43,38 +44,60 @@ vtkPeelTextures::vtkPeelTextures() = default;
 vtkPeelTextures::~vtkPeelTextures() = default;
 
 //------------------------------------------------------------------------------
-bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate)
+bool vtkPeelTextures::UpdateTemplates(
+  vtkOpenGLRenderWindow* window, const std::vector<vtkImageData*>& templates)
 {
-  auto* values = peelTemplate
-    ? vtkFloatArray::SafeDownCast(peelTemplate->GetPointData()->GetScalars())
-    : nullptr;
-  int dims[3] = { 0, 0, 0 };
-  if (peelTemplate)
+  // Said once per template until it changes.
+  auto refuse = [this](vtkImageData* t)
   {
-    peelTemplate->GetDimensions(dims);
-  }
-  if (!values || values->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[1] < 2 ||
-    dims[2] < 2 ||
-    values->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+    auto it = this->RefusedTemplates.find(t);
+    const bool said = it != this->RefusedTemplates.end() && t && it->second >= t->GetMTime();
+    this->RefusedTemplates[t] = t ? t->GetMTime() : 0;
+    return !said;
+  };
+  std::vector<int> dims(3 * templates.size(), 0);
+  std::vector<float*> values(templates.size(), nullptr);
+  int stack[3] = { 0, 0, 0 }; // the texture: widest, highest, all depths
+  for (std::size_t i = 0; i < templates.size(); ++i)
   {
-    if (peelTemplate && this->RefusedTemplate == peelTemplate &&
-      this->RefusedTemplateTime >= peelTemplate->GetMTime())
+    vtkImageData* t = templates[i];
+    auto* array = t ? vtkFloatArray::SafeDownCast(t->GetPointData()->GetScalars()) : nullptr;
+    int* d = &dims[3 * i];
+    if (t)
     {
-      return false; // said so already
+      t->GetDimensions(d);
     }
-    this->RefusedTemplate = peelTemplate;
-    this->RefusedTemplateTime = peelTemplate ? peelTemplate->GetMTime() : 0;
-    vtkErrorMacro("The peel template must be a grid of at least 2x2x2 points with 4-component "
-                  "float scalars (displacement, region).");
-    return false;
+    if (!array || array->GetNumberOfComponents() != 4 || d[0] < 2 || d[1] < 2 || d[2] < 2 ||
+      array->GetNumberOfTuples() != static_cast<vtkIdType>(d[0]) * d[1] * d[2])
+    {
+      if (refuse(t))
+      {
+        vtkErrorMacro("The peel template must be a grid of at least 2x2x2 points with "
+                      "4-component float scalars (displacement, region).");
+      }
+      return false;
+    }
+    values[i] = array->GetPointer(0);
+    stack[0] = std::max(stack[0], d[0]);
+    stack[1] = std::max(stack[1], d[1]);
+    stack[2] += d[2];
   }
   if (this->Template && this->Template->GetContext() != window)
   {
     this->Template->ReleaseGraphicsResources(this->Template->GetContext());
     this->Template = nullptr;
   }
-  if (this->Template && this->UploadedTemplate == peelTemplate &&
-    this->UploadedTemplateTime >= peelTemplate->GetMTime())
+  // Which templates changed; whether the stack is laid out as before.
+  const bool sameLayout = this->Template && this->UploadedDimensions == dims;
+  std::vector<bool> changed(templates.size(), true);
+  bool any = !sameLayout;
+  for (std::size_t i = 0; sameLayout && i < templates.size(); ++i)
+  {
+    changed[i] = this->UploadedTemplates[i] != templates[i] ||
+      this->UploadedTemplateTimes[i] < templates[i]->GetMTime();
+    any = any || changed[i];
+  }
+  if (!any)
   {
     return true;
   }
@@ -83,43 +106,113 @@ bool vtkPeelTextures::UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData
   // llvmpipe address textures with 32-bit offsets and read such a texture
   // wrongly, with no GL error).
   const int maxSize = vtkTextureObject::GetMaximumTextureSize3D(window);
-  const double mebibytes = 16.0 * dims[0] * dims[1] * dims[2] / (1024.0 * 1024.0);
-  if ((maxSize > 0 && std::max({ dims[0], dims[1], dims[2] }) > maxSize) || mebibytes > 1024.0)
+  const double mebibytes = 16.0 * stack[0] * stack[1] * stack[2] / (1024.0 * 1024.0);
+  if ((maxSize > 0 && std::max({ stack[0], stack[1], stack[2] }) > maxSize) || mebibytes > 1024.0)
   {
-    if (this->RefusedTemplate == peelTemplate &&
-      this->RefusedTemplateTime >= peelTemplate->GetMTime())
+    if (refuse(templates[0]))
     {
-      return false; // said so already
+      vtkErrorMacro("The peel template"
+        << (templates.size() > 1 ? "s, stacked, make " : " of ") << stack[0] << "x" << stack[1]
+        << "x" << stack[2] << " (" << mebibytes << " MiB of RGBA32F), larger than the GPU "
+        << "texture limits (" << maxSize << " texels per axis, 1024 MiB); use a template "
+        << "resolution of 256 or less" << (templates.size() > 1 ? ", or fewer peels." : "."));
     }
-    this->RefusedTemplate = peelTemplate;
-    this->RefusedTemplateTime = peelTemplate->GetMTime();
-    vtkErrorMacro("The peel template of "
-      << dims[0] << "x" << dims[1] << "x" << dims[2] << " (" << mebibytes
-      << " MiB of RGBA32F) is larger than the GPU texture limits (" << maxSize
-      << " texels per axis, 1024 MiB); use a template resolution of 256 or less.");
     return false;
   }
   if (this->FailedWindow == window)
   {
     return false; // this context cannot hold the template: said so already
   }
-  if (!this->Template)
+  if (!sameLayout)
   {
-    this->Template = MakeTexture(window);
+    // A new texture: one template as it is, several stacked (the texels
+    // between them are never read).
+    std::vector<float> stacked;
+    float* upload = values[0];
+    if (templates.size() > 1)
+    {
+      stacked.assign(4 * static_cast<std::size_t>(stack[0]) * stack[1] * stack[2], 0.f);
+      int z0 = 0;
+      for (std::size_t i = 0; i < templates.size(); ++i)
+      {
+        const int* d = &dims[3 * i];
+        for (int z = 0; z < d[2]; ++z)
+        {
+          for (int y = 0; y < d[1]; ++y)
+          {
+            const float* from = values[i] + 4 * (static_cast<std::size_t>(z) * d[1] + y) * d[0];
+            float* to =
+              stacked.data() + 4 * ((static_cast<std::size_t>(z0 + z) * stack[1] + y) * stack[0]);
+            std::copy(from, from + 4 * d[0], to);
+          }
+        }
+        z0 += d[2];
+      }
+      upload = stacked.data();
+    }
+    if (!this->Template)
+    {
+      this->Template = MakeTexture(window);
+    }
+    if (!this->CreateTemplateTexture(this->Template, stack, upload))
+    {
+      vtkErrorMacro("Could not create the 3D float texture for the peel template ("
+        << stack[0] << "x" << stack[1] << "x" << stack[2]
+        << "); this OpenGL lacks float 3D textures? The peel is left out in this window.");
+      this->Template = nullptr;
+      this->FailedWindow = window;
+      return false;
+    }
   }
-  if (!this->CreateTemplateTexture(this->Template, dims, values->GetPointer(0)))
+  else
   {
-    vtkErrorMacro("Could not create the 3D float texture for the peel template ("
-      << dims[0] << "x" << dims[1] << "x" << dims[2]
-      << "); this OpenGL lacks float 3D textures? The peel is left out in this window.");
-    this->Template = nullptr;
-    this->FailedWindow = window;
-    return false;
+    // The same layout: only the changed templates, in their own blocks.
+    this->Template->Activate();
+    int z0 = 0;
+    for (std::size_t i = 0; i < templates.size(); ++i)
+    {
+      const int* d = &dims[3 * i];
+      if (changed[i])
+      {
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z0, d[0], d[1], d[2], GL_RGBA, GL_FLOAT, values[i]);
+      }
+      z0 += d[2];
+    }
+    this->Template->Deactivate();
   }
-  this->UploadedTemplate = peelTemplate;
-  this->UploadedTemplateTime = peelTemplate->GetMTime();
-  ++this->NumberOfTemplateUploads;
+  for (std::size_t i = 0; i < templates.size(); ++i)
+  {
+    this->NumberOfTemplateUploads += changed[i] ? 1 : 0;
+    this->RefusedTemplates.erase(templates[i]);
+  }
+  this->UploadedTemplates = templates;
+  this->UploadedTemplateTimes.resize(templates.size());
+  for (std::size_t i = 0; i < templates.size(); ++i)
+  {
+    this->UploadedTemplateTimes[i] = templates[i]->GetMTime();
+  }
+  this->UploadedDimensions = dims;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTextures::GetTemplatePlacement(int i, int origin[3], int points[3])
+{
+  origin[0] = origin[1] = origin[2] = 0;
+  points[0] = points[1] = points[2] = 2;
+  const int count = static_cast<int>(this->UploadedDimensions.size() / 3);
+  for (int j = 0; j < count && j <= i; ++j)
+  {
+    const int* d = &this->UploadedDimensions[3 * j];
+    if (j == i)
+    {
+      std::copy(d, d + 3, points);
+    }
+    else
+    {
+      origin[2] += d[2];
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -234,8 +327,9 @@ void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->UploadedFeature = nullptr;
   this->UploadedFeatureTime = 0;
-  this->UploadedTemplate = nullptr;
-  this->UploadedTemplateTime = 0;
+  this->UploadedTemplates.clear();
+  this->UploadedTemplateTimes.clear();
+  this->UploadedDimensions.clear();
   if (this->FailedWindow == window)
   {
     this->FailedWindow = nullptr; // a new context may do better

@@ -2,15 +2,17 @@
  * @class   vtkPeelTextures
  * @brief   the GPU textures of a peel: template, peel transfer function, feature
  *
- * vtkPeelTextures owns the 3D texture that holds a peel template (RGBA32F:
- * displacement and region, linear filtering for D; the shader reads the
- * region with texelFetch, so it is never blended) and the 2D table of the
+ * vtkPeelTextures owns the 3D texture that holds the peel templates
+ * (RGBA32F: displacement and region, linear filtering for D; the shader
+ * reads the region with texelFetch, so it is never blended; the templates of
+ * several peels are stacked along z, each in its own block of texels) and
+ * the 2D table of the
  * separate transfer function for peeled material (colour and unit-distance
  * opacity over the volume's scalar range), and the feature of interest's
  * signed distance field (R8, linear filtering: vtkPeelFeatureField's
  * encoding). Each is uploaded only when its
- * source changed, so animating the angle costs one template upload per
- * frame and nothing else.
+ * source changed, so animating the angle of one peel costs the upload of its
+ * template and nothing else.
  *
  * This is a private helper of vtkPeelVolumeMapper. It is created through
  * the object factory, so that a test can play an OpenGL that lacks float
@@ -27,6 +29,9 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
+#include <map>    // For std::map
+#include <vector> // For std::vector
+
 class vtkColorTransferFunction;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
@@ -42,12 +47,26 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Uploads the template (4-component float point data) if it changed since
-   * the last upload. Returns false, with an error, if it cannot be used,
-   * also when it exceeds the GL's 3D texture size or 1 GiB (a 512^3
-   * template is 2 GiB).
+   * Uploads the templates (4-component float point data, one per peel) that
+   * changed since the last upload, stacked along z in one texture: only
+   * the changed ones when the stack's layout is the same. Returns false,
+   * with an error (said once per template until it changes), if one cannot
+   * be used, also when the stack exceeds the GL's 3D texture size or 1 GiB
+   * (a 512^3 template is 2 GiB).
    */
-  bool UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate);
+  bool UpdateTemplates(vtkOpenGLRenderWindow* window, const std::vector<vtkImageData*>& templates);
+
+  /// One template: UpdateTemplates with one.
+  bool UpdateTemplate(vtkOpenGLRenderWindow* window, vtkImageData* peelTemplate)
+  {
+    return this->UpdateTemplates(window, { peelTemplate });
+  }
+
+  /**
+   * Where template i of the last UpdateTemplates lies in the texture: its
+   * first texel and its points per axis.
+   */
+  void GetTemplatePlacement(int i, int origin[3], int points[3]);
 
   /**
    * Uploads the peel transfer function table over the given scalar range if
@@ -89,10 +108,13 @@ private:
   vtkSmartPointer<vtkTextureObject> Feature;
   vtkImageData* UploadedFeature = nullptr; // identity only, never dereferenced
   vtkMTimeType UploadedFeatureTime = 0;
-  vtkImageData* UploadedTemplate = nullptr; // identity only, never dereferenced
-  vtkMTimeType UploadedTemplateTime = 0;
-  vtkImageData* RefusedTemplate = nullptr; // identity only, never dereferenced
-  vtkMTimeType RefusedTemplateTime = 0;
+  // The templates in the texture, in order (identity only, never
+  // dereferenced), their times and dimensions.
+  std::vector<vtkImageData*> UploadedTemplates;
+  std::vector<vtkMTimeType> UploadedTemplateTimes;
+  std::vector<int> UploadedDimensions; // 3 per template
+  // Templates refused, and their times: said once until they change.
+  std::map<vtkImageData*, vtkMTimeType> RefusedTemplates;
   vtkWindow* FailedWindow = nullptr; // could not create float 3D textures; identity only
   vtkMTimeType UploadedTransferTime = 0;
   double UploadedRange[2] = { 0.0, 0.0 };

@@ -12,6 +12,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelShaderInjector.h"
+#include "vtkPeelStack.h"
 #include "vtkPeelTextures.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
@@ -24,12 +25,12 @@
 #include "vtkVolumeTexture.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkPeelVolumeMapper);
-vtkCxxSetObjectMacro(vtkPeelVolumeMapper, Peel, vtkPeel);
 vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledColor, vtkColorTransferFunction);
 vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledScalarOpacity, vtkPiecewiseFunction);
 
@@ -48,6 +49,23 @@ void SetMatrixUniform(vtkUniforms* uniforms, const char* name, vtkMatrix4x4* m)
     }
   }
   uniforms->SetUniformMatrix4x4(name, values);
+}
+
+// As SetMatrixUniform, for one matrix of an array (16 floats at values).
+void StoreMatrix(const double m[4][4], float* values)
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      values[4 * c + r] = static_cast<float>(m[r][c]);
+    }
+  }
+}
+
+void StoreMatrix(vtkMatrix4x4* m, float* values)
+{
+  StoreMatrix(m->Element, values);
 }
 
 // Whether every entry survives the conversion to the shader's float.
@@ -113,7 +131,7 @@ void CornerBounds(const double corners[24], double bounds[6])
 
 //------------------------------------------------------------------------------
 vtkPeelVolumeMapper::vtkPeelVolumeMapper()
-  : Peel(nullptr)
+  : Peels(vtkPeelStack::New())
   , PeelEnabled(true)
   , PeeledColor(nullptr)
   , PeeledScalarOpacity(nullptr)
@@ -161,9 +179,63 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
 //------------------------------------------------------------------------------
 vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
 {
-  this->SetPeel(nullptr);
+  this->Peels->Delete();
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetPeel(vtkPeel* peel)
+{
+  const vtkMTimeType before = this->Peels->vtkObject::GetMTime();
+  this->Peels->SetPeel(peel);
+  if (this->Peels->vtkObject::GetMTime() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPeel* vtkPeelVolumeMapper::GetPeel(int i)
+{
+  return this->Peels->GetPeel(i);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeMapper::AddPeel(vtkPeel* peel)
+{
+  const bool added = this->Peels->AddPeel(peel);
+  if (added)
+  {
+    this->Modified();
+  }
+  return added;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::RemovePeel(vtkPeel* peel)
+{
+  if (this->Peels->IndexOf(peel) >= 0)
+  {
+    this->Peels->RemovePeel(peel);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::RemoveAllPeels()
+{
+  if (this->Peels->GetNumberOfPeels() > 0)
+  {
+    this->Peels->RemoveAllPeels();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelVolumeMapper::GetNumberOfPeels()
+{
+  return this->Peels->GetNumberOfPeels();
 }
 
 //------------------------------------------------------------------------------
@@ -243,15 +315,26 @@ vtkIdType vtkPeelVolumeMapper::GetNumberOfTemplateUploads()
 double* vtkPeelVolumeMapper::GetBounds()
 {
   double* bounds = this->Superclass::GetBounds();
-  if (!this->Peel || !this->PeelEnabled || !bounds)
+  if (this->Peels->GetNumberOfPeels() == 0 || !this->PeelEnabled || !bounds)
   {
     return bounds;
   }
+  // Each peel shows what the peels below it show: grow in their order.
   std::copy(bounds, bounds + 6, this->PeelBounds);
-  double box[6];
-  if (this->Peel->GetOrientationMode() == vtkPeel::Fixed)
+  for (int i = 0; i < this->Peels->GetNumberOfPeels(); ++i)
   {
-    this->Peel->GetPeeledBounds(bounds, box);
+    GrowBoundsForPeel(this->Peels->GetPeel(i), this->PeelBounds);
+  }
+  return this->PeelBounds;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::GrowBoundsForPeel(vtkPeel* peel, double bounds[6])
+{
+  double box[6];
+  if (peel->GetOrientationMode() == vtkPeel::Fixed)
+  {
+    peel->GetPeeledBounds(bounds, box);
   }
   else
   {
@@ -261,13 +344,13 @@ double* vtkPeelVolumeMapper::GetBounds()
     // distances from it by at most the box's aspect ratio: a box far larger
     // than the volume shows nothing beyond that.
     // A screen-aligned box's centre turns about the surface point too.
-    const double* p = this->Peel->GetSurfacePoint();
-    const double* n = this->Peel->GetNormal();
-    const double* s = this->Peel->GetHalfExtents();
-    const bool screen = this->Peel->GetOrientationMode() == vtkPeel::ScreenAligned;
-    const double d = screen ? 0.0 : this->Peel->GetDepth();
+    const double* p = peel->GetSurfacePoint();
+    const double* n = peel->GetNormal();
+    const double* s = peel->GetHalfExtents();
+    const bool screen = peel->GetOrientationMode() == vtkPeel::ScreenAligned;
+    const double d = screen ? 0.0 : peel->GetDepth();
     double radius = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) +
-      (screen ? std::abs(this->Peel->GetDepth()) : 0.0);
+      (screen ? std::abs(peel->GetDepth()) : 0.0);
     const double c[3] = { p[0] - d * n[0], p[1] - d * n[1], p[2] - d * n[2] };
     double reach = 0.0;
     for (int corner = 0; corner < 8; ++corner)
@@ -292,11 +375,10 @@ double* vtkPeelVolumeMapper::GetBounds()
   {
     if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
     {
-      this->PeelBounds[2 * axis] = std::min(this->PeelBounds[2 * axis], box[2 * axis]);
-      this->PeelBounds[2 * axis + 1] = std::max(this->PeelBounds[2 * axis + 1], box[2 * axis + 1]);
+      bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
     }
   }
-  return this->PeelBounds;
 }
 
 //------------------------------------------------------------------------------
@@ -370,11 +452,7 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
   }
   if (problem.empty())
   {
-    // PreparePeel's errors are cleared when it succeeds.
-    if (this->LastWarning != "matrix" && this->LastWarning != "float")
-    {
-      this->LastWarning.clear();
-    }
+    this->LastWarning.clear();
     return true;
   }
   if (problem != this->LastWarning)
@@ -411,18 +489,91 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     std::copy(block->VolumeGeometry, block->VolumeGeometry + 24, this->OriginalGeometry);
   }
 
-  if (!vtkPeelVolumeMapper::OrientPeel(this->Peel, ren, vol))
+  // Frames: texture coordinates (what the shader marches in) <-> data space.
+  vtkNew<vtkMatrix4x4> pointToCell;
+  vtkMatrix4x4::Invert(texture->CellToPointMatrix, pointToCell);
+  vtkNew<vtkMatrix4x4> texToData;
+  vtkMatrix4x4::Multiply4x4(block->TextureToDataset, pointToCell, texToData);
+  vtkNew<vtkMatrix4x4> dataToTex;
+  vtkMatrix4x4::Invert(texToData, dataToTex);
+
+  // The peels of this render: oriented for the view, each left out (with an
+  // error, said once) where it has no usable matrix, also in the shader's
+  // float precision. Per peel: data <-> template space, and texture
+  // coordinates <-> template space.
+  const int count = this->Peels->GetNumberOfPeels();
+  const bool several = count > 1;
+  std::string problem;
+  this->ActivePeels.clear();
+  std::vector<float> texToTemplates, templateToTexs;
+  for (int i = 0; i < count; ++i)
   {
-    if (this->LastWarning != "matrix")
+    vtkPeel* peel = this->Peels->GetPeel(i);
+    const std::string which = several ? "peel " + std::to_string(i) : std::string("its");
+    if (!vtkPeelVolumeMapper::OrientPeel(peel, ren, vol))
     {
-      vtkErrorMacro("Rendering without the peel: its template matrix is not finite and "
-                    "invertible (check the normal, half extents and fixed matrix).");
-      this->LastWarning = "matrix";
+      problem += (several ? "Leaving out " + which + ": its"
+                          : std::string("Rendering without the "
+                                        "peel: its")) +
+        " template matrix is not finite and invertible (check the normal, half extents and "
+        "fixed matrix). ";
+      continue;
     }
+    vtkNew<vtkMatrix4x4> dataToTemplate;
+    vtkMatrix4x4::Invert(peel->GetTemplateMatrix(), dataToTemplate);
+    vtkNew<vtkMatrix4x4> texToTemplate;
+    vtkMatrix4x4::Multiply4x4(dataToTemplate, texToData, texToTemplate);
+    vtkNew<vtkMatrix4x4> templateToTex;
+    vtkMatrix4x4::Multiply4x4(dataToTex, peel->GetTemplateMatrix(), templateToTex);
+    // Matrices fine in double precision may not be in the shader's float.
+    if (!FitsFloat(texToTemplate) || !FitsFloat(templateToTex))
+    {
+      problem += (several ? "Leaving out " + which + ": its"
+                          : std::string("Rendering without the "
+                                        "peel: its")) +
+        " template matrix is too small or too large for the shader's float precision (template "
+        "box half extents relative to the volume beyond 1e-30 or 1e30?). ";
+      continue;
+    }
+    this->ActivePeels.push_back(peel);
+    texToTemplates.resize(texToTemplates.size() + 16);
+    StoreMatrix(texToTemplate, texToTemplates.data() + texToTemplates.size() - 16);
+    templateToTexs.resize(templateToTexs.size() + 16);
+    StoreMatrix(templateToTex, templateToTexs.data() + templateToTexs.size() - 16);
+  }
+  if (!problem.empty() && problem != this->PeelProblem)
+  {
+    problem.pop_back();
+    vtkErrorMacro(<< problem);
+    problem += " ";
+  }
+  this->PeelProblem = problem;
+  const int active = static_cast<int>(this->ActivePeels.size());
+  if (active == 0)
+  {
     return false;
   }
-  const bool analytic = this->SamplingMode == Analytic;
-  if (!analytic && !this->Textures->UpdateTemplate(window, this->Peel->GetTemplate()))
+
+  // The analytic mode has the rigid peel only: a curling peel needs its
+  // template.
+  bool curl = false;
+  for (vtkPeel* peel : this->ActivePeels)
+  {
+    curl = curl || !peel->IsRigid();
+  }
+  const bool analytic = this->SamplingMode == Analytic && !curl;
+  if (this->SamplingMode == Analytic && curl && !this->AnalyticCurlWarned)
+  {
+    vtkWarningMacro("The analytic mode has the rigid peel only, and a peel curls: rendering in "
+                    "Template mode.");
+  }
+  this->AnalyticCurlWarned = this->SamplingMode == Analytic && curl;
+  std::vector<vtkImageData*> templates;
+  for (vtkPeel* peel : this->ActivePeels)
+  {
+    templates.push_back(peel->GetTemplate());
+  }
+  if (!analytic && !this->Textures->UpdateTemplates(window, templates))
   {
     return false;
   }
@@ -434,6 +585,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   configuration.SeparateTransferFunction =
     this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
   configuration.Feature = this->UseFeature(window);
+  configuration.PeelCount = active;
+  configuration.Curl = curl;
   const double range[2] = { texture->ScalarRange[0][0], texture->ScalarRange[0][1] };
   if (configuration.SeparateTransferFunction)
   {
@@ -444,38 +597,6 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
       : vol->GetProperty()->GetScalarOpacity(0);
     if (!this->Textures->UpdateTransferFunction(window, color, opacity, range))
     {
-      return false;
-    }
-  }
-
-  // Frames: texture coordinates (what the shader marches in) <-> data space
-  // <-> template space.
-  vtkNew<vtkMatrix4x4> pointToCell;
-  vtkMatrix4x4::Invert(texture->CellToPointMatrix, pointToCell);
-  vtkNew<vtkMatrix4x4> texToData;
-  vtkMatrix4x4::Multiply4x4(block->TextureToDataset, pointToCell, texToData);
-  vtkNew<vtkMatrix4x4> dataToTex;
-  vtkMatrix4x4::Invert(texToData, dataToTex);
-  vtkMatrix4x4* templateToData = this->Peel->GetTemplateMatrix();
-  vtkNew<vtkMatrix4x4> dataToTemplate;
-  vtkMatrix4x4::Invert(templateToData, dataToTemplate);
-  vtkNew<vtkMatrix4x4> texToTemplate;
-  vtkMatrix4x4::Multiply4x4(dataToTemplate, texToData, texToTemplate);
-  vtkNew<vtkMatrix4x4> templateToTex;
-  vtkMatrix4x4::Multiply4x4(dataToTex, templateToData, templateToTex);
-
-  // Matrices fine in double precision may not be in the shader's float.
-  for (vtkMatrix4x4* m : { texToTemplate.Get(), templateToTex.Get() })
-  {
-    if (!FitsFloat(m))
-    {
-      if (this->LastWarning != "float")
-      {
-        vtkErrorMacro("Rendering without the peel: its template matrix is too small or too "
-                      "large for the shader's float precision (template box half extents "
-                      "relative to the volume beyond 1e-30 or 1e30?).");
-        this->LastWarning = "float";
-      }
       return false;
     }
   }
@@ -492,20 +613,46 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   vtkShaderProperty* shaderProperty = vol->GetShaderProperty();
   this->Injector->Install(shaderProperty, configuration);
   vtkUniforms* uniforms = shaderProperty->GetFragmentCustomUniforms();
-  SetMatrixUniform(uniforms, "in_peelTexToTemplate", texToTemplate);
-  SetMatrixUniform(uniforms, "in_peelTemplateToTex", templateToTex);
+  uniforms->SetUniformMatrix4x4v("in_peelTexToTemplate", active, texToTemplates.data());
+  uniforms->SetUniformMatrix4x4v("in_peelTemplateToTex", active, templateToTexs.data());
   uniforms->SetUniformf("in_peelEmptyRaw", emptyRaw);
-  this->SetGradientUniforms(uniforms, dataToTemplate, configuration.Feature);
+  this->SetGradientUniforms(uniforms, configuration.Feature);
   uniforms->SetUniform3f("in_peelRayBoxMin", rayBoxMin);
   uniforms->SetUniform3f("in_peelRayBoxMax", rayBoxMax);
 
   // Activated textures keep their units until deactivated after the render.
   if (analytic || configuration.SmoothRegions)
   {
-    uniforms->SetUniformf("in_peelThesisRegions", this->Peel->GetThesisRegions() ? 1.f : 0.f);
+    std::vector<float> thesis;
+    for (vtkPeel* peel : this->ActivePeels)
+    {
+      thesis.push_back(peel->GetThesisRegions() ? 1.f : 0.f);
+    }
+    uniforms->SetUniform1fv("in_peelThesisRegions", active, thesis.data());
+  }
+  if (curl)
+  {
+    std::vector<float> rigid;
+    for (vtkPeel* peel : this->ActivePeels)
+    {
+      rigid.push_back(peel->IsRigid() ? 1.f : 0.f);
+    }
+    uniforms->SetUniform1fv("in_peelRigid", active, rigid.data());
   }
   if (!analytic)
   {
+    std::vector<float> origins(3 * active), points(3 * active);
+    for (int i = 0; i < active; ++i)
+    {
+      int origin[3], n[3];
+      this->Textures->GetTemplatePlacement(i, origin, n);
+      std::copy(origin, origin + 3, origins.begin() + 3 * i);
+      std::copy(n, n + 3, points.begin() + 3 * i);
+    }
+    uniforms->SetUniform3fv(
+      "in_peelTemplateOrigin", active, reinterpret_cast<const float(*)[3]>(origins.data()));
+    uniforms->SetUniform3fv(
+      "in_peelTemplatePoints", active, reinterpret_cast<const float(*)[3]>(points.data()));
     vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
     templateTexture->Activate();
     uniforms->SetUniformi("in_peelTemplate", templateTexture->GetTextureUnit());
@@ -541,10 +688,6 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     feature->Activate();
     uniforms->SetUniformi("in_peelFeature", feature->GetTextureUnit());
     this->FeatureActive = true;
-  }
-  if (this->LastWarning == "matrix" || this->LastWarning == "float")
-  {
-    this->LastWarning.clear();
   }
   return true;
 }
@@ -607,13 +750,19 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
   vtkVolumeTexture::VolumeBlock* block, vtkMatrix4x4* dataToTex, float rayBoxMin[3],
   float rayBoxMax[3])
 {
-  // The proxy box: union of the volume's box and the part of the template's
-  // that the flap can carry material into (a template box far larger than
-  // the volume must not make rays march through all of it). The ray box is
-  // the same box in texture coordinates.
-  double volumeBounds[6], unionBounds[6];
-  CornerBounds(this->OriginalGeometry, volumeBounds);
-  this->Peel->GetPeeledBounds(volumeBounds, unionBounds);
+  // The proxy box: union of the volume's box and the parts of the templates'
+  // that the flaps can carry material into, each peel's from what the peels
+  // below it show (a template box far larger than the volume must not make
+  // rays march through all of it). The ray box is the same box in texture
+  // coordinates.
+  double unionBounds[6];
+  CornerBounds(this->OriginalGeometry, unionBounds);
+  for (vtkPeel* peel : this->ActivePeels)
+  {
+    double below[6];
+    std::copy(unionBounds, unionBounds + 6, below);
+    peel->GetPeeledBounds(below, unionBounds);
+  }
   double corners[24];
   BoxCorners(unionBounds, corners);
   if (!std::equal(corners, corners + 24, block->VolumeGeometry))
@@ -639,99 +788,142 @@ void vtkPeelVolumeMapper::UpdateProxyBox(vtkVolumeTexture* texture,
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetGradientUniforms(
-  vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate, bool feature)
+void vtkPeelVolumeMapper::SetGradientUniforms(vtkUniforms* uniforms, bool feature)
 {
-  // How far (template units, max norm) the gradient's fetches reach: one
-  // voxel along each axis, plus, with the binary template, half a template
-  // texel so that the nearest-point region of every neighbour equals the
-  // exact one; times sqrt(2) because the regions also test the source
-  // s = R^-1 u, and the rotation about the hinge can stretch a max-norm
-  // offset by that much. Smooth and analytic regions are decided at the
-  // sample itself, so their reach, and with it the band where the full
-  // rule's differences replace the fast gradient, does not depend on the
-  // template's resolution: for a rigid peel the interpolated displacement
-  // is exact, and smooth regions give the analytic image at any resolution.
-  double spacing[3];
-  vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
-  double voxel = 0.0;
-  for (int axis = 0; axis < 3; ++axis)
+  // Per peel k: how far (template units, max norm) the gradient's fetches
+  // reach: one voxel along each axis, carried to the peel through the peels
+  // above it (applied first; each may have displaced the point, so every
+  // subset of their motions is bounded), plus, with the binary template,
+  // half a template texel so that the nearest-point region of every
+  // neighbour equals the exact one; times sqrt(2) because the regions also
+  // test the source s = R^-1 u, and the rotation about the hinge can stretch
+  // a max-norm offset by that much. Smooth and analytic regions are decided
+  // at the sample itself, so their reach, and with it the band where the
+  // full rule's differences replace the fast gradient, does not depend on
+  // the template's resolution: for a rigid peel the interpolated
+  // displacement is exact, and smooth regions give the analytic image at
+  // any resolution. Template work is done where the fetches can reach a box.
+  using Matrix3 = std::array<std::array<double, 3>, 3>;
+  auto multiply = [](const Matrix3& a, const Matrix3& b)
   {
+    Matrix3 m{};
     for (int r = 0; r < 3; ++r)
     {
-      voxel = std::max(voxel, std::abs(dataToTemplate->GetElement(r, axis) * spacing[axis]));
-    }
-  }
-  const int* res = this->Peel->GetTemplateResolution();
-  double texel = 0.0;
-  for (int axis = 0; this->SamplingMode == Template && !this->SmoothRegions && axis < 3; ++axis)
-  {
-    texel = std::max(texel, 2.0 / (res[axis] - 1));
-  }
-  const double reach = std::sqrt(2.0) * (voxel + 0.5 * texel) + 1e-4;
-  uniforms->SetUniformf("in_peelGradientReach", static_cast<float>(std::min(reach, 1e6)));
-  // Template work is done where the gradient's fetches can reach the box.
-  uniforms->SetUniformf("in_peelNearMargin", static_cast<float>(std::min(reach, 1e6)));
-
-  // R^-1 in template space, and the transform of the flap's gradients:
-  // J^T with J = M R^-1 M^-1 (3x3 parts) the source map's Jacobian in data
-  // space, where the ray caster's gradients live.
-  const auto angle = vtkPeelMath::AngleFromDegrees<double>(this->Peel->GetAngle());
-  const double inverse[3][3] = { { angle.Cos, 0.0, angle.Sin }, { 0.0, 1.0, 0.0 },
-    { -angle.Sin, 0.0, angle.Cos } };
-  vtkMatrix4x4* templateToData = this->Peel->GetTemplateMatrix();
-  double jacobian[3][3];
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      double sum = 0.0;
-      for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c)
       {
-        for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
         {
-          sum +=
-            templateToData->GetElement(r, i) * inverse[i][j] * dataToTemplate->GetElement(j, c);
+          m[r][c] += a[r][i] * b[i][c];
         }
       }
-      jacobian[r][c] = sum;
     }
-  }
-  // Custom matrices reach GLSL transposed: store R^-1 transposed, and J as
-  // it is (GLSL then holds J^T).
-  float rotation[9], transform[9];
-  for (int r = 0; r < 3; ++r)
+    return m;
+  };
+  auto linear = [](vtkMatrix4x4* m)
   {
-    for (int c = 0; c < 3; ++c)
+    Matrix3 a{};
+    for (int r = 0; r < 3; ++r)
     {
-      rotation[3 * c + r] = static_cast<float>(inverse[r][c]);
-      transform[3 * r + c] = static_cast<float>(jacobian[r][c]);
+      for (int c = 0; c < 3; ++c)
+      {
+        a[r][c] = m->GetElement(r, c);
+      }
     }
-  }
-  uniforms->SetUniformMatrix3x3("in_peelInverseRotation", rotation);
-  uniforms->SetUniformMatrix3x3("in_peelGradientTransform", transform);
+    return a;
+  };
+  double spacing[3];
+  vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
+  const int count = static_cast<int>(this->ActivePeels.size());
 
+  // The source map's Jacobian of each peel in data space, J = M R^-1 M^-1
+  // (3x3 parts; the ray caster's gradients live in data space), and R^-1.
+  std::vector<Matrix3> jacobians(count), inverses(count), dataToTemplates(count);
+  for (int k = 0; k < count; ++k)
+  {
+    vtkPeel* peel = this->ActivePeels[k];
+    const auto angle = vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle());
+    inverses[k] = Matrix3{ { { angle.Cos, 0.0, angle.Sin }, { 0.0, 1.0, 0.0 },
+      { -angle.Sin, 0.0, angle.Cos } } };
+    vtkNew<vtkMatrix4x4> dataToTemplate;
+    vtkMatrix4x4::Invert(peel->GetTemplateMatrix(), dataToTemplate);
+    dataToTemplates[k] = linear(dataToTemplate);
+    // (A curling peel's source map is not linear: its samples never take
+    // the fast gradient, so its Jacobian is not needed; the identity.)
+    jacobians[k] = peel->IsRigid()
+      ? multiply(multiply(linear(peel->GetTemplateMatrix()), inverses[k]), dataToTemplates[k])
+      : Matrix3{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+  }
+
+  std::vector<float> reaches(count), featureReaches(2 * count);
+  std::vector<float> rotations(16 * count), transforms(16 * count);
+  for (int k = 0; k < count; ++k)
+  {
+    // Every subset of the motions of the peels above k (k+1 .. count-1):
+    // the offsets at peel k are P d with P their product in order.
+    const int above = count - 1 - k;
+    double voxel = 0.0, here = 0.0, there = 0.0;
+    for (int subset = 0; subset < (1 << above); ++subset)
+    {
+      Matrix3 product{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } };
+      for (int j = k + 1; j < count; ++j)
+      {
+        if (subset & (1 << (j - k - 1)))
+        {
+          product = multiply(product, jacobians[j]);
+        }
+      }
+      const Matrix3 toTemplate = multiply(dataToTemplates[k], product);
+      const Matrix3 toSource = multiply(jacobians[k], product);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        double l1Here = 0.0, l1There = 0.0;
+        for (int r = 0; r < 3; ++r)
+        {
+          voxel = std::max(voxel, std::abs(toTemplate[r][axis] * spacing[axis]));
+          // The feature's distance in voxels changes by at most the L1
+          // norm of the step in voxels.
+          l1Here += std::abs(product[r][axis] * spacing[axis] / spacing[r]);
+          l1There += std::abs(toSource[r][axis] * spacing[axis] / spacing[r]);
+        }
+        here = std::max(here, l1Here);
+        there = std::max(there, l1There);
+      }
+    }
+    const int* res = this->ActivePeels[k]->GetTemplateResolution();
+    double texel = 0.0;
+    for (int axis = 0; this->SamplingMode == Template && !this->SmoothRegions && axis < 3; ++axis)
+    {
+      texel = std::max(texel, 2.0 / (res[axis] - 1));
+    }
+    const double reach = std::sqrt(2.0) * (voxel + 0.5 * texel) + 1e-4;
+    reaches[k] = static_cast<float>(std::min(reach, 1e6));
+    // Beyond these (plus the 8-bit filtering's rounding) the neighbours lie
+    // on the sample's side of the feature's surface, at the point and at its
+    // source, and the fast gradient holds.
+    featureReaches[2 * k] = static_cast<float>(std::min(here + 0.05, 1e6));
+    featureReaches[2 * k + 1] = static_cast<float>(std::min(there + 0.05, 1e6));
+    // GLSL receives R^-1 and J^T (the transform of a gradient through the
+    // source map).
+    double rotation[4][4] = {}, transform[4][4] = {};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        rotation[r][c] = inverses[k][r][c];
+        transform[r][c] = jacobians[k][c][r];
+      }
+    }
+    rotation[3][3] = transform[3][3] = 1.0;
+    StoreMatrix(rotation, rotations.data() + 16 * k);
+    StoreMatrix(transform, transforms.data() + 16 * k);
+  }
+  uniforms->SetUniform1fv("in_peelGradientReach", count, reaches.data());
+  uniforms->SetUniformMatrix4x4v("in_peelInverseRotation", count, rotations.data());
+  uniforms->SetUniformMatrix4x4v("in_peelGradientTransform", count, transforms.data());
   if (feature)
   {
-    // How far the feature's signed distance (voxels; it changes by at most
-    // one per voxel step along an axis) can change between a sample and the
-    // gradient's neighbours: one voxel at the sample; at its source, the L1
-    // norm (in voxels) of a voxel step carried through the source map.
-    // Beyond these (plus the 8-bit filtering's rounding) the neighbours lie
-    // on the sample's side of the feature's surface and the fast gradient
-    // holds.
-    double source = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      double l1 = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        l1 += std::abs(jacobian[k][i] * spacing[i] / spacing[k]);
-      }
-      source = std::max(source, l1);
-    }
-    const float reach[2] = { 1.05f, static_cast<float>(std::min(source + 0.05, 1e6)) };
-    uniforms->SetUniform2f("in_peelFeatureReach", reach);
+    uniforms->SetUniform2fv(
+      "in_peelFeatureReach", count, reinterpret_cast<const float(*)[2]>(featureReaches.data()));
   }
 }
 
@@ -763,8 +955,8 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->LastWarning.clear();
   }
 
-  const bool peel =
-    this->Peel && this->PeelEnabled && this->CanPeel(vol) && this->PreparePeel(ren, vol);
+  const bool peel = this->Peels->GetNumberOfPeels() > 0 && this->PeelEnabled &&
+    this->CanPeel(vol) && this->PreparePeel(ren, vol);
   if (!peel && this->Injector->IsInstalled())
   {
     // Back to the stock shader and the volume's own proxy box.
@@ -820,7 +1012,8 @@ void vtkPeelVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkPeelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "Peels:\n";
+  this->Peels->PrintSelf(os, indent.GetNextIndent());
   os << indent << "PeelEnabled: " << (this->PeelEnabled ? "On" : "Off") << "\n";
   os << indent << "PeeledColor: " << this->PeeledColor << "\n";
   os << indent << "PeeledScalarOpacity: " << this->PeeledScalarOpacity << "\n";

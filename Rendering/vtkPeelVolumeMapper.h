@@ -15,13 +15,15 @@
  * outside the volume is drawn) and skip the empty gap between the two.
  * Angle, placement and orientation are uniforms and texture uploads:
  * changing them never rebuilds the shader. Without a peel, or with
- * PeelEnabled off, the shader is the stock one, byte for byte.
+ * PeelEnabled off, the shader is the stock one, byte for byte. Several peels
+ * can be rendered at once (AddPeel), each with its own placement, angle,
+ * orientation and template.
  *
  * Supported: single-component scalars on vtkImageData, composite blending.
  * Other inputs render without the peel, with a warning.
  *
  * @sa
- * vtkPeel vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement
+ * vtkPeel vtkPeelStack vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement
  * vtkOpenGLGPUVolumeRayCastMapper
  */
 
@@ -35,10 +37,12 @@
 #include "vtkVolumeTexture.h"    // For vtkVolumeTexture::VolumeBlock
 
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkColorTransferFunction;
 class vtkPeel;
 class vtkPeelShaderInjector;
+class vtkPeelStack;
 class vtkPeelTextures;
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
@@ -55,10 +59,25 @@ public:
 
   ///@{
   /**
-   * The peel to render. Default none (the stock ray caster).
+   * The peels to render, in order (vtkPeelStack): each applies to the volume
+   * as the peels added before it left it, so where boxes overlap a later
+   * peel samples through the earlier ones and can open the floor (or the
+   * flap) of an earlier one. SetPeel makes a peel the only one (null: none,
+   * the stock ray caster; the default); GetPeel() is the first. AddPeel
+   * refuses a null peel, one already rendered and more than
+   * vtkPeelStack::GetMaximumNumberOfPeels(), with an error. The shader is
+   * built for the number of peels in use: adding or removing one rebuilds it
+   * once; placing, turning or animating them never does. A sample inside no
+   * template box costs what it costs with one peel.
    */
-  virtual void SetPeel(vtkPeel* peel);
-  vtkGetObjectMacro(Peel, vtkPeel);
+  void SetPeel(vtkPeel* peel);
+  vtkPeel* GetPeel() { return this->GetPeel(0); }
+  vtkPeel* GetPeel(int i);
+  bool AddPeel(vtkPeel* peel);
+  void RemovePeel(vtkPeel* peel);
+  void RemoveAllPeels();
+  int GetNumberOfPeels();
+  vtkPeelStack* GetPeels() { return this->Peels; }
   ///@}
 
   ///@{
@@ -96,7 +115,9 @@ public:
    * displacement and region from the peel's template texture; Analytic
    * evaluates the rigid peel's exact inverse in the shader, with no texture
    * (exact region boundaries, and the reference for the template's error).
-   * Changing the mode rebuilds the shader once.
+   * Changing the mode rebuilds the shader once. A curling peel
+   * (vtkPeel::SetTemplateTypeToCurl) has no analytic form: with one, the
+   * render is in Template mode, with a warning.
    */
   vtkSetClampMacro(SamplingMode, int, Template, Analytic);
   vtkGetMacro(SamplingMode, int);
@@ -220,19 +241,23 @@ protected:
   static void ComputeViewVector(
     vtkRenderer* ren, vtkProp3D* prop, const double surfacePoint[3], double view[3]);
 
-  /// Sets the proxy box to the union of the volume's and the template's
+  /// Sets the proxy box to the union of the volume's and the templates'
   /// boxes; returns that box in texture coordinates.
   void UpdateProxyBox(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
     vtkMatrix4x4* dataToTex, float rayBoxMin[3], float rayBoxMax[3]);
 
-  /// Uniforms of the gradient's fast path and the template neighbourhood.
-  void SetGradientUniforms(vtkUniforms* uniforms, vtkMatrix4x4* dataToTemplate, bool feature);
+  /// Per-peel uniforms of the gradient's fast path and the template
+  /// neighbourhood, for the peels rendered (ActivePeels).
+  void SetGradientUniforms(vtkUniforms* uniforms, bool feature);
+
+  /// The bounds the view-independent reach of one peel adds to bounds.
+  static void GrowBoundsForPeel(vtkPeel* peel, double bounds[6]);
 
   /// Whether this render aligns the peel with a usable feature; says why
   /// not (once per problem) if Feature alignment was asked for.
   bool UseFeature(vtkOpenGLRenderWindow* window);
 
-  vtkPeel* Peel;
+  vtkPeelStack* Peels;
   bool PeelEnabled;
   vtkColorTransferFunction* PeeledColor;
   vtkPiecewiseFunction* PeeledScalarOpacity;
@@ -259,6 +284,11 @@ private:
   bool TemplateActive;
   unsigned long ShaderObserver;
   std::string LastWarning;
+  // The peels of this render (those with a usable matrix), and why the
+  // others were left out.
+  std::vector<vtkPeel*> ActivePeels;
+  std::string PeelProblem;
+  bool AnalyticCurlWarned = false;
 };
 
 #endif

@@ -1,43 +1,55 @@
 //PeelAway fills: appended after the ray caster's "vec3 g_terminatePos;"
 // (raw template, before every VTK:: tag is substituted). Forward
 // declarations, so that computeLighting() and the main loop can call the
-// template-aware functions defined further down.
+// template-aware functions defined further down. PEEL_COUNT peels (stages)
+// are applied, one after the other (vtkPeelStack).
 
 // Where the value the last evaluation returned came from: 0 direct, 1
-// displaced (flap), 2 empty (also while a sample is incomplete).
+// displaced (flap of any peel), 2 empty (also while a sample is incomplete).
 int g_peelSource = 0;
 
 // Per-ray intervals in steps, as g_currentT counts them (set by the ray
-// initialisation): the volume box, the template box grown by the
-// gradient's reach ("near": only there does the template decide a sample),
-// the gap between the volume and the template box that holds no material
-// ((-1, -1) if none), and
-// the last step that can hold material.
+// initialisation): the volume box; the stretches of the ray between the
+// boxes (volume and templates) that no box holds, in ray order ((-1, -1)
+// where there are fewer); and the last step that can hold material.
 vec2 g_peelVolumeSpan = vec2(0.0);
-vec2 g_peelNearSpan = vec2(-1.0);
-vec2 g_peelGap = vec2(-1.0);
+vec2 g_peelGaps[PEEL_COUNT];
 float g_peelEnd = 0.0;
 // What the current main sample found, for the gradient's six fetches:
-// whether it is near the template box; whether its neighbourhood (the
-// gradient's reach) lies inside one region away from every region boundary,
-// so that the neighbours need no template lookups ("fast"); that region; and
-// its source position.
+// whether it is near a template box (only there does a template decide
+// anything); whether its neighbourhood (the gradient's reach) lies inside
+// one region of every peel, away from every region boundary, so that the
+// neighbours need no template lookups ("fast"); its source position; and
+// the peels that displaced it (bit k: stage k), whose gradient transforms
+// carry its gradient.
 bool g_peelNear = false;
 bool g_peelFast = false;
-int g_peelFastRegion = 0;
 vec3 g_peelSourcePos = vec3(0.0);
+int g_peelMainMoved = 0;
 // The evaluation sequence of the current sample (see peelSampleVolume): the
 // phase (0 the sample itself, 1 to 6 its gradient neighbours, 7 its
-// compositing), whether the current point is evaluated again as region 0,
-// whether this iteration completes the sample (1: the ray advances), and the
-// sample's value and source while its neighbours are evaluated.
+// compositing); whether this iteration completes the sample (1: the ray
+// advances); and the sample's value and source while its neighbours are
+// evaluated.
 int g_peelPhase = 0;
-bool g_peelRetry = false;
 float g_peelAdvance = 1.0;
 vec4 g_peelMainValue = vec4(0.0);
 int g_peelMainSource = 0;
-// The point evaluated in this iteration: its region and raw value.
-int g_peelRegion = 0;
+// The descent of one point through the peels, which may take several
+// iterations: whether the next iteration goes on with it (the position and
+// the highest stage still to apply), whether it is a new point, the
+// region-3 stages passed that showed the flap (g_peelLayered) and those
+// taken as region 0 after their flap showed nothing (g_peelForced, bit k:
+// stage k), whether a stage displaced it, and which stages did.
+bool g_peelContinue = false;
+bool g_peelNewPoint = true;
+vec3 g_peelPos = vec3(0.0);
+int g_peelStage = 0;
+int g_peelLayered = 0;
+int g_peelForced = 0;
+bool g_peelDisplaced = false;
+int g_peelMoved = 0;
+// The raw value of the point evaluated in this iteration.
 float g_peelValue = 0.0;
 // The gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
 // evaluated after the sample where the full rule is needed.

@@ -3,13 +3,17 @@
 // function f'(p) of DESIGN.md §3.3, in the volume's texture coordinates. It
 // replaces texture3D(in_volume[0], g_dataPos), and computeLighting's call of
 // computeGradient() by one whose central differences see the peel too.
+// PEEL_COUNT peels are applied one after the other, as
+// vtkPeelMath::SamplePeeledStack applies them: stage k (the k-th peel
+// added) applies to what stages 0..k-1 show, so the last peel is met first.
 
-// in_peelTemplate (sampler3D; template mode only) and the matrices are
-// custom uniforms of the volume's shader property, declared at
-// VTK::CustomUniforms::Dec. PEEL_ANALYTIC selects the analytic mode: the
-// rigid peel's exact inverse instead of the template texture;
-// PEEL_SMOOTH_REGIONS decides the template's regions from the interpolated
-// source position instead of the nearest grid point.
+// in_peelTemplate (sampler3D; template mode only: the templates of all
+// peels, stacked along z) and the per-stage arrays are custom uniforms of
+// the volume's shader property, declared at VTK::CustomUniforms::Dec.
+// PEEL_ANALYTIC selects the analytic mode: the rigid peel's exact inverse
+// instead of the template texture; PEEL_SMOOTH_REGIONS decides the
+// template's regions from the interpolated source position instead of the
+// nearest grid point.
 
 bool peelOutsideVolume(vec3 texPos)
 {
@@ -40,14 +44,14 @@ float peelBoundaryDistance(vec3 u, vec3 s)
 }
 
 #if defined(PEEL_ANALYTIC) || defined(PEEL_SMOOTH_REGIONS)
-// The region of DESIGN.md section 3.2 for a point u in the box and its
-// source s, as vtkPeelMath::Classify (region 3 reads as 1 with the thesis's
-// regions).
-int peelRegion(vec3 u, vec3 s)
+// The region of DESIGN.md section 3.2 for a point u in the box of stage k
+// and its source s, as vtkPeelMath::Classify (region 3 reads as 1 with the
+// thesis's regions).
+int peelRegion(int k, vec3 u, vec3 s)
 {
   bool targetInFlap = u.x > 0.0 && u.z > 0.0;
   bool sourceInFlap = s.x > 0.0 && s.z > 0.0 && peelMaxAbs(s) <= 1.0;
-  return sourceInFlap ? ((targetInFlap || in_peelThesisRegions > 0.5) ? 1 : 3)
+  return sourceInFlap ? ((targetInFlap || in_peelThesisRegions[k] > 0.5) ? 1 : 3)
                       : (targetInFlap ? 2 : 0);
 }
 #endif
@@ -57,13 +61,14 @@ int peelRegion(vec3 u, vec3 s)
 // lane takes it, and (measured) a texture fetch behind a branch or inside an
 // inner loop slows the whole ray loop down even where it never runs. So the
 // ray loop holds one template evaluation and one volume fetch, in
-// straight-line code with positions chosen by selects. Samples that need
-// more evaluations (the gradient's six neighbours near a region boundary,
-// the region-3 value below an invisible flap) take further iterations of the
-// ray loop itself, which then does not advance: each lane of a group runs
-// its own sequence, and only lanes that need them pay for the extra steps.
-// (Loops inside the ray loop do not help there: their body costs once per
-// iteration even where no lane enters it.)
+// straight-line code with positions chosen by selects; the loops over the
+// stages hold only arithmetic. Samples that need more evaluations (a point
+// inside the boxes of several peels, the gradient's six neighbours near a
+// region boundary, the region-3 value below an invisible flap) take further
+// iterations of the ray loop itself, which then does not advance: each lane
+// of a group runs its own sequence, and only lanes that need them pay for
+// the extra steps. (Loops inside the ray loop do not help there: their body
+// costs once per iteration even where no lane enters it.)
 
 #ifdef PEEL_FEATURE
 // The feature of interest (PEEL_FEATURE: Feature alignment only):
@@ -84,35 +89,43 @@ float peelFeatureDistance(vec3 texPos)
 float g_peelFeatureSlack = 0.0;
 #endif
 
-// The region of point texPos (0 untouched, 1 displaced, 2 empty, 3 flap or
-// what lies below, DESIGN.md section 3.2) and the position its value comes
-// from (texPos itself in regions 0 and 2). u is texPos in template space.
-int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
+// The region at stage k of point texPos inside its box (u: texPos in the
+// stage's template space): 0 untouched, 1 displaced, 2 empty, 3 flap or
+// what lies below (DESIGN.md section 3.2); displacedPos is where a
+// displaced value comes from.
+int peelLocate(int k, vec3 texPos, vec3 u, out vec3 displacedPos)
 {
-  bool inBox = peelMaxAbs(u) <= 1.0;
 #ifdef PEEL_ANALYTIC
   // The rigid peel's exact inverse, no texture: s = R^-1 u, and the
   // regions decided at the sample itself.
-  vec3 s = in_peelInverseRotation * u;
-  int region = peelRegion(u, s);
+  vec3 s = mat3(in_peelInverseRotation[k]) * u;
+  int region = peelRegion(k, u, s);
 #else
-  // Point-centred template grid: D interpolated trilinearly.
+  // Point-centred template grid of in_peelTemplatePoints[k] points, its
+  // first texel at in_peelTemplateOrigin[k]: D interpolated trilinearly.
+#if PEEL_COUNT == 1
   vec3 n = vec3(textureSize(in_peelTemplate, 0));
   vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
   vec3 s = u + texture3D(in_peelTemplate, (g + 0.5) / n).xyz;
+#else
+  vec3 n = in_peelTemplatePoints[k];
+  vec3 g = (u + 1.0) * 0.5 * (n - 1.0);
+  vec3 size = vec3(textureSize(in_peelTemplate, 0));
+  vec3 s = u + texture3D(in_peelTemplate, (g + in_peelTemplateOrigin[k] + 0.5) / size).xyz;
+#endif
 #ifdef PEEL_SMOOTH_REGIONS
   // Regions from the interpolated source position: the region tests on
   // (u, u + D), so region boundaries fall between texels and cut surfaces
   // have no staircase.
-  int region = peelRegion(u, s);
+  int region = peelRegion(k, u, s);
 #else
   // The thesis's binary mask: the region of the nearest grid point
   // (categories are never blended).
-  int region = int(texelFetch(in_peelTemplate, ivec3(floor(g + 0.5)), 0).a + 0.5);
+  ivec3 nearest = ivec3(floor(g + 0.5) + in_peelTemplateOrigin[k]);
+  int region = int(texelFetch(in_peelTemplate, nearest, 0).a + 0.5);
 #endif
 #endif
-  region = inBox ? region : 0;
-  vec3 displacedPos = (in_peelTemplateToTex * vec4(s, 1.0)).xyz;
+  displacedPos = (in_peelTemplateToTex[k] * vec4(s, 1.0)).xyz;
 #ifdef PEEL_FEATURE
   // Aligned with the feature (thesis Eq. 3.5, vtkPeelMath::
   // FeatureAlignedRegion): the feature is never displaced; displaced
@@ -121,12 +134,10 @@ int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
   float here = peelFeatureDistance(texPos);
   float there = peelFeatureDistance(displacedPos);
   bool moved = region == 1 || region == 3;
-  g_peelFeatureSlack = min(abs(here) - in_peelFeatureReach.x,
-    moved ? abs(there) - in_peelFeatureReach.y : 1.0);
+  g_peelFeatureSlack = min(abs(here) - in_peelFeatureReach[k].x,
+    moved ? abs(there) - in_peelFeatureReach[k].y : 1.0);
   region = here < 0.0 ? 0 : ((moved && there < 0.0) ? (region == 3 ? 0 : 2) : region);
 #endif
-  bool displaced = region == 1 || region == 3;
-  sourcePos = displaced ? displacedPos : texPos;
   return region;
 }
 
@@ -136,12 +147,15 @@ int peelLocate(vec3 texPos, vec3 u, out vec3 sourcePos)
 // texPos. Where lighting needs the full rule's central differences (an
 // opaque sample near a region boundary), phases 1 to 6 evaluate its
 // neighbours +x, +y, +z, -x, -y, -z in the next six iterations and phase 7
-// composites the sample. A region-3 point whose flap value is invisible is
-// evaluated again, as region 0 (what lies below), in the next iteration.
-// Until the sample is complete, nothing is composited and g_peelAdvance = 0
-// holds the ray where it is. Away from the template box the evaluation is
-// the stock fetch at texPos (empty outside the volume, decided from the
-// ray's interval as the stock ray's end is).
+// composites the sample. A point descends through the peels from the last
+// one: each iteration applies the highest stage whose box holds it, and a
+// point that a lower stage's box still holds goes on in the next iteration.
+// A region-3 stage whose flap value shows nothing is taken as region 0
+// (what lies below) and the point evaluated again. Until the sample is
+// complete, nothing is composited and g_peelAdvance = 0 holds the ray where
+// it is. Away from the template boxes the evaluation is the stock fetch at
+// texPos (empty outside the volume, decided from the ray's interval as the
+// stock ray's end is).
 vec4 peelSampleVolume(vec3 texPos)
 {
   int phase = g_peelPhase;
@@ -150,64 +164,153 @@ vec4 peelSampleVolume(vec3 texPos)
   int axis = (phase + 2) - 3 * ((phase + 2) / 3); // 1, 2, 3 -> x, y, z; 4, 5, 6 -> x, y, z
   vec3 offset = vec3(0.0);
   offset[axis] = neighbourSample ? (phase <= 3 ? in_cellStep[0][axis] : -in_cellStep[0][axis]) : 0.0;
-  vec3 p = texPos + offset;
 
-  // The evaluation: region and source from the template near its box, then
+  // Where this iteration's descent starts: the point itself, or where the
+  // last iteration left it (one peel: always the point).
+#if PEEL_COUNT > 1
+  bool fresh = !g_peelContinue;
+  vec3 p = fresh ? texPos + offset : g_peelPos;
+  int top = fresh ? PEEL_COUNT - 1 : g_peelStage;
+#else
+  const bool fresh = true;
+  vec3 p = texPos + offset;
+  const int top = 0;
+#endif
+
+  // The highest stage at or below top whose box holds p (arithmetic only);
+  // whether the stages passed above it are clear of p by the gradient's
+  // reach, and whether p is near any box.
+#if PEEL_COUNT == 1
+  vec3 u = (in_peelTexToTemplate[0] * vec4(p, 1.0)).xyz;
+  float outsideBox0 = peelMaxAbs(u) - 1.0;
+  int k = outsideBox0 <= 0.0 ? 0 : -1;
+  bool clearAbove = outsideBox0 <= 0.0 || outsideBox0 > in_peelGradientReach[0];
+  bool nearAny = outsideBox0 <= in_peelGradientReach[0];
+#else
+  int k = -1;
+  vec3 u = vec3(0.0);
+  bool clearAbove = true;
+  bool nearAny = false;
+  for (int i = PEEL_COUNT - 1; i >= 0; --i)
+  {
+    vec3 ui = (in_peelTexToTemplate[i] * vec4(p, 1.0)).xyz;
+    float outsideBox = peelMaxAbs(ui) - 1.0;
+    bool considered = i <= top && k < 0;
+    bool inside = considered && outsideBox <= 0.0;
+    clearAbove = clearAbove && (!considered || inside || outsideBox > in_peelGradientReach[i]);
+    nearAny = nearAny || (considered && outsideBox <= in_peelGradientReach[i]);
+    k = inside ? i : k;
+    u = inside ? ui : u;
+  }
+#endif
+
+  // The evaluation of that stage: region and source from its template, then
   // one fetch.
-  bool near = mainSample
-    ? g_currentT >= g_peelNearSpan.x && g_currentT <= g_peelNearSpan.y
-    : g_peelNear;
-  vec3 u = (in_peelTexToTemplate * vec4(p, 1.0)).xyz;
-  vec3 sourcePos;
-  int region = peelLocate(p, u, sourcePos);
-  bool templated = near && !g_peelRetry;
-  region = templated ? region : 0;
-  sourcePos = templated ? sourcePos : p;
-  bool outside = near ? peelOutsideVolume(sourcePos)
+  int stage = PEEL_COUNT == 1 ? 0 : max(k, 0);
+  vec3 displacedPos;
+  int region = peelLocate(stage, p, u, displacedPos);
+  region = k >= 0 ? region : 0;
+  bool forced = ((g_peelForced >> stage) & 1) != 0;
+  region = (forced && region == 3) ? 0 : region;
+  bool moved = region == 1 || region == 3;
+  vec3 next = moved ? displacedPos : p;
+#if PEEL_COUNT > 1
+  int layered = (fresh ? 0 : g_peelLayered) | (region == 3 ? (1 << stage) : 0);
+  bool displaced = (fresh ? false : g_peelDisplaced) || moved;
+  int movedStages = (fresh ? 0 : g_peelMoved) | (moved ? (1 << stage) : 0);
+#else
+  int layered = region == 3 ? 1 : 0;
+  bool displaced = moved;
+  int movedStages = moved ? 1 : 0;
+#endif
+
+  // Whether the box of a lower stage holds the next position: the descent
+  // then goes on in the next iteration (arithmetic only).
+  bool more = false;
+  bool clearBelow = true;
+#if PEEL_COUNT > 1
+  for (int i = PEEL_COUNT - 2; i >= 0; --i)
+  {
+    vec3 ui = (in_peelTexToTemplate[i] * vec4(next, 1.0)).xyz;
+    float outsideBox = peelMaxAbs(ui) - 1.0;
+    bool considered = i < k;
+    more = more || (considered && outsideBox <= 0.0);
+    clearBelow = clearBelow && (!considered || outsideBox > in_peelGradientReach[i]);
+  }
+#endif
+  more = more && region != 2 && phase != 7;
+
+  bool near = (mainSample && g_peelNewPoint) ? nearAny : g_peelNear;
+  bool outside = near ? peelOutsideVolume(next)
                       : g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
-  vec4 value = texture3D(in_volume[0], sourcePos);
+  vec4 value = texture3D(in_volume[0], next);
   bool empty = outside || region == 2;
-  int source = empty ? 2 : (region == 0 ? 0 : 1);
+  int source = empty ? 2 : (displaced ? 1 : 0);
   value = empty ? vec4(in_peelEmptyRaw) : value;
 
   if (mainSample)
   {
-    // Whether every neighbour of the gradient lies in this sample's region,
-    // away from the box's faces and the flap's boundaries.
-    float outsideBox = peelMaxAbs(u) - 1.0;
-    g_peelFast = !near ||
-      (outsideBox > 0.0 ? outsideBox > in_peelGradientReach
-                        : peelBoundaryDistance(u, in_peelInverseRotation * u) > in_peelGradientReach);
+    // Whether every neighbour of the gradient meets each stage in this
+    // sample's region, away from the boxes' faces and the flaps'
+    // boundaries.
+    bool clear = k < 0 ||
+      peelBoundaryDistance(u, mat3(in_peelInverseRotation[stage]) * u) > in_peelGradientReach[stage];
 #ifdef PEEL_FEATURE
-    g_peelFast = g_peelFast && (!near || g_peelFeatureSlack > 0.0);
+    clear = clear && (k < 0 || g_peelFeatureSlack > 0.0);
 #endif
+#ifdef PEEL_CURL
+    // A curling peel's source map is not linear: its gradients are always
+    // the full rule's differences (in_peelRigid: 1 rigid, 0 curling).
+    clear = clear && (k < 0 || in_peelRigid[stage] > 0.5);
+#endif
+    clear = clear && clearAbove && (more || region == 2 || clearBelow);
+    g_peelFast = (g_peelNewPoint || g_peelFast) && (!near || clear);
     g_peelNear = near;
-    g_peelFastRegion = region;
-    g_peelSourcePos = sourcePos;
+    g_peelSourcePos = next;
+    g_peelMainMoved = movedStages;
     g_peelMainValue = value;
     g_peelMainSource = source;
   }
-  g_peelRegion = region;
+#if PEEL_COUNT > 1
+  g_peelContinue = more;
+#endif
+  g_peelLayered = layered;
+#if PEEL_COUNT > 1
+  g_peelPos = next;
+  g_peelStage = k - 1;
+  g_peelDisplaced = displaced;
+  g_peelMoved = movedStages;
+#endif
   g_peelValue = value.r;
   g_peelSource = phase == 7 ? g_peelMainSource : source;
   return phase == 7 ? g_peelMainValue : value;
 }
 
 // Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the
-// template it is the stock gradient. Inside one region away from its
-// boundaries it needs no template lookups: untouched material has the stock
-// gradient; the flap is f(S(p)) with the rigid source map S, whose gradient
-// is J^T grad f(S(p)) (J = dS/dp, constant for a rigid peel): the stock
-// gradient at the source, transformed. Near boundaries (cut surfaces, the
-// box's faces) the central differences of the full rule, evaluated with the
-// main sample, so cut surfaces are shaded by their own normals. Both are
-// computed and one selected (no fetch behind a branch).
+// templates it is the stock gradient. Inside one region of every peel away
+// from its boundaries it needs no template lookups: untouched material has
+// the stock gradient; displaced material is f(S(p)) with S the composition
+// of the rigid source maps of the peels that displaced it, whose gradient is
+// J^T grad f(S(p)) (J = dS/dp, constant for rigid peels): the stock gradient
+// at the source, transformed. Near boundaries (cut surfaces, the boxes'
+// faces) the central differences of the full rule, evaluated with the main
+// sample, so cut surfaces are shaded by their own normals. Both are computed
+// and one selected (no fetch behind a branch).
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
 {
-  bool transformed = g_peelNear &&
-    (g_peelFastRegion == 1 || (g_peelFastRegion == 3 && g_peelSource == 1));
+  bool transformed = g_peelNear && g_peelMainSource == 1;
   vec4 gradient = computeGradient(transformed ? g_peelSourcePos : texPos, c, volume, index);
-  gradient.xyz = transformed ? in_peelGradientTransform * gradient.xyz : gradient.xyz;
+  // Through the peels that moved the sample, the first applied (the
+  // innermost map) first: J^T of the composition is J_last^T ... J_first^T.
+#if PEEL_COUNT == 1
+  gradient.xyz = transformed ? mat3(in_peelGradientTransform[0]) * gradient.xyz : gradient.xyz;
+#else
+  for (int i = 0; i < PEEL_COUNT; ++i)
+  {
+    bool moved = transformed && ((g_peelMainMoved >> i) & 1) != 0;
+    gradient.xyz = moved ? mat3(in_peelGradientTransform[i]) * gradient.xyz : gradient.xyz;
+  }
+#endif
   // As computeGradient: scale and bias, then differences over the spacing.
   vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
   vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];

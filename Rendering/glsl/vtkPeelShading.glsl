@@ -17,7 +17,8 @@ vec4 peelTransfer(vec4 scalar)
 // peelSampleVolume just evaluated, and moves the evaluation sequence on: the
 // opacity decides whether a region-3 flap value is visible and whether an
 // opaque sample near a boundary needs its neighbours. Returns 0 (nothing
-// composited) until the sample is complete.
+// composited) until the sample is complete, also while a point still
+// descends through the peels.
 float peelComputeOpacity(vec4 scalar)
 {
   // Both lookups, then a select: no fetch behind a branch (see
@@ -33,15 +34,32 @@ float peelComputeOpacity(vec4 scalar)
   opacity = g_peelSource == 2 ? 0.0 : opacity;
 
   int phase = g_peelPhase;
+#if PEEL_COUNT > 1
+  bool pending = g_peelContinue;
+#else
+  const bool pending = false; // one peel: every point is evaluated at once
+#endif
   // Region 3 shows the flap only where the transfer function that draws it
-  // gives it opacity, else what lies below.
-  bool retry = phase != 7 && g_peelRegion == 3 && opacity == 0.0;
+  // gives it opacity, else what lies below: the point is evaluated again
+  // with the deepest region-3 stage of its descent taken as region 0 (the
+  // stages below it decided afresh), until something shows or no such stage
+  // is left, the order in which vtkPeelMath::SamplePeeledStack tries them.
+  int layered = g_peelLayered;
+  bool retry = !pending && phase != 7 && opacity == 0.0 && layered != 0;
+#if PEEL_COUNT > 1
+  int lowest = layered & (-layered);
+  int forced = retry ? ((g_peelForced | lowest) & ~(lowest - 1)) : g_peelForced;
+#else
+  int forced = retry ? 1 : g_peelForced;
+#endif
+  // Whether this iteration finished evaluating its point.
+  bool evaluated = !pending && !retry;
 #ifdef PEEL_SHADE
-  bool neighbours = phase == 0 && !retry && !g_peelFast && opacity > 0.0;
+  bool neighbours = phase == 0 && evaluated && !g_peelFast && opacity > 0.0;
 #else
   bool neighbours = false;
 #endif
-  if (phase >= 1 && phase <= 6 && !retry)
+  if (phase >= 1 && phase <= 6 && evaluated)
   {
     int axis = (phase + 2) - 3 * ((phase + 2) / 3);
     if (phase <= 3)
@@ -53,9 +71,13 @@ float peelComputeOpacity(vec4 scalar)
       g_peelBackward[axis] = g_peelValue;
     }
   }
-  bool complete = !retry && ((phase == 0 && !neighbours) || phase == 7);
-  g_peelPhase = retry ? phase : (complete ? 0 : phase + 1);
-  g_peelRetry = retry;
+  bool complete = evaluated && ((phase == 0 && !neighbours) || phase == 7);
+  g_peelPhase = evaluated ? (complete ? 0 : phase + 1) : phase;
+  g_peelForced = evaluated ? 0 : forced;
+  g_peelNewPoint = evaluated;
+#if PEEL_COUNT > 1
+  g_peelContinue = pending;
+#endif
   g_peelAdvance = complete ? 1.0 : 0.0;
   return complete ? opacity : 0.0;
 }

@@ -3,7 +3,7 @@
 //
 // Usage: BenchPeelVolumeMapper [voxels=256] [pixels=512] [frames=21] [configurations]
 //
-// configurations: a list of the indices below, such as 0,2,4 (default: all).
+// configurations: a list of the indices below, such as 0,2,9,10 (default: all).
 // The stock mapper (0) is always measured: it is the unit.
 //
 // The thesis's configuration: a 256^3 phantom at 512x512, shading on, a
@@ -31,6 +31,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -82,7 +83,10 @@ int main(int argc, char* argv[])
   //    flap (thesis Fig. 5.2): the cost of the second lookup;
   //  7 peel mapper at 110 degrees, shading off, and 8 the stock mapper with
   //    shading off: the peel's cost without lighting (no gradients, no
-  //    neighbour evaluations).
+  //    neighbour evaluations);
+  //  9 peel mapper with 2 peels and 10 with 4 (vtkPeelVolumeMapper::
+  //    AddPeel): the peel of 2 and peels of half its size elsewhere on the
+  //    surface (left, right, front), all at 110 degrees.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -95,7 +99,34 @@ int main(int argc, char* argv[])
   deform->SetPeel(fixedPeel);
   deform->SetScalarOpacity(property->GetScalarOpacity());
 
-  const int count = 9;
+  // The extra peels of configurations 9 and 10.
+  vtkNew<vtkPeel> extraPeels[3];
+  const double directions[3][3] = { { -1.0, -0.3, 0.3 }, { 1.0, -0.4, 0.2 }, { 0.0, -1.0, -0.2 } };
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* d = directions[i];
+    const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    // The ellipsoid's point with outward normal d: c + a^2 d / |a d|.
+    double an = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      an += a[axis] * a[axis] * d[axis] * d[axis] / (l * l);
+    }
+    an = std::sqrt(an);
+    double p[3], n[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      p[axis] = c[axis] + a[axis] * a[axis] * d[axis] / (l * an);
+      n[axis] = (p[axis] - c[axis]) / (a[axis] * a[axis]);
+    }
+    extraPeels[i]->SetSurfacePoint(p);
+    extraPeels[i]->SetNormal(n);
+    extraPeels[i]->SetHalfExtents(0.3 * half, 0.25 * half, 0.3 * half);
+    extraPeels[i]->SetDepth(0.2 * half);
+    extraPeels[i]->SetAngle(110.0);
+  }
+
+  const int count = 11;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -121,13 +152,23 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> unshaded; // not DeepCopy: it adds a gradient opacity
   vtkPeelTransferFunctionPresets::ApplyPhantom(unshaded);
   unshaded->ShadeOff();
+  vtkNew<vtkPeelVolumeMapper> twoPeelMapper;
+  twoPeelMapper->AddPeel(peel);
+  twoPeelMapper->AddPeel(extraPeels[0]);
+  vtkNew<vtkPeelVolumeMapper> fourPeelMapper;
+  fourPeelMapper->AddPeel(peel);
+  for (auto& extra : extraPeels)
+  {
+    fourPeelMapper->AddPeel(extra);
+  }
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
-    unshadedStockMapper };
+    unshadedStockMapper, twoPeelMapper, fourPeelMapper };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
-    "peel mapper, 110, shading off", "stock mapper, shading off" };
+    "peel mapper, 110, shading off", "stock mapper, shading off", "peel mapper, 2 peels, 110",
+    "peel mapper, 4 peels, 110" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -141,7 +182,7 @@ int main(int argc, char* argv[])
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
-    volumes[m]->SetProperty(m >= 7 ? unshaded.Get() : property.Get());
+    volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get() : property.Get());
   }
 
   vtkNew<vtkRenderer> renderer;

@@ -110,6 +110,11 @@ void FuzzTemplateSource(FuzzedDataProvider& in)
   source->SetResolution(r);
   source->SetAngle(ConsumeDouble(in, -360.0, 360.0));
   source->SetThesisRegions(in.ConsumeBool());
+  if (in.ConsumeBool())
+  {
+    source->SetTemplateTypeToCurl();
+    source->SetCurlFraction(ConsumeDouble(in, -1.0, 2.0));
+  }
   source->Update();
   vtkImageData* image = source->GetOutput();
   auto* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
@@ -120,8 +125,14 @@ void FuzzTemplateSource(FuzzedDataProvider& in)
   const float* v = values->GetPointer(0);
   for (vtkIdType id = 0; id < values->GetNumberOfTuples(); ++id, v += 4)
   {
-    // |D| = |R^-1 u - u| <= 2 |u| <= 2 sqrt(3).
-    PEEL_FUZZ_CHECK(std::abs(v[0]) <= 4.0f && std::abs(v[1]) <= 4.0f && std::abs(v[2]) <= 4.0f);
+    // Rigid: |D| = |R^-1 u - u| <= 2 |u| <= 2 sqrt(3). Curl: the source's
+    // x is an angle over kappa (at most (pi + kappa / 2) / kappa), its z at
+    // most 3.
+    const double kappa = source->GetCurlFraction() * source->GetAngle() * 3.14159265358979 / 180.0;
+    const double bound = source->GetTemplateType() == vtkPeelTemplateSource::Curl && kappa > 0.0
+      ? 4.0 + (3.2 + 0.5 * kappa) / kappa
+      : 4.0;
+    PEEL_FUZZ_CHECK(std::abs(v[0]) <= bound && std::abs(v[1]) <= 4.0f && std::abs(v[2]) <= 4.0f);
     PEEL_FUZZ_CHECK(v[3] == 0.0f || v[3] == 1.0f || v[3] == 2.0f || v[3] == 3.0f);
     PEEL_FUZZ_CHECK(!(source->GetThesisRegions() && v[3] == 3.0f));
   }
@@ -205,6 +216,11 @@ void ConsumePeel(FuzzedDataProvider& in, vtkPeel* peel)
   peel->SetTemplateResolution(r[0], r[1], r[2]);
   peel->SetAngle(ConsumeDouble(in, -10.0, 200.0));
   peel->SetThesisRegions(in.ConsumeBool());
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+  {
+    peel->SetTemplateTypeToCurl();
+    peel->SetCurlFraction(ConsumeDouble(in, 0.0, 1.0));
+  }
   if (in.ConsumeBool())
   {
     peel->SetOrientationMode(ConsumeInt(in, 0, 1));
@@ -262,11 +278,17 @@ void FuzzDeformFilter(FuzzedDataProvider& in)
   vtkSmartPointer<vtkImageData> volume = ConsumeVolume(in);
   vtkNew<vtkPeelDeformFilter> filter;
   filter->SetInputData(volume);
-  vtkNew<vtkPeel> peel;
+  vtkNew<vtkPeel> peel, second;
   if (in.ConsumeIntegralInRange<int>(0, 7) != 0)
   {
     ConsumePeel(in, peel);
     filter->SetPeel(peel);
+  }
+  // Sometimes a second peel on top (vtkPeelStack's order).
+  if (in.ConsumeIntegralInRange<int>(0, 3) == 0)
+  {
+    ConsumePeel(in, second);
+    filter->AddPeel(second);
   }
   // Outputs of at most 2^18 points keep each run fast; larger ones must be
   // rejected with an error.

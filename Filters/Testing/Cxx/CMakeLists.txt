@@ -1,6 +1,7 @@
 vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeel.cxx
+  TestPeelCurl.cxx
   TestPeelDeformFilter.cxx
   TestPeelDeformFilterStreaming.cxx
   TestPeelFeatureField.cxx
@@ -8,6 +9,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelPhantomSource.cxx
   TestPeelPickMath.cxx
   TestPeelPlacementMath.cxx
+  TestPeelStack.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (PeelTestCheck.h).

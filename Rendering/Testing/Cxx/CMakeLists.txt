@@ -5,7 +5,9 @@
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelFeaturePlacementColin27.cxx
   TestPeelVolumeMapperClipping.cxx
+  TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx
+  TestPeelVolumeMapperMultiplePeels.cxx
   TestPeelVolumeMapperOutside.cxx
   TestPeelVolumeMapperPeeledTransferFunction.cxx
   TestPeelVolumeMapperViews.cxx)

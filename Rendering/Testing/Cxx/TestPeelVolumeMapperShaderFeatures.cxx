@@ -119,7 +119,7 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   text = render(1, "analytic: one build");
   Check(!Contains(text, "in_peelTemplate;") && !Contains(text, "in_peelTemplate,"),
     "analytic: no template sampler, no template fetch");
-  Check(Contains(text, "in_peelInverseRotation * u"), "analytic: the exact inverse");
+  Check(Contains(text, "mat3(in_peelInverseRotation[k]) * u;"), "analytic: the exact inverse");
   mapper->SetSamplingModeToTemplate();
   text = render(1, "template again: one build");
   Check(text == defaultText, "template again: the same shader as before");

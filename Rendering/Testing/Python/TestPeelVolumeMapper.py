@@ -1,6 +1,7 @@
 """vtkPeelVolumeMapper from Python: a peeled phantom renders offscreen, the
 peel opens the surface, animating it keeps the shader, and the peel matrix
-is the one used by the render."""
+is the one used by the render; several peels (AddPeel, GetPeel(i),
+RemovePeel) on the mapper and the filter."""
 
 import math
 import os
@@ -98,6 +99,56 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         # Rendering never modified the input.
         scalars = vtk_to_numpy(phantom.GetDensityOutput().GetPointData().GetScalars())
         self.assertTrue((scalars == original).all(), "the input is not modified")
+
+
+    def testSeveralPeels(self):
+        """AddPeel, GetPeel(i), RemovePeel from Python, on the mapper and
+        the filter: a second peel elsewhere opens the surface there too."""
+        phantom = peelaway.vtkPeelPhantomSource()
+        phantom.SetDimensions(48, 48, 48)
+        phantom.Update()
+        center, axes = [0.0] * 3, [0.0] * 3
+        phantom.GetOuterEllipsoid(center, axes)
+        peels = []
+        for side in (-1.0, 1.0):
+            peel = peelaway.vtkPeel()
+            peel.SetSurfacePoint(center[0] + side * 0.5 * axes[0], center[1],
+                                 center[2] + 0.85 * axes[2])
+            peel.SetNormal(side * 0.5, 0, 0.85)
+            peel.SetHalfExtents(7, 6, 7)
+            peel.SetDepth(6)
+            peel.SetAngle(110)
+            peels.append(peel)
+        mapper, volume, renderer, window = peel_pipeline(phantom, 128)
+        camera = renderer.GetActiveCamera()
+        camera.SetFocalPoint(center)
+        camera.SetPosition(center[0], center[1] - 100, center[2] + 100)
+        camera.SetViewUp(0, 0, 1)
+        renderer.ResetCamera()
+        plain = grab(window)
+        mapper.SetPeel(peels[0])
+        one = grab(window)
+        self.assertTrue(mapper.AddPeel(peels[1]))
+        self.assertEqual(mapper.GetNumberOfPeels(), 2)
+        self.assertIs(mapper.GetPeel(1), peels[1])
+        self.assertIs(mapper.GetPeel(), peels[0])
+        two = grab(window)
+        opened_one = (abs(one - plain).max(axis=1) > 8).mean()
+        opened_two = (abs(two - plain).max(axis=1) > 8).mean()
+        self.assertGreater(opened_two, 1.5 * opened_one, "the second peel opens more surface")
+        mapper.RemovePeel(peels[0])
+        self.assertEqual(mapper.GetNumberOfPeels(), 1)
+        self.assertIs(mapper.GetPeel(), peels[1])
+        mapper.RemoveAllPeels()
+        self.assertTrue((grab(window) == plain).all(), "no peels: the stock image")
+
+        deform = peelaway.vtkPeelDeformFilter()
+        deform.SetInputConnection(phantom.GetOutputPort(0))
+        for peel in peels:
+            deform.AddPeel(peel)
+        self.assertEqual(deform.GetNumberOfPeels(), 2)
+        deform.Update()
+        self.assertEqual(deform.GetPeels().GetNumberOfPeels(), 2)
 
 
 if __name__ == "__main__":

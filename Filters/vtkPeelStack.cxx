@@ -1,0 +1,179 @@
+#include "vtkPeelStack.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPeel.h"
+#include "vtkPeelMatrix.h"
+#include "vtkPointData.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkPeelStack);
+
+//------------------------------------------------------------------------------
+vtkPeelStack::vtkPeelStack() = default;
+
+//------------------------------------------------------------------------------
+vtkPeelStack::~vtkPeelStack() = default;
+
+//------------------------------------------------------------------------------
+bool vtkPeelStack::AddPeel(vtkPeel* peel)
+{
+  if (!peel)
+  {
+    vtkErrorMacro("AddPeel: the peel is null.");
+    return false;
+  }
+  if (this->IndexOf(peel) >= 0)
+  {
+    vtkErrorMacro("AddPeel: this peel is already applied (peel " << this->IndexOf(peel) << ").");
+    return false;
+  }
+  if (this->GetNumberOfPeels() >= GetMaximumNumberOfPeels())
+  {
+    vtkErrorMacro("AddPeel: " << GetMaximumNumberOfPeels()
+                              << " peels are applied already, the most a volume can have.");
+    return false;
+  }
+  this->Peels.emplace_back(peel);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::RemovePeel(vtkPeel* peel)
+{
+  const int i = this->IndexOf(peel);
+  if (i >= 0)
+  {
+    this->Peels.erase(this->Peels.begin() + i);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::RemoveAllPeels()
+{
+  if (!this->Peels.empty())
+  {
+    this->Peels.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::SetPeel(vtkPeel* peel)
+{
+  if (this->GetNumberOfPeels() == (peel ? 1 : 0) && (!peel || this->Peels[0] == peel))
+  {
+    return;
+  }
+  this->Peels.clear();
+  if (peel)
+  {
+    this->Peels.emplace_back(peel);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+vtkPeel* vtkPeelStack::GetPeel(int i)
+{
+  return (i >= 0 && i < this->GetNumberOfPeels()) ? this->Peels[i].Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelStack::IndexOf(vtkPeel* peel)
+{
+  for (int i = 0; i < this->GetNumberOfPeels(); ++i)
+  {
+    if (this->Peels[i] == peel)
+    {
+      return i;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkPeelStack::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (const auto& peel : this->Peels)
+  {
+    t = std::max({ t, peel->GetMTime(), peel->GetTemplateMatrix()->GetMTime() });
+  }
+  return t;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  double below[6];
+  std::copy(volumeBounds, volumeBounds + 6, below);
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  for (const auto& peel : this->Peels)
+  {
+    peel->GetPeeledBounds(below, bounds);
+    std::copy(bounds, bounds + 6, below);
+  }
+}
+
+//------------------------------------------------------------------------------
+std::vector<vtkPeelMath::PeelStage> vtkPeelStack::GetStages(std::vector<std::string>* problems)
+{
+  std::vector<vtkPeelMath::PeelStage> stages;
+  const bool several = this->GetNumberOfPeels() > 1;
+  for (int i = 0; i < this->GetNumberOfPeels(); ++i)
+  {
+    vtkPeel* peel = this->Peels[i];
+    const std::string which = several ? "Peel " + std::to_string(i) : std::string("The peel");
+    const glm::dmat4 m = vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix());
+    vtkImageData* templ = peel->GetTemplate();
+    auto* data = templ ? vtkFloatArray::SafeDownCast(templ->GetPointData()->GetScalars()) : nullptr;
+    int dims[3] = { 0, 0, 0 };
+    if (templ)
+    {
+      templ->GetDimensions(dims);
+    }
+    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+    {
+      if (problems)
+      {
+        problems->push_back(which + "'s template matrix is not finite and invertible");
+      }
+    }
+    else if (!data || data->GetNumberOfComponents() != 4 || dims[0] < 2 || dims[1] < 2 ||
+      dims[2] < 2 || data->GetNumberOfTuples() != templ->GetNumberOfPoints())
+    {
+      if (problems)
+      {
+        problems->push_back(which + "'s template has no 4-component float array");
+      }
+    }
+    else
+    {
+      vtkPeelMath::PeelStage stage;
+      stage.TemplateToData = m;
+      stage.DataToTemplate = glm::inverse(m);
+      stage.Grid.Values = data->GetPointer(0);
+      stage.Grid.Size = glm::ivec3(dims[0], dims[1], dims[2]);
+      stage.ThesisRegions = peel->GetThesisRegions();
+      stages.push_back(stage);
+    }
+  }
+  return stages;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfPeels: " << this->GetNumberOfPeels() << "\n";
+  for (int i = 0; i < this->GetNumberOfPeels(); ++i)
+  {
+    os << indent << "Peel " << i << ": " << this->Peels[i].Get() << "\n";
+  }
+}
