@@ -8,6 +8,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
 #include "vtkPeelPicker.h"
+#include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -15,6 +16,7 @@
 #include "vtkPropCollection.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 
 #include <algorithm>
@@ -68,6 +70,7 @@ vtkPeelRepresentation::vtkPeelRepresentation()
   , ScaleDirection{ 0.0, 0.0, 0.0 }
   , LastEventPosition{ 0.0, 0.0 }
   , EdgeTolerance(6)
+  , MultiplePeels(false)
 {
   this->InteractionState = Outside;
   this->Picker->SetVolumeOpacityIsovalue(0.05);
@@ -92,6 +95,12 @@ vtkPeelRepresentation::vtkPeelRepresentation()
   this->OutlineProperty->SetLineWidth(2.0);
   this->OutlineProperty->LightingOff();
   this->OutlineActor->SetProperty(this->OutlineProperty);
+  this->OtherOutlinesMapper->SetInputData(this->OtherOutlines);
+  this->OtherOutlinesActor->SetMapper(this->OtherOutlinesMapper);
+  this->OtherOutlineProperty->SetColor(0.6, 0.6, 0.7);
+  this->OtherOutlineProperty->SetLineWidth(1.0);
+  this->OtherOutlineProperty->LightingOff();
+  this->OtherOutlinesActor->SetProperty(this->OtherOutlineProperty);
 }
 
 //------------------------------------------------------------------------------
@@ -245,9 +254,15 @@ bool vtkPeelRepresentation::AdvanceAnimation(double time)
 //------------------------------------------------------------------------------
 void vtkPeelRepresentation::ComputeCorners(double corners[8][3])
 {
+  this->ComputeCorners(this->Peel, corners);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::ComputeCorners(vtkPeel* peel, double corners[8][3])
+{
   vtkNew<vtkMatrix4x4> toWorld, templateToWorld;
   PropMatrix(this->Volume, toWorld);
-  vtkMatrix4x4::Multiply4x4(toWorld, this->Peel->GetTemplateMatrix(), templateToWorld);
+  vtkMatrix4x4::Multiply4x4(toWorld, peel->GetTemplateMatrix(), templateToWorld);
   for (int i = 0; i < 8; ++i)
   {
     const double u[4] = { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0, 1.0 };
@@ -261,6 +276,132 @@ void vtkPeelRepresentation::ComputeCorners(double corners[8][3])
 }
 
 //------------------------------------------------------------------------------
+vtkPeelVolumeMapper* vtkPeelRepresentation::GetPeelMapper()
+{
+  return this->Volume ? vtkPeelVolumeMapper::SafeDownCast(this->Volume->GetMapper()) : nullptr;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelRepresentation::IsPeelDrawn()
+{
+  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
+  return !this->MultiplePeels || !mapper || mapper->GetPeels()->IndexOf(this->Peel) >= 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelRepresentation::PickPeelBox(int x, int y)
+{
+  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
+  if (!mapper || !this->Renderer || !this->Renderer->IsActiveCameraCreated())
+  {
+    return -1;
+  }
+  // The ray through the display point (near to far plane), in world space.
+  double nearPoint[4], farPoint[4];
+  vtkInteractorObserver::ComputeDisplayToWorld(this->Renderer, x, y, 0.0, nearPoint);
+  vtkInteractorObserver::ComputeDisplayToWorld(this->Renderer, x, y, 1.0, farPoint);
+  vtkNew<vtkMatrix4x4> toWorld;
+  PropMatrix(this->Volume, toWorld);
+  int best = -1;
+  double bestEntry = VTK_DOUBLE_MAX;
+  for (int i = 0; i < mapper->GetNumberOfPeels(); ++i)
+  {
+    // The ray in the peel's template space, and its slab test against the
+    // box [-1, 1]^3.
+    vtkNew<vtkMatrix4x4> templateToWorld, worldToTemplate;
+    vtkMatrix4x4::Multiply4x4(toWorld, mapper->GetPeel(i)->GetTemplateMatrix(), templateToWorld);
+    vtkMatrix4x4::Invert(templateToWorld, worldToTemplate);
+    double a[4], b[4];
+    worldToTemplate->MultiplyPoint(nearPoint, a);
+    worldToTemplate->MultiplyPoint(farPoint, b);
+    double entry = 0.0, exit = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double from = a[axis] / a[3], d = b[axis] / b[3] - from;
+      if (std::abs(d) < 1e-300)
+      {
+        if (std::abs(from) > 1.0)
+        {
+          entry = 2.0;
+        }
+        continue;
+      }
+      const double t0 = (-1.0 - from) / d, t1 = (1.0 - from) / d;
+      entry = std::max(entry, std::min(t0, t1));
+      exit = std::min(exit, std::max(t0, t1));
+    }
+    if (entry <= exit && entry < bestEntry)
+    {
+      bestEntry = entry;
+      best = i;
+    }
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelRepresentation::Click(int x, int y, bool add)
+{
+  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
+  if (!this->MultiplePeels || !mapper)
+  {
+    return this->PlaceAtDisplayPosition(x, y) ? Placed : Nothing;
+  }
+  const int box = this->PickPeelBox(x, y);
+  vtkPeel* hit = box >= 0 ? mapper->GetPeel(box) : nullptr;
+  if (!add && hit && hit != this->Peel)
+  {
+    this->SetPeel(hit);
+    return Selected;
+  }
+  if (!add && hit)
+  {
+    return this->PlaceAtDisplayPosition(x, y) ? Placed : Nothing;
+  }
+  // A new peel like the selected one (or the selected peel itself, where
+  // the mapper no longer draws it), placed at the hit.
+  vtkSmartPointer<vtkPeel> peel = this->Peel;
+  if (this->IsPeelDrawn())
+  {
+    peel = vtkSmartPointer<vtkPeel>::New();
+    peel->SetHalfExtents(this->Peel->GetHalfExtents());
+    peel->SetDepth(this->Peel->GetDepth());
+    peel->SetAngle(this->Peel->GetAngle());
+    peel->SetOrientationMode(this->Peel->GetOrientationMode());
+    const int* r = this->Peel->GetTemplateResolution();
+    peel->SetTemplateResolution(r[0], r[1], r[2]);
+    peel->SetThesisRegions(this->Peel->GetThesisRegions());
+  }
+  vtkSmartPointer<vtkPeel> selected = this->Peel;
+  this->SetPeel(peel);
+  if (!this->PlaceAtDisplayPosition(x, y) || !mapper->AddPeel(peel))
+  {
+    this->SetPeel(selected);
+    return Nothing;
+  }
+  return Added;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelRepresentation::RemoveSelectedPeel()
+{
+  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
+  if (!this->MultiplePeels || !mapper || !this->IsPeelDrawn())
+  {
+    return false;
+  }
+  mapper->RemovePeel(this->Peel);
+  // The last peel left is selected; with none left the peel stays, not
+  // drawn, and the next click adds it again.
+  if (mapper->GetNumberOfPeels() > 0)
+  {
+    this->SetPeel(mapper->GetPeel(mapper->GetNumberOfPeels() - 1));
+  }
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkPeelRepresentation::ComputeInteractionState(int x, int y, int)
 {
   if (this->InteractionState == Scaling)
@@ -269,7 +410,8 @@ int vtkPeelRepresentation::ComputeInteractionState(int x, int y, int)
   }
   this->InteractionState = Outside;
   // (vtkAbstractWidget asks on enabling too, maybe before any render.)
-  if (!this->Renderer || !this->Renderer->IsActiveCameraCreated() || !this->OutlineVisibility)
+  if (!this->Renderer || !this->Renderer->IsActiveCameraCreated() || !this->OutlineVisibility ||
+    !this->IsPeelDrawn())
   {
     return this->InteractionState;
   }
@@ -423,6 +565,35 @@ void vtkPeelRepresentation::BuildRepresentation()
   }
   this->OutlinePoints->Modified();
   this->Outline->Modified();
+  // The other peels' outlines (MultiplePeels).
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
+  for (int p = 0; this->MultiplePeels && mapper && p < mapper->GetNumberOfPeels(); ++p)
+  {
+    vtkPeel* peel = mapper->GetPeel(p);
+    if (peel == this->Peel)
+    {
+      continue;
+    }
+    if (this->Renderer)
+    {
+      vtkPeelVolumeMapper::OrientPeel(peel, this->Renderer, this->Volume);
+    }
+    this->ComputeCorners(peel, corners);
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int i = 0; i < 8; ++i)
+    {
+      points->InsertNextPoint(corners[i]);
+    }
+    for (const auto& edge : BoxEdges)
+    {
+      const vtkIdType ids[2] = { first + edge[0], first + edge[1] };
+      lines->InsertNextCell(2, ids);
+    }
+  }
+  this->OtherOutlines->SetPoints(points);
+  this->OtherOutlines->SetLines(lines);
   this->BuildTime.Modified();
 }
 
@@ -437,12 +608,14 @@ double* vtkPeelRepresentation::GetBounds()
 void vtkPeelRepresentation::GetActors(vtkPropCollection* actors)
 {
   this->OutlineActor->GetActors(actors);
+  this->OtherOutlinesActor->GetActors(actors);
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelRepresentation::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->OutlineActor->ReleaseGraphicsResources(window);
+  this->OtherOutlinesActor->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -457,7 +630,12 @@ int vtkPeelRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
   {
     return 0;
   }
-  return this->OutlineActor->RenderOpaqueGeometry(viewport);
+  int count = this->IsPeelDrawn() ? this->OutlineActor->RenderOpaqueGeometry(viewport) : 0;
+  if (this->OtherOutlines->GetNumberOfLines() > 0)
+  {
+    count += this->OtherOutlinesActor->RenderOpaqueGeometry(viewport);
+  }
+  return count;
 }
 
 //------------------------------------------------------------------------------
@@ -478,4 +656,5 @@ void vtkPeelRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Animating: " << (this->Animating ? "true" : "false") << "\n";
   os << indent << "MinimumHalfExtent: " << this->MinimumHalfExtent << "\n";
   os << indent << "EdgeTolerance: " << this->EdgeTolerance << "\n";
+  os << indent << "MultiplePeels: " << (this->MultiplePeels ? "On" : "Off") << "\n";
 }

@@ -15,6 +15,15 @@
  *
  * The volume to peel is set with SetVolume; its mapper should be a
  * vtkPeelVolumeMapper that draws this representation's peel (GetPeel).
+ *
+ * With MultiplePeels on, the representation edits all the peels of that
+ * mapper (vtkPeelVolumeMapper::AddPeel): Click adds a peel where it hits a
+ * surface outside every template box, selects the peel whose box it hits
+ * (the nearest along the ray), places the selected peel when it hits that
+ * peel's box, and always adds one when asked to; RemoveSelectedPeel
+ * removes the selected peel from the mapper. The selected peel is GetPeel():
+ * scaling, angle, depth and animation act on it; its outline is drawn in
+ * the outline property, the others' in the other-outline property.
  * Picking and placement need the renderer (SetRenderer), which
  * vtkPeelWidget sets.
  *
@@ -32,6 +41,7 @@
 class vtkActor;
 class vtkPeel;
 class vtkPeelPicker;
+class vtkPeelVolumeMapper;
 class vtkPoints;
 class vtkPolyData;
 class vtkPolyDataMapper;
@@ -81,6 +91,47 @@ public:
 
   ///@{
   /**
+   * Whether the representation edits several peels (see above). Default off:
+   * one peel, which every click places.
+   */
+  vtkSetMacro(MultiplePeels, bool);
+  vtkGetMacro(MultiplePeels, bool);
+  vtkBooleanMacro(MultiplePeels, bool);
+  ///@}
+
+  enum ClickResults
+  {
+    Nothing = 0,
+    Placed,
+    Added,
+    Selected
+  };
+
+  /**
+   * A click at display position (x, y), as vtkPeelWidget reports it: places
+   * the peel (one peel), or, with MultiplePeels, selects the peel whose box
+   * the click hits, places the selected peel when its own box is hit, and
+   * adds a peel (a copy of the selected one's size, depth, angle and
+   * orientation mode, placed at the hit) where the click hits a surface
+   * outside every box or add is true. Returns what it did.
+   */
+  int Click(int x, int y, bool add = false);
+
+  /**
+   * With MultiplePeels: removes the selected peel from the volume's mapper
+   * and selects the peel added last of those left. Returns whether a peel
+   * was removed.
+   */
+  bool RemoveSelectedPeel();
+
+  /**
+   * The index in the mapper's peels of the peel whose template box the ray
+   * through display position (x, y) meets first, or -1.
+   */
+  int PickPeelBox(int x, int y);
+
+  ///@{
+  /**
    * Whether the template box's outline is drawn. Default on.
    */
   vtkSetMacro(OutlineVisibility, bool);
@@ -96,6 +147,12 @@ public:
   vtkGetObjectMacro(OutlineProperty, vtkProperty);
   void SetOutlineColor(double r, double g, double b);
   ///@}
+
+  /**
+   * The property of the outlines of the peels that are not selected
+   * (MultiplePeels). Default grey (0.6, 0.6, 0.7), line width 1.
+   */
+  vtkGetObjectMacro(OtherOutlineProperty, vtkProperty);
 
   /**
    * Adds degrees to the peel's angle (clamped to [0, 180] by vtkPeel).
@@ -210,6 +267,18 @@ protected:
   vtkNew<vtkPolyDataMapper> OutlineMapper;
   vtkNew<vtkActor> OutlineActor;
   vtkNew<vtkProperty> OutlineProperty;
+  bool MultiplePeels;
+  vtkNew<vtkPolyData> OtherOutlines;
+  vtkNew<vtkPolyDataMapper> OtherOutlinesMapper;
+  vtkNew<vtkActor> OtherOutlinesActor;
+  vtkNew<vtkProperty> OtherOutlineProperty;
+
+  /// The volume's vtkPeelVolumeMapper, or null.
+  vtkPeelVolumeMapper* GetPeelMapper();
+  /// Whether the selected peel is drawn (always with one peel).
+  bool IsPeelDrawn();
+  /// The box corners (world) of any peel.
+  void ComputeCorners(vtkPeel* peel, double corners[8][3]);
   double AnimationDuration;
   double AnimationStart;
   double AnimationTarget;

@@ -186,9 +186,16 @@ void vtkPeelWidget::EndSelectAction(vtkAbstractWidget* w)
     std::abs(y - self->PressPosition[1]) <= self->ClickTolerance)
   {
     rep->SetRenderer(self->CurrentRenderer);
-    if (rep->PlaceAtDisplayPosition(x, y))
+    // Shift adds a peel wherever the click hits (several peels).
+    const int result = rep->Click(x, y, self->Interactor->GetShiftKey() != 0);
+    if (result == vtkPeelRepresentation::Placed || result == vtkPeelRepresentation::Added)
     {
       self->InvokeEvent(vtkCommand::PlacePointEvent, nullptr);
+      self->Render();
+    }
+    else if (result == vtkPeelRepresentation::Selected)
+    {
+      self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
       self->Render();
     }
   }
@@ -197,11 +204,13 @@ void vtkPeelWidget::EndSelectAction(vtkAbstractWidget* w)
 //------------------------------------------------------------------------------
 namespace
 {
-// The keys vtkPeelWidget answers (key symbols).
-bool IsPeelKey(const std::string& key)
+// The keys vtkPeelWidget answers (key symbols); Delete and BackSpace only
+// where the representation edits several peels.
+bool IsPeelKey(const std::string& key, vtkPeelRepresentation* rep)
 {
   return key == "Up" || key == "Down" || key == "plus" || key == "equal" || key == "KP_Add" ||
-    key == "minus" || key == "KP_Subtract" || key == "a" || key == "b";
+    key == "minus" || key == "KP_Subtract" || key == "a" || key == "b" ||
+    ((key == "Delete" || key == "BackSpace") && rep && rep->GetMultiplePeels());
 }
 }
 
@@ -210,7 +219,7 @@ void vtkPeelWidget::CharAction(vtkAbstractWidget* w)
 {
   auto* self = static_cast<vtkPeelWidget*>(w);
   const char* keySym = self->Interactor->GetKeySym();
-  if (IsPeelKey(keySym ? keySym : ""))
+  if (IsPeelKey(keySym ? keySym : "", self->GetPeelRepresentation()))
   {
     self->EventCallbackCommand->SetAbortFlag(1);
   }
@@ -222,11 +231,11 @@ void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
   auto* self = static_cast<vtkPeelWidget*>(w);
   const char* keySym = self->Interactor->GetKeySym();
   const std::string key = keySym ? keySym : "";
-  if (!IsPeelKey(key))
+  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
+  if (!IsPeelKey(key, rep))
   {
     return;
   }
-  vtkPeelRepresentation* rep = self->GetPeelRepresentation();
   if (key == "Up" || key == "Down")
   {
     rep->StepAngle(key == "Up" ? self->AngleStep : -self->AngleStep);
@@ -242,6 +251,10 @@ void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
   else if (key == "a")
   {
     self->Animate();
+  }
+  else if (key == "Delete" || key == "BackSpace")
+  {
+    rep->RemoveSelectedPeel();
   }
   else // "b"
   {

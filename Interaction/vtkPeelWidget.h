@@ -7,8 +7,11 @@
  *
  * - Left click (press and release within ClickTolerance pixels) on the
  *   volume: places the peel on the first visible surface under the cursor
- *   (vtkPeelRepresentation::PlaceAtDisplayPosition) and fires
- *   vtkCommand::PlacePointEvent. A left drag that does not start on the box
+ *   (vtkPeelRepresentation::Click) and fires vtkCommand::PlacePointEvent.
+ *   With the representation's MultiplePeels on, a click outside every
+ *   peel's box (or any Shift+click) adds a peel there (PlacePointEvent), a
+ *   click on another peel's box selects that peel (InteractionEvent), and
+ *   Delete or BackSpace removes the selected peel. A left drag that does not start on the box
  *   goes to the interactor style (the camera rotates): once the cursor has
  *   moved more than ClickTolerance, the widget hands the style its press.
  * - Left drag on the outline of the peel's box: scales the box (thesis

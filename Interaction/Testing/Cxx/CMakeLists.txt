@@ -3,7 +3,8 @@
 # compares with vtkTesting (thresholded error 0.05, against VTK's default of
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
-  TestPeelWidget.cxx)
+  TestPeelWidget.cxx
+  TestPeelWidgetMultiplePeels.cxx)
 vtk_test_cxx_executable(PeelAwayInteractionCxxTests tests RENDERING_FACTORY)
 # Shared test helpers (PeelTestCheck.h, PeelTestScene.h).
 target_include_directories(PeelAwayInteractionCxxTests PRIVATE

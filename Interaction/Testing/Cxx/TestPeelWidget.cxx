@@ -15,6 +15,7 @@
 // itself (central differences of the trilinear interpolant) deviates from
 // the analytic normal by up to 7 degrees at 96^3 (measured), which no pick
 // could undo.
+#include "PeelEventReplay.h"
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
@@ -76,41 +77,9 @@ void ToDisplay(vtkRenderer* renderer, const double p[3], double d[2])
   d[1] = display[1];
 }
 
-std::string Event(const char* name, int x, int y)
-{
-  std::ostringstream line;
-  line << name << " " << x << " " << y << " 0 0 0 0\n";
-  return line.str();
-}
-
-// A stored event stream: a press, moves along (dx, dy) in steps, a release.
-std::string Drag(const double from[2], const double direction[2], double length, int steps)
-{
-  std::string log = "# StreamVersion 1.1\n";
-  const int x0 = static_cast<int>(std::lround(from[0]));
-  const int y0 = static_cast<int>(std::lround(from[1]));
-  log += Event("MouseMoveEvent", x0, y0);
-  log += Event("LeftButtonPressEvent", x0, y0);
-  int x = x0, y = y0;
-  for (int s = 1; s <= steps; ++s)
-  {
-    x = static_cast<int>(std::lround(from[0] + direction[0] * length * s / steps));
-    y = static_cast<int>(std::lround(from[1] + direction[1] * length * s / steps));
-    log += Event("MouseMoveEvent", x, y);
-  }
-  log += Event("LeftButtonReleaseEvent", x, y);
-  return log;
-}
-
-void Replay(vtkRenderWindowInteractor* interactor, const std::string& log)
-{
-  vtkNew<vtkInteractorEventRecorder> recorder;
-  recorder->SetInteractor(interactor);
-  recorder->ReadFromInputStringOn();
-  recorder->SetInputString(log.c_str());
-  recorder->Play();
-  recorder->SetInteractor(nullptr);
-}
+using peeltest::Drag;
+using peeltest::Event;
+using peeltest::Replay;
 
 double AngleDegrees(const double a[3], const double b[3])
 {
