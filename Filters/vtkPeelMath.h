@@ -129,14 +129,13 @@ struct TemplateSample
 };
 
 /**
- * Evaluates the rigid peel template at template point u'. With thesisRegions
- * region 3 is reported as 1, as in the thesis's Algorithm 1.
+ * The template's sample at template point u' whose source is s: D = s - u'
+ * and the region (region 3 reported as 1 with thesisRegions).
  */
 template <typename T>
-TemplateSample<T> EvaluateRigidPeel(
-  const glm::tvec3<T>& target, const PeelAngle<T>& angle, bool thesisRegions)
+TemplateSample<T> SampleFromSource(
+  const glm::tvec3<T>& target, const glm::tvec3<T>& source, bool thesisRegions)
 {
-  const glm::tvec3<T> source = InverseRotateAboutHinge(target, angle);
   TemplateSample<T> sample;
   sample.Displacement = source - target;
   sample.Area = Classify(target, source);
@@ -145,6 +144,17 @@ TemplateSample<T> EvaluateRigidPeel(
     sample.Area = Flap;
   }
   return sample;
+}
+
+/**
+ * Evaluates the rigid peel template at template point u'. With thesisRegions
+ * region 3 is reported as 1, as in the thesis's Algorithm 1.
+ */
+template <typename T>
+TemplateSample<T> EvaluateRigidPeel(
+  const glm::tvec3<T>& target, const PeelAngle<T>& angle, bool thesisRegions)
+{
+  return SampleFromSource(target, InverseRotateAboutHinge(target, angle), thesisRegions);
 }
 
 /**
@@ -245,15 +255,7 @@ inline glm::dvec3 CurlSource(const glm::dvec3& u, const CurlParameters& curl)
 inline TemplateSample<double> EvaluateCurlPeel(
   const glm::dvec3& target, const CurlParameters& curl, bool thesisRegions)
 {
-  const glm::dvec3 source = CurlSource(target, curl);
-  TemplateSample<double> sample;
-  sample.Displacement = source - target;
-  sample.Area = Classify(target, source);
-  if (thesisRegions && sample.Area == FlapOver)
-  {
-    sample.Area = Flap;
-  }
-  return sample;
+  return SampleFromSource(target, CurlSource(target, curl), thesisRegions);
 }
 
 /**

@@ -118,6 +118,22 @@ void vtkPeelTemplateSource::SetAngle(double degrees)
 }
 
 //------------------------------------------------------------------------------
+void vtkPeelTemplateSource::SetCurlFraction(double fraction)
+{
+  if (std::isnan(fraction))
+  {
+    vtkErrorMacro("The curl fraction must be a number in [0.05, 1]; got NaN.");
+    return;
+  }
+  const double clamped = std::min(std::max(fraction, 0.05), 1.0);
+  if (clamped != this->CurlFraction)
+  {
+    this->CurlFraction = clamped;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkPeelTemplateSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {

@@ -91,9 +91,10 @@ public:
   /**
    * Curl only: the part of the angle by which the flap bends along its
    * length; the rest turns it about the hinge. 1 curls it all, from a flat
-   * start at the hinge. Default 0.5, range [0.05, 1].
+   * start at the hinge. Default 0.5, clamped to [0.05, 1]; NaN is rejected
+   * with an error and the fraction is kept.
    */
-  vtkSetClampMacro(CurlFraction, double, 0.05, 1.0);
+  void SetCurlFraction(double fraction);
   vtkGetMacro(CurlFraction, double);
   ///@}
 

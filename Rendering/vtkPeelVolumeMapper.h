@@ -68,7 +68,8 @@ public:
    * vtkPeelStack::GetMaximumNumberOfPeels(), with an error. The shader is
    * built for the number of peels in use: adding or removing one rebuilds it
    * once; placing, turning or animating them never does. A sample inside no
-   * template box costs what it costs with one peel.
+   * template box, or inside one, takes one evaluation (one template and one
+   * volume fetch), as with one peel, plus a box test per peel.
    */
   void SetPeel(vtkPeel* peel);
   vtkPeel* GetPeel() { return this->GetPeel(0); }

@@ -86,7 +86,9 @@ int main(int argc, char* argv[])
   //    neighbour evaluations);
   //  9 peel mapper with 2 peels and 10 with 4 (vtkPeelVolumeMapper::
   //    AddPeel): the peel of 2 and peels of half its size elsewhere on the
-  //    surface (left, right, front), all at 110 degrees.
+  //    surface (left, right, front), all at 110 degrees;
+  // 11 peel mapper with the peel of 2 curling (vtkPeel::
+  //    SetTemplateTypeToCurl, curl fraction 0.5) at 110 degrees.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -126,7 +128,15 @@ int main(int argc, char* argv[])
     extraPeels[i]->SetAngle(110.0);
   }
 
-  const int count = 11;
+  vtkNew<vtkPeel> curlPeel;
+  curlPeel->SetSurfacePoint(peel->GetSurfacePoint());
+  curlPeel->SetNormal(peel->GetNormal());
+  curlPeel->SetHalfExtents(peel->GetHalfExtents());
+  curlPeel->SetDepth(peel->GetDepth());
+  curlPeel->SetAngle(110.0);
+  curlPeel->SetTemplateTypeToCurl();
+
+  const int count = 12;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -161,14 +171,16 @@ int main(int argc, char* argv[])
   {
     fourPeelMapper->AddPeel(extra);
   }
+  vtkNew<vtkPeelVolumeMapper> curlMapper;
+  curlMapper->SetPeel(curlPeel);
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
-    unshadedStockMapper, twoPeelMapper, fourPeelMapper };
+    unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
     "peel mapper, 110, shading off", "stock mapper, shading off", "peel mapper, 2 peels, 110",
-    "peel mapper, 4 peels, 110" };
+    "peel mapper, 4 peels, 110", "peel mapper, curling, 110" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {

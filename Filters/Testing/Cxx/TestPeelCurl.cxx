@@ -22,6 +22,7 @@
 #include "vtkPeelMath.h"
 #include "vtkPeelTemplateSource.h"
 #include "vtkPointData.h"
+#include "vtkTestErrorObserver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +117,16 @@ int TestPeelCurl(int, char*[])
   vtkNew<vtkPeel> peel;
   peel->SetTemplateTypeToCurl();
   Check(!peel->IsRigid() && peel->GetCurlFraction() == 0.5, "a curling peel");
+  // A NaN fraction (found by PeelFuzz: it made the template NaN) is
+  // refused; others are clamped.
+  vtkNew<vtkTest::ErrorObserver> errors;
+  peel->GetTemplateSource()->AddObserver(vtkCommand::ErrorEvent, errors);
+  peel->SetCurlFraction(std::nan(""));
+  Check(errors->CheckErrorMessage("curl fraction") == 0 && peel->GetCurlFraction() == 0.5,
+    "a NaN curl fraction is refused");
+  peel->SetCurlFraction(-3.0);
+  Check(peel->GetCurlFraction() == 0.05, "a curl fraction below 0.05 is clamped");
+  peel->SetCurlFraction(0.5);
   for (double degrees : { 90.0, 150.0 })
   {
     peel->SetAngle(degrees);
