@@ -8,6 +8,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeel.h"
+#include "vtkPeelDeformFilter.h"
 #include "vtkPeelPhantomSource.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
@@ -153,6 +154,27 @@ struct Scene
   }
 };
 
+/**
+ * The CPU reference of DESIGN.md §5 for a scene: vtkPeelDeformFilter on its
+ * phantom with the scene's peels' rules (the scene volume's scalar opacity,
+ * a twice finer grid) drawn by the stock ray caster. Add peels to Deform.
+ */
+struct CpuReference
+{
+  vtkNew<vtkPeelDeformFilter> Deform;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> Mapper;
+  vtkSmartPointer<vtkVolume> Volume;
+
+  explicit CpuReference(Scene& scene)
+  {
+    this->Deform->SetInputConnection(scene.Phantom->GetOutputPort(0));
+    this->Deform->SetScalarOpacity(scene.Volume->GetProperty()->GetScalarOpacity());
+    this->Deform->SetSubdivision(2);
+    ConfigureMapper(this->Mapper, this->Deform);
+    this->Volume = MakeVolume(this->Mapper);
+  }
+};
+
 /// Looks at centre from the given azimuth and elevation (degrees) about
 /// the +z axis, from the -y side, up = +z; frames the renderer's visible
 /// props and zooms by zoom.
@@ -192,6 +214,15 @@ inline vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(grab->GetOutput());
   return image;
+}
+
+/// The window's pixels with only this volume in the renderer.
+inline vtkSmartPointer<vtkImageData> GrabAlone(
+  vtkRenderer* renderer, vtkRenderWindow* window, vtkVolume* volume)
+{
+  renderer->RemoveAllViewProps();
+  renderer->AddVolume(volume);
+  return Grab(window);
 }
 
 /// Pixel statistics of the difference of two RGB images of one size.

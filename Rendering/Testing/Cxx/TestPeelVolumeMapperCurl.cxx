@@ -50,20 +50,10 @@ int TestPeelVolumeMapperCurl(int argc, char* argv[])
             << "\n";
 
   // The CPU reference.
-  vtkNew<vtkPeelDeformFilter> deform;
-  deform->SetInputConnection(phantom->GetOutputPort(0));
-  deform->SetPeel(peel);
-  deform->SetScalarOpacity(scene.Volume->GetProperty()->GetScalarOpacity());
-  deform->SetSubdivision(2);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
-  peeltest::ConfigureMapper(stockMapper, deform);
-  auto stockVolume = peeltest::MakeVolume(stockMapper);
-  auto render = [&](vtkVolume* v)
-  {
-    renderer->RemoveAllViewProps();
-    renderer->AddVolume(v);
-    return peeltest::Grab(window);
-  };
+  peeltest::CpuReference reference(scene);
+  reference.Deform->SetPeel(peel);
+  vtkVolume* stockVolume = reference.Volume;
+  auto render = [&](vtkVolume* v) { return peeltest::GrabAlone(renderer, window, v); };
   // Measured on llvmpipe at 60, 120, 170 degrees: RMSE 7.4 to 8.5, block
   // RMSE 3.7 to 4.4 (the CPU rigid peel against the GPU curl: 8.1).
   const double RMSEBound = 10.2;

@@ -69,19 +69,10 @@ int TestPeelVolumeMapperMultiplePeels(int argc, char* argv[])
     "a second peel");
 
   // The CPU reference on a twice finer grid.
-  vtkNew<vtkPeelDeformFilter> deform;
-  deform->SetInputConnection(phantom->GetOutputPort(0));
-  deform->SetScalarOpacity(volume->GetProperty()->GetScalarOpacity());
-  deform->SetSubdivision(2);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
-  peeltest::ConfigureMapper(stockMapper, deform);
-  auto stockVolume = peeltest::MakeVolume(stockMapper);
-  auto render = [&](vtkVolume* v)
-  {
-    renderer->RemoveAllViewProps();
-    renderer->AddVolume(v);
-    return peeltest::Grab(window);
-  };
+  peeltest::CpuReference reference(scene);
+  vtkPeelDeformFilter* deform = reference.Deform;
+  vtkVolume* stockVolume = reference.Volume;
+  auto render = [&](vtkVolume* v) { return peeltest::GrabAlone(renderer, window, v); };
   // The GPU render orients the view-dependent peels; the CPU then uses
   // their matrices. Returns both images.
   auto both = [&](const std::vector<vtkPeel*>& gpuPeels, const std::vector<vtkPeel*>& cpuPeels)
