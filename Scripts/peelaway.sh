@@ -165,9 +165,20 @@ run_plugin() {
   [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
   # (pvbatch waits for ever where it finds no display to render with: the
   # timeout turns that into a failure.)
-  timeout 300 "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
-    "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
-    "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log"
+  # A rank that cannot open the display (seen once in CI: "bad X server
+  # connection" from a fresh Xvfb) says nothing about the plugin: that one
+  # failure is run again, once, on a new server; any other failure stands.
+  local attempt
+  for attempt in 1 2; do
+    timeout 300 "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
+      "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
+      "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log" || true
+    if grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log" ||
+      ! grep -q "bad X server connection" "$out/mpi.log"; then
+      break
+    fi
+    echo "== pvbatch could not open its display; running it again on a new Xvfb"
+  done
   grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log"
   # The GUI loads the plugin and shows the Peel's box widget for the active
   # Peel Deform (TestPeelAwayPluginGUI.py; screen captures in $out/gui). Its
