@@ -2,7 +2,7 @@
 set(shader_files
   glsl/vtkPeelDeclarations.glsl
   glsl/vtkPeelRayInit.glsl
-  glsl/vtkPeelRaySkip.glsl
+  glsl/vtkPeelRayLoop.glsl
   glsl/vtkPeelSampling.glsl
   glsl/vtkPeelShading.glsl)
 set(shader_sources)

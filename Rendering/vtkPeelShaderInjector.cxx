@@ -1,16 +1,49 @@
 #include "vtkPeelShaderInjector.h"
 
 #include "vtkObjectFactory.h"
+#include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkUniforms.h"
 
 #include "vtkPeelDeclarations.h"
 #include "vtkPeelRayInit.h"
-#include "vtkPeelRaySkip.h"
+#include "vtkPeelRayLoop.h"
 #include "vtkPeelSampling.h"
 #include "vtkPeelShading.h"
 
 vtkStandardNewMacro(vtkPeelShaderInjector);
+
+namespace
+{
+// VTK 9.1's sample loop in raycasterfs.glsl, verbatim: the "first"
+// replacement that splits it must match it exactly. Its VTK:: tags are
+// substituted by the mapper after the replacement, in every copy.
+const std::string RawRayLoopHead = "  /// For all samples along the ray\n  while (!g_exit)\n  {\n";
+const std::string RawRayLoopBody = "    //VTK::Base::Impl\n\n"
+                                   "    //VTK::Cropping::Impl\n\n"
+                                   "    //VTK::BinaryMask::Impl\n\n"
+                                   "    //VTK::CompositeMask::Impl\n\n"
+                                   "    //VTK::PreComputeGradients::Impl\n\n"
+                                   "    //VTK::Shading::Impl\n\n"
+                                   "    //VTK::RenderToImage::Impl\n\n"
+                                   "    //VTK::DepthPass::Impl\n\n"
+                                   "    /// Advance ray\n"
+                                   "    g_dataPos += g_dirStep;\n\n"
+                                   "    //VTK::Terminate::Impl\n";
+const std::string RawRayLoopTail = "  }\n";
+
+// The ray initialisation and the split loop (vtkPeelRayLoop.glsl), each of
+// its body copies the stock body, advancing by PEEL_ADVANCE steps.
+std::string MakeRayLoop()
+{
+  std::string body = RawRayLoopBody;
+  vtkShaderProgram::Substitute(
+    body, "g_dataPos += g_dirStep;", "g_dataPos += PEEL_ADVANCE * g_dirStep;");
+  std::string loop = vtkPeelRayLoop;
+  vtkShaderProgram::Substitute(loop, "//PeelAway::RayBody\n", body);
+  return std::string(vtkPeelRayInit) + loop;
+}
+}
 
 //------------------------------------------------------------------------------
 vtkPeelShaderInjector::vtkPeelShaderInjector() = default;
@@ -94,20 +127,22 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     "vec3 g_terminatePos;\n" + defines + vtkPeelDeclarations, false });
   r.push_back({ "uniform float in_scale;", true,
     std::string(vtkPeelSampling) + vtkPeelShading + "\nuniform float in_scale;", false });
-  r.push_back({ "/// For all samples along the ray", true,
-    std::string(vtkPeelRayInit) + "  /// For all samples along the ray", false });
+  r.push_back({ RawRayLoopHead + RawRayLoopBody + RawRayLoopTail, true, MakeRayLoop(), false });
 
-  // Every volume fetch goes through the template-aware sampling function:
-  // the main sample, and the central differences of the lighting gradient.
-  r.push_back({ "texture3D(in_volume[0], g_dataPos)", false, "peelSampleVolume(g_dataPos)", true });
+  // The stock body's calls go through the macros that vtkPeelRayLoop.glsl
+  // defines for each copy: every volume fetch of the template-aware copy
+  // goes through the template-aware sampling function, and so do the
+  // central differences of the lighting gradient (one function for both
+  // copies: away from the templates it is the stock gradient).
+  r.push_back({ "texture3D(in_volume[0], g_dataPos)", false, "PEEL_SAMPLE(g_dataPos)", true });
   r.push_back({ "computeGradient(g_dataPos, component, in_volume[0], 0)", false,
     "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true });
   r.push_back({ "g_srcColor.a = computeOpacity(scalar);", false,
-    "g_srcColor.a = peelComputeOpacity(scalar);", true });
+    "g_srcColor.a = PEEL_OPACITY(scalar);", true });
   if (c.SeparateTransferFunction)
   {
     r.push_back({ "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
-      "g_srcColor = peelComputeColor(scalar, g_srcColor.a);", true });
+      "g_srcColor = PEEL_COLOR(scalar, g_srcColor.a);", true });
   }
 
   // Rays run through the union of the volume box and the template box.
@@ -116,14 +151,11 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   r.push_back({ "startPosTex, in_texMax[0]", false, "startPosTex, in_peelRayBoxMax", true });
   r.push_back({ "startPosTex, in_texMin[0]", false, "startPosTex, in_peelRayBoxMin", true });
   // A sample that needs further evaluations holds the ray for as many
-  // iterations (g_peelAdvance = 0; 1 multiplies exactly, so rays away from
-  // the peel step as the stock rays do).
-  r.push_back(
-    { "g_dataPos += g_dirStep;", true, "g_dataPos += g_peelAdvance * g_dirStep;", false });
+  // iterations (PEEL_ADVANCE = 0; 1 multiplies exactly, so samples away
+  // from the peel lie where the stock ray's do).
   r.push_back({ "g_currentT >= g_terminatePointMax)", false,
-    "(g_currentT >= g_terminatePointMax && g_peelAdvance > 0.0))", false });
-  r.push_back({ "++g_currentT;", false,
-    std::string("g_currentT += g_peelAdvance;\n") + vtkPeelRaySkip, false });
+    "(g_currentT >= g_terminatePointMax && PEEL_ADVANCE > 0.0))", true });
+  r.push_back({ "++g_currentT;", false, "g_currentT += PEEL_ADVANCE;", true });
 
   // Custom uniforms can only be scalars, vectors and matrices: samplers are
   // declared as int (their texture unit) and retyped here.

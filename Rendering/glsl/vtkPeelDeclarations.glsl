@@ -9,12 +9,11 @@
 int g_peelSource = 0;
 
 // Per-ray intervals in steps, as g_currentT counts them (set by the ray
-// initialisation): the volume box; the stretches of the ray between the
-// boxes (volume and templates) that no box holds, in ray order ((-1, -1)
-// where there are fewer); and the last step that can hold material.
+// initialisation): the volume box, and for each peel the stretch of the ray
+// where its template can decide anything (its box widened by the
+// gradient's reach and a step; (3e38, -3e38) where the ray misses it).
 vec2 g_peelVolumeSpan = vec2(0.0);
-vec2 g_peelGaps[PEEL_COUNT];
-float g_peelEnd = 0.0;
+vec2 g_peelSpans[PEEL_COUNT];
 // What the current main sample found, for the gradient's six fetches:
 // whether it is near a template box (only there does a template decide
 // anything); whether its neighbourhood (the gradient's reach) lies inside
@@ -57,4 +56,7 @@ vec3 g_peelForward = vec3(0.0);
 vec3 g_peelBackward = vec3(0.0);
 
 vec4 peelSampleVolume(vec3 texPos);
+vec4 peelStockSample(vec3 texPos);
+float peelStockOpacity(vec4 scalar);
+vec2 peelNextStretch(float t);
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index);

@@ -68,7 +68,9 @@ int peelRegion(int k, vec3 u, vec3 s)
 // iterations of the ray loop itself, which then does not advance: each lane
 // of a group runs its own sequence, and only lanes that need them pay for
 // the extra steps. (Loops inside the ray loop do not help there: their body
-// costs once per iteration even where no lane enters it.)
+// costs once per iteration even where no lane enters it.) The ray loop that
+// holds this function runs only through the stretches near the template
+// boxes; elsewhere a copy of the stock loop samples (vtkPeelRayLoop.glsl).
 
 #ifdef PEEL_FEATURE
 // The feature of interest (PEEL_FEATURE: Feature alignment only):
@@ -284,6 +286,52 @@ vec4 peelSampleVolume(vec3 texPos)
   g_peelValue = value.r;
   g_peelSource = phase == 7 ? g_peelMainSource : source;
   return phase == 7 ? g_peelMainValue : value;
+}
+
+// The stock body's sampling between the stretches (vtkPeelRayLoop.glsl):
+// the stock fetch, empty outside the volume (decided from the ray's
+// interval, as the stock ray's end is).
+vec4 peelStockSample(vec3 texPos)
+{
+  bool outside = g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
+  vec4 value = texture3D(in_volume[0], texPos);
+  g_peelSource = outside ? 2 : 0;
+  return outside ? vec4(in_peelEmptyRaw) : value;
+}
+
+float peelStockOpacity(vec4 scalar)
+{
+  float opacity = computeOpacity(scalar);
+  return g_peelSource == 2 ? 0.0 : opacity;
+}
+
+// The next stretch of template-aware samples that ends at or after step t:
+// the peels' stretches that overlap it merged into one ((3e38, -3e38):
+// none is left).
+vec2 peelNextStretch(float t)
+{
+#if PEEL_COUNT == 1
+  vec2 span = g_peelSpans[0];
+  return span.y >= t ? span : vec2(3.0e38, -3.0e38);
+#else
+  float start = 3.0e38;
+  for (int i = 0; i < PEEL_COUNT; ++i)
+  {
+    vec2 span = g_peelSpans[i];
+    start = span.y >= t ? min(start, span.x) : start;
+  }
+  float end = -3.0e38;
+  for (int pass = 0; pass < PEEL_COUNT; ++pass)
+  {
+    for (int i = 0; i < PEEL_COUNT; ++i)
+    {
+      vec2 span = g_peelSpans[i];
+      bool joins = span.y >= t && span.x <= max(end, start) + 1.0;
+      end = joins ? max(end, span.y) : end;
+    }
+  }
+  return start <= end ? vec2(start, end) : vec2(3.0e38, -3.0e38);
+#endif
 }
 
 // Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the

@@ -71,8 +71,8 @@ inline bool RegressionTest(vtkRenderWindow* window, int argc, char* argv[])
   const double rmse = d.RMSE;
   const double fraction = d.DiffFraction;
   std::cout << "pixels against the baseline: RMSE " << rmse << " (bound " << BaselineRMSE
-            << "), differing " << 100.0 * fraction << "% (bound " << 100.0 * BaselineDiffering
-            << "%)\n";
+            << "), max " << d.Max << ", differing " << 100.0 * fraction << "% (bound "
+            << 100.0 * BaselineDiffering << "%)\n";
   if (!(rmse <= BaselineRMSE && fraction <= BaselineDiffering))
   {
     std::cerr << "FAILED: the image differs from the baseline beyond rounding\n";

@@ -82,6 +82,24 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
     "no separate peel transfer function: no second lookup, no sampler");
   Check(!Contains(text, "peelComputeColor("), "no separate peel transfer function: stock colour");
   Check(!Contains(text, "Mask") && !Contains(text, "mask"), "no feature mask: no mask fetch");
+  // Template-aware sampling only in the stretches near the boxes: the sample
+  // loop is split into a copy of the stock body that fetches the volume
+  // with the stock fetch, and one that calls the sampling function (the
+  // macros are defined anew before each copy).
+  {
+    const size_t stock = text.find("#define PEEL_SAMPLE(p) peelStockSample(p)");
+    const size_t peel = text.find("#define PEEL_SAMPLE(p) peelSampleVolume(p)");
+    const std::string call = "scalar = PEEL_SAMPLE(g_dataPos);";
+    const size_t first = text.find(call, stock == std::string::npos ? 0 : stock);
+    const size_t second = first == std::string::npos ? first : text.find(call, first + 1);
+    Check(stock != std::string::npos && peel != std::string::npos && stock < first &&
+        first < peel && peel < second && second != std::string::npos &&
+        text.find(call, second + 1) == std::string::npos,
+      "peel: a stock copy of the sample loop's body, then a template-aware copy");
+    Check(text.find("peelSampleVolume(g_dataPos)") == std::string::npos &&
+        text.substr(stock, peel - stock).find("peelSampleVolume") == std::string::npos,
+      "peel: the stock copy never calls the sampling function");
+  }
   // The default shader's text, for the comparisons below.
   const std::string defaultText = text;
 

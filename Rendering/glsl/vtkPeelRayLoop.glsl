@@ -1,0 +1,83 @@
+//PeelAway fills: replaces the ray caster's sample loop in castRay() (raw
+// template, "/// For all samples along the ray" to the loop's closing
+// brace), after vtkPeelRayInit.glsl. Each //PeelAway::RayBody below is the
+// stock loop's body, verbatim (its VTK:: tags are substituted by the mapper
+// afterwards), so the samples of both loops are the stock ray caster's.
+//
+// Template-aware sampling runs only where a template can decide anything:
+// in the stretches of the ray inside a template box widened by the
+// gradient's reach. Between them the stock body samples the volume. The two
+// are separate loops, not one loop with a branch, because rasterisers that
+// run SIMD lanes under masks (llvmpipe) execute the code behind a branch
+// whether or not a lane takes it, while a loop ends when all its lanes are
+// done: a sample outside every stretch then costs what a stock sample costs.
+// Which sampling function a copy of the body calls is chosen by the macros
+// PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR and PEEL_ADVANCE, which the
+// mapper's generated code calls (vtkPeelShaderInjector puts them there) and
+// which are defined anew before each copy.
+//
+// A copy of the body ends the ray by "break" (left the ray box, opaque, or
+// the depth buffer); the loops' own end of a stretch is told apart by
+// peelStretchOver.
+  /// For all samples along the ray
+  while (!g_exit)
+  {
+    vec2 peelStretch = peelNextStretch(g_currentT);
+
+    // Stock samples until the next stretch or the volume's end (empty
+    // outside the volume, decided from the ray's interval).
+    g_peelNear = false;
+#define PEEL_SAMPLE(p) peelStockSample(p)
+#define PEEL_OPACITY(s) peelStockOpacity(s)
+#define PEEL_COLOR(s, a) computeColor(s, a)
+#define PEEL_ADVANCE 1.0
+    bool peelStretchOver = false;
+    while (!g_exit)
+    {
+      if (g_currentT >= peelStretch.x || g_currentT > g_peelVolumeSpan.y)
+      {
+        peelStretchOver = true;
+        break;
+      }
+//PeelAway::RayBody
+    }
+    g_exit = g_exit || !peelStretchOver || peelStretch.x > peelStretch.y;
+
+    // Over the empty stretch before it (beyond the volume), in whole steps
+    // so that samples stay on the lattice; the depth buffer may end the ray
+    // there.
+    float peelJump = g_exit ? 0.0 : max(floor(peelStretch.x - g_currentT), 0.0);
+    g_dataPos += peelJump * g_dirStep;
+    g_currentT += peelJump;
+    g_exit = g_exit || g_currentT > g_terminatePointMax;
+
+    // Template-aware samples through the stretch (a sample that needs
+    // further evaluations holds the ray: PEEL_ADVANCE is 0 meanwhile).
+#undef PEEL_SAMPLE
+#undef PEEL_OPACITY
+#undef PEEL_COLOR
+#undef PEEL_ADVANCE
+#define PEEL_SAMPLE(p) peelSampleVolume(p)
+#define PEEL_OPACITY(s) peelComputeOpacity(s)
+#ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
+#define PEEL_COLOR(s, a) peelComputeColor(s, a)
+#else
+#define PEEL_COLOR(s, a) computeColor(s, a)
+#endif
+#define PEEL_ADVANCE g_peelAdvance
+    peelStretchOver = false;
+    while (!g_exit)
+    {
+      if (g_currentT > peelStretch.y)
+      {
+        peelStretchOver = true;
+        break;
+      }
+//PeelAway::RayBody
+    }
+    g_exit = g_exit || !peelStretchOver;
+#undef PEEL_SAMPLE
+#undef PEEL_OPACITY
+#undef PEEL_COLOR
+#undef PEEL_ADVANCE
+  }
