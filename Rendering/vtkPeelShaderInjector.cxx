@@ -15,9 +15,10 @@ vtkStandardNewMacro(vtkPeelShaderInjector);
 
 namespace
 {
-// VTK 9.1's sample loop in raycasterfs.glsl, verbatim: the "first"
-// replacement that splits it must match it exactly. Its VTK:: tags are
-// substituted by the mapper after the replacement, in every copy.
+// VTK 9.1's sample loop in raycasterfs.glsl, verbatim (9.2 and 9.3 have
+// the same text): the "first" replacement that splits it must match it
+// exactly. Its VTK:: tags are substituted by the mapper after the
+// replacement, in every copy.
 const std::string RawRayLoopHead = "  /// For all samples along the ray\n  while (!g_exit)\n  {\n";
 const std::string RawRayLoopBody = "    //VTK::Base::Impl\n\n"
                                    "    //VTK::Cropping::Impl\n\n"
