@@ -231,9 +231,16 @@ void vtkPeelRepresentation::StepDepth(double amount)
 //------------------------------------------------------------------------------
 void vtkPeelRepresentation::StartAnimation(double time)
 {
+  if (this->Animating && this->AnimatedPeel != this->Peel)
+  {
+    // Another peel was selected while one opened: that one opens fully.
+    this->AnimatedPeel->SetAngle(this->AnimationTarget);
+    this->Animating = false;
+  }
   this->AnimationTarget = this->Animating ? this->AnimationTarget : this->Peel->GetAngle();
   this->AnimationStart = time;
   this->Animating = this->AnimationTarget > 0.0;
+  this->AnimatedPeel = this->Animating ? this->Peel : nullptr;
   this->Peel->SetAngle(0.0);
 }
 
@@ -246,8 +253,12 @@ bool vtkPeelRepresentation::AdvanceAnimation(double time)
   }
   const double f =
     std::min(1.0, std::max(0.0, (time - this->AnimationStart) / this->AnimationDuration));
-  this->Peel->SetAngle(f * this->AnimationTarget);
+  this->AnimatedPeel->SetAngle(f * this->AnimationTarget);
   this->Animating = f < 1.0;
+  if (!this->Animating)
+  {
+    this->AnimatedPeel = nullptr;
+  }
   return this->Animating;
 }
 
@@ -654,6 +665,7 @@ void vtkPeelRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlineVisibility: " << (this->OutlineVisibility ? "On" : "Off") << "\n";
   os << indent << "AnimationDuration: " << this->AnimationDuration << "\n";
   os << indent << "Animating: " << (this->Animating ? "true" : "false") << "\n";
+  os << indent << "AnimatedPeel: " << this->AnimatedPeel.Get() << "\n";
   os << indent << "MinimumHalfExtent: " << this->MinimumHalfExtent << "\n";
   os << indent << "EdgeTolerance: " << this->EdgeTolerance << "\n";
   os << indent << "MultiplePeels: " << (this->MultiplePeels ? "On" : "Off") << "\n";

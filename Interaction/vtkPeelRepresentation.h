@@ -36,6 +36,7 @@
 
 #include "PeelAwayInteractionModule.h" // For export macro
 #include "vtkNew.h"                    // For vtkNew
+#include "vtkSmartPointer.h"           // For AnimatedPeel
 #include "vtkWidgetRepresentation.h"
 
 class vtkActor;
@@ -175,7 +176,9 @@ public:
 
   /**
    * Starts opening the peel from 0 to its current angle (the chosen one);
-   * time is in seconds, on any clock that AdvanceAnimation uses too.
+   * time is in seconds, on any clock that AdvanceAnimation uses too. The
+   * animation stays with this peel when another one is selected meanwhile;
+   * starting it again on another peel opens the first one fully at once.
    */
   void StartAnimation(double time);
 
@@ -280,6 +283,9 @@ protected:
   /// The box corners (world) of any peel.
   void ComputeCorners(vtkPeel* peel, double corners[8][3]);
   double AnimationDuration;
+  // The peel being opened: the animation stays with it when another peel is
+  // selected meanwhile.
+  vtkSmartPointer<vtkPeel> AnimatedPeel;
   double AnimationStart;
   double AnimationTarget;
   bool Animating;

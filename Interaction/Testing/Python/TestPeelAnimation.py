@@ -230,5 +230,44 @@ class TestPeelAnimation(Testing.vtkTest):
         self.assertEqual(failures, [])
 
 
+    def testSelectionDuringOpening(self):
+        """The opening stays with the peel it started on when another peel
+        is selected meanwhile (a click on another box selects it through
+        SetPeel); starting it on the other peel opens the first fully."""
+        rep = peelaway.vtkPeelRepresentation()
+        first = rep.GetPeel()
+        first.SetAngle(120.0)
+        second = peelaway.vtkPeel()
+        second.SetAngle(45.0)
+        rep.SetAnimationDuration(1.0)
+
+        rep.StartAnimation(0.0)
+        self.assertTrue(rep.AdvanceAnimation(0.5))
+        self.assertEqual(first.GetAngle(), 60.0)
+        rep.SetPeel(second)
+        self.assertTrue(rep.AdvanceAnimation(0.75), "the opening goes on")
+        self.assertEqual(first.GetAngle(), 90.0, "the first peel still opens")
+        self.assertEqual(second.GetAngle(), 45.0, "the selected peel keeps its angle")
+        self.assertFalse(rep.AdvanceAnimation(1.0))
+        self.assertEqual(first.GetAngle(), 120.0, "the first peel opened fully")
+        self.assertEqual(second.GetAngle(), 45.0)
+
+        rep.SetPeel(first)
+        rep.StartAnimation(2.0)
+        self.assertTrue(rep.AdvanceAnimation(2.5))
+        self.assertEqual(first.GetAngle(), 60.0)
+        rep.SetPeel(second)
+        rep.StartAnimation(2.5)
+        self.assertEqual(first.GetAngle(), 120.0, "starting another opening finishes this one")
+        self.assertEqual(second.GetAngle(), 0.0, "the second peel starts closed")
+        self.assertTrue(rep.AdvanceAnimation(3.0))
+        self.assertEqual(second.GetAngle(), 22.5)
+        self.assertEqual(first.GetAngle(), 120.0)
+        self.assertFalse(rep.AdvanceAnimation(3.5))
+        self.assertEqual(second.GetAngle(), 45.0)
+        print("TestPeelAnimation: selection during an opening: the first peel 60 -> 90 -> 120"
+              " degrees while the second kept 45; then the second 0 -> 22.5 -> 45")
+
+
 if __name__ == "__main__":
     Testing.main([(TestPeelAnimation, "test")])
