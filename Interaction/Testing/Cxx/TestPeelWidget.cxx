@@ -19,13 +19,12 @@
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
+#include "PeelWidgetScene.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkInteractorEventRecorder.h"
 #include "vtkInteractorObserver.h"
 #include "vtkInteractorStyleSwitch.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelRepresentation.h"
 #include "vtkPeelWidget.h"
@@ -92,39 +91,23 @@ double AngleDegrees(const double a[3], const double b[3])
 
 int TestPeelWidget(int argc, char* argv[])
 {
-  auto phantom = vtkSmartPointer<vtkPeelPhantomSource>::New();
-  phantom->SetDimensions(96, 96, 96);
-  phantom->SetSmoothWidth(3.0);
-  phantom->Update();
-  double c[3], a[3];
-  phantom->GetOuterEllipsoid(c, a);
-  const double r = std::min(a[0], std::min(a[1], a[2]));
-
-  peeltest::Scene scene(phantom, 300, 300);
+  peeltest::WidgetScene w;
+  peeltest::Scene& scene = w.View;
+  const double* c = w.Center;
+  const double* a = w.Axes;
+  const double r = w.Radius;
+  vtkRenderWindowInteractor* interactor = w.Interactor;
+  vtkPeelWidget* widget = w.Widget;
+  vtkPeelRepresentation* rep = w.Representation;
   scene.Peel->SetAngle(120.0);
   scene.Peel->SetHalfExtents(0.4 * r, 0.35 * r, 0.4 * r);
   scene.Peel->SetDepth(0.3 * r);
   // No peel until the first click places one.
   scene.Mapper->PeelEnabledOff();
-  peeltest::LookAt(scene.Renderer, phantom, 30.0, 25.0);
-
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(scene.Window);
-  vtkNew<vtkPeelWidget> widget;
-  widget->SetInteractor(interactor);
-  vtkNew<vtkPeelRepresentation> rep;
-  rep->SetPeel(scene.Peel);
-  rep->SetVolume(scene.Volume);
-  widget->SetRepresentation(rep);
-  int placements = 0;
-  vtkNew<vtkCallbackCommand> counter;
-  counter->SetClientData(&placements);
-  counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  widget->AddObserver(vtkCommand::PlacePointEvent, counter);
-  widget->EnabledOn();
-  scene.Window->Render();
+  peeltest::EventCounter placed;
+  int& placements = placed.Count;
+  widget->AddObserver(vtkCommand::PlacePointEvent, placed.Command);
+  w.Enable();
 
   // 1. A click at the window's centre, on the phantom.
   Replay(interactor,
@@ -285,7 +268,7 @@ int TestPeelWidget(int argc, char* argv[])
     Check(before == styleSwitch->GetCurrentStyle()->GetClassName(),
       "the style keeps its mode when the widget takes \"a\"");
     rep->AdvanceAnimation(1e300);
-    interactor->SetInteractorStyle(style);
+    interactor->SetInteractorStyle(w.Style);
   }
 
   // 5. Scaling never inverts or collapses the box: a long inward drag stops

@@ -15,11 +15,10 @@
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
+#include "PeelWidgetScene.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkInteractorObserver.h"
-#include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelRepresentation.h"
 #include "vtkPeelStack.h"
@@ -62,43 +61,26 @@ void TemplateToDisplay(vtkRenderer* renderer, vtkPeel* peel, const double u[3], 
 
 int TestPeelWidgetMultiplePeels(int argc, char* argv[])
 {
-  auto phantom = vtkSmartPointer<vtkPeelPhantomSource>::New();
-  phantom->SetDimensions(96, 96, 96);
-  phantom->SetSmoothWidth(3.0);
-  phantom->Update();
-  double c[3], a[3];
-  phantom->GetOuterEllipsoid(c, a);
-  const double r = std::min(a[0], std::min(a[1], a[2]));
-
-  peeltest::Scene scene(phantom, 300, 300);
+  peeltest::WidgetScene w;
+  peeltest::Scene& scene = w.View;
+  const double* c = w.Center;
+  const double* a = w.Axes;
+  const double r = w.Radius;
+  vtkRenderWindowInteractor* interactor = w.Interactor;
+  vtkPeelWidget* widget = w.Widget;
+  vtkPeelRepresentation* rep = w.Representation;
   vtkPeelVolumeMapper* mapper = scene.Mapper;
   scene.Peel->SetAngle(120.0);
   scene.Peel->SetHalfExtents(0.3 * r, 0.25 * r, 0.3 * r);
   scene.Peel->SetDepth(0.3 * r);
   mapper->RemoveAllPeels();
-  peeltest::LookAt(scene.Renderer, phantom, 30.0, 25.0);
-
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  interactor->SetInteractorStyle(style);
-  interactor->SetRenderWindow(scene.Window);
-  vtkNew<vtkPeelWidget> widget;
-  widget->SetInteractor(interactor);
-  vtkNew<vtkPeelRepresentation> rep;
-  rep->SetPeel(scene.Peel);
-  rep->SetVolume(scene.Volume);
   rep->MultiplePeelsOn();
-  widget->SetRepresentation(rep);
-  int placements = 0, selections = 0;
-  vtkNew<vtkCallbackCommand> placed, selected;
-  placed->SetClientData(&placements);
-  placed->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  selected->SetClientData(&selections);
-  selected->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-  widget->AddObserver(vtkCommand::PlacePointEvent, placed);
-  widget->AddObserver(vtkCommand::InteractionEvent, selected);
-  widget->EnabledOn();
-  scene.Window->Render();
+  peeltest::EventCounter placed, selected;
+  int& placements = placed.Count;
+  int& selections = selected.Count;
+  widget->AddObserver(vtkCommand::PlacePointEvent, placed.Command);
+  widget->AddObserver(vtkCommand::InteractionEvent, selected.Command);
+  w.Enable();
 
   // 1. No peel is drawn: a click adds the representation's own.
   Replay(interactor, ClickStream(150, 150));
