@@ -8,7 +8,8 @@ set(classes
 
 vtk_module_add_module(PeelAway::Filters
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
+  NOWRAP_HEADERS vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
+    vtkPeelReachMath.h
   PRIVATE_HEADERS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
 # vtkPeelMath.h is a public, VTK-free header built on GLM.
 vtk_module_link(PeelAway::Filters PUBLIC glm::glm)

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeel.cxx
+  TestPeelCameraMath.cxx
   TestPeelCurl.cxx
   TestPeelDeformFilter.cxx
   TestPeelDeformFilterStreaming.cxx
@@ -9,6 +10,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelPhantomSource.cxx
   TestPeelPickMath.cxx
   TestPeelPlacementMath.cxx
+  TestPeelReachMath.cxx
   TestPeelStack.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
