@@ -436,6 +436,54 @@ void vtkPeel::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
 }
 
 //------------------------------------------------------------------------------
+void vtkPeel::GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  double box[6];
+  if (this->OrientationMode == Fixed)
+  {
+    this->GetPeeledBounds(volumeBounds, box);
+  }
+  else
+  {
+    const double* p = this->SurfacePoint;
+    const double* n = this->Normal;
+    const double* s = this->HalfExtents;
+    const bool screen = this->OrientationMode == ScreenAligned;
+    const double d = screen ? 0.0 : this->Depth;
+    double radius =
+      std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + (screen ? std::abs(this->Depth) : 0.0);
+    const double c[3] = { p[0] - d * n[0], p[1] - d * n[1], p[2] - d * n[2] };
+    double reach = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double r2 = 0.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double v = volumeBounds[2 * axis + ((corner >> axis) & 1)] - c[axis];
+        r2 += v * v;
+      }
+      reach = std::max(reach, std::sqrt(r2));
+    }
+    const double stretch = std::max({ s[0], s[1], s[2] }) / std::min({ s[0], s[1], s[2] });
+    radius = std::min(radius, stretch * reach);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      box[2 * axis] = c[axis] - radius;
+      box[2 * axis + 1] = c[axis] + radius;
+    }
+  }
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPeel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

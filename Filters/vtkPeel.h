@@ -218,6 +218,18 @@ public:
    */
   void GetPeeledBounds(const double volumeBounds[6], double bounds[6]);
 
+  /**
+   * As GetPeeledBounds, for every matrix the peel can take as the camera
+   * moves: a Fixed peel's GetPeeledBounds; a view-dependent box turns about
+   * its normal (a screen-aligned one about the surface point), so it is
+   * bounded by the sphere around its centre that holds every turn, and no
+   * further from the centre than the volume's farthest corner stretched by
+   * the box's aspect ratio (the flap moves material about the hinge through
+   * the centre, which stretches distances from it by at most that). For a
+   * renderer's clipping range, which must hold the flap from any view.
+   */
+  void GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6]);
+
 protected:
   vtkPeel();
   ~vtkPeel() override;

@@ -18,12 +18,14 @@ endforeach ()
 
 vtk_module_add_module(PeelAway::Rendering
   CLASSES
+    vtkPeelCameraOrientation
     vtkPeelFeaturePlacement
     vtkPeelPicker
     vtkPeelTransferFunctionPresets
     vtkPeelVolumeMapper
   PRIVATE_CLASSES
+    vtkPeelProxyGeometry
     vtkPeelShaderInjector
     vtkPeelTextures
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  SOURCES ${shader_sources} vtkPeelInputCheck.cxx vtkPeelUniformUpload.cxx
+  PRIVATE_HEADERS ${shader_headers} vtkPeelInputCheck.h vtkPeelUniformUpload.h)

@@ -5,6 +5,8 @@
 #include "vtkShaderProperty.h"
 #include "vtkUniforms.h"
 
+#include <algorithm>
+
 #include "vtkPeelDeclarations.h"
 #include "vtkPeelRayInit.h"
 #include "vtkPeelRayLoop.h"
@@ -55,38 +57,140 @@ vtkPeelShaderInjector::~vtkPeelShaderInjector()
   this->Remove();
 }
 
+namespace
+{
+using Configuration = vtkPeelShaderInjector::Configuration;
+using Type = vtkPeelShaderInjector::UniformType;
+using Spec = vtkPeelShaderInjector::UniformSpec;
+bool Always(const Configuration&)
+{
+  return true;
+}
+bool TemplateMode(const Configuration& c)
+{
+  return !c.Analytic;
+}
+bool RegionTests(const Configuration& c)
+{
+  return c.Analytic || c.SmoothRegions;
+}
+bool Separate(const Configuration& c)
+{
+  return c.SeparateTransferFunction;
+}
+bool Curl(const Configuration& c)
+{
+  return c.Curl;
+}
+bool Feature(const Configuration& c)
+{
+  return c.Feature;
+}
+
+// The one place that names the peel shader's uniforms (and the GLSL that
+// uses them: TestPeelVolumeMapperUniformTable checks both ways).
+const Spec UniformTable[] = {
+  { vtkPeelShaderInjector::TexToTemplate, "in_peelTexToTemplate", Type::Mat4, true, 0.f, Always },
+  { vtkPeelShaderInjector::TemplateToTex, "in_peelTemplateToTex", Type::Mat4, true, 0.f, Always },
+  { vtkPeelShaderInjector::EmptyRaw, "in_peelEmptyRaw", Type::Float, false, 0.f, Always },
+  { vtkPeelShaderInjector::GradientReach, "in_peelGradientReach", Type::Float, true, 0.f, Always },
+  { vtkPeelShaderInjector::InverseRotation, "in_peelInverseRotation", Type::Mat4, true, 0.f,
+    Always },
+  { vtkPeelShaderInjector::GradientTransform, "in_peelGradientTransform", Type::Mat4, true, 0.f,
+    Always },
+  { vtkPeelShaderInjector::RayBoxMin, "in_peelRayBoxMin", Type::Vec3, false, 0.f, Always },
+  { vtkPeelShaderInjector::RayBoxMax, "in_peelRayBoxMax", Type::Vec3, false, 0.f, Always },
+  { vtkPeelShaderInjector::Template, "in_peelTemplate", Type::Sampler3D, false, 0.f, TemplateMode },
+  { vtkPeelShaderInjector::TemplatePoints, "in_peelTemplatePoints", Type::Vec3, true, 0.f,
+    TemplateMode },
+  { vtkPeelShaderInjector::TemplateOrigin, "in_peelTemplateOrigin", Type::Vec3, true, 0.f,
+    TemplateMode },
+  { vtkPeelShaderInjector::ThesisRegions, "in_peelThesisRegions", Type::Float, true, 0.f,
+    RegionTests },
+  { vtkPeelShaderInjector::TransferFunction, "in_peelTransferFunction", Type::Sampler2D, false, 0.f,
+    Separate },
+  { vtkPeelShaderInjector::OpacityUnitDistance, "in_peelOpacityUnitDistance", Type::Float, false,
+    1.f, Separate },
+  { vtkPeelShaderInjector::Rigid, "in_peelRigid", Type::Float, true, 0.f, Curl },
+  { vtkPeelShaderInjector::Feature, "in_peelFeature", Type::Sampler3D, false, 0.f, Feature },
+  { vtkPeelShaderInjector::TexToFeature, "in_peelTexToFeature", Type::Mat4, false, 0.f, Feature },
+  { vtkPeelShaderInjector::FeatureReach, "in_peelFeatureReach", Type::Vec2, true, 0.f, Feature },
+};
+static_assert(
+  sizeof(UniformTable) / sizeof(UniformTable[0]) == vtkPeelShaderInjector::NumberOfUniforms,
+  "one row per uniform");
+
+bool IsSampler(Type type)
+{
+  return type == Type::Sampler2D || type == Type::Sampler3D;
+}
+
+// The declaration VTK writes for a sampler's int, and the sampler's.
+std::string IntDeclaration(const Spec& spec)
+{
+  return std::string("uniform int ") + spec.Name + ";";
+}
+std::string SamplerDeclaration(const Spec& spec)
+{
+  return std::string("uniform ") + (spec.Type == Type::Sampler2D ? "sampler2D " : "sampler3D ") +
+    spec.Name + ";";
+}
+}
+
+//------------------------------------------------------------------------------
+const vtkPeelShaderInjector::UniformSpec* vtkPeelShaderInjector::GetUniformTable()
+{
+  for (int i = 0; i < NumberOfUniforms; ++i)
+  {
+    // Rows are indexed by their id.
+    if (UniformTable[i].Id != i)
+    {
+      return nullptr;
+    }
+  }
+  return UniformTable;
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelShaderInjector::GetComponentCount(UniformType type)
+{
+  switch (type)
+  {
+    case UniformType::Vec2:
+      return 2;
+    case UniformType::Vec3:
+      return 3;
+    case UniformType::Mat4:
+      return 16;
+    default:
+      return 1;
+  }
+}
+
 //------------------------------------------------------------------------------
 std::vector<std::string> vtkPeelShaderInjector::GetUniformNames(const Configuration& c)
 {
-  std::vector<std::string> names = { "in_peelTexToTemplate", "in_peelTemplateToTex",
-    "in_peelEmptyRaw", "in_peelGradientReach", "in_peelInverseRotation", "in_peelGradientTransform",
-    "in_peelRayBoxMin", "in_peelRayBoxMax" };
-  if (!c.Analytic)
+  std::vector<std::string> names;
+  for (const Spec& spec : UniformTable)
   {
-    names.emplace_back("in_peelTemplate");
-    names.emplace_back("in_peelTemplatePoints");
-    names.emplace_back("in_peelTemplateOrigin");
-  }
-  if (c.Analytic || c.SmoothRegions)
-  {
-    names.emplace_back("in_peelThesisRegions");
-  }
-  if (c.SeparateTransferFunction)
-  {
-    names.emplace_back("in_peelTransferFunction");
-    names.emplace_back("in_peelOpacityUnitDistance");
-  }
-  if (c.Curl)
-  {
-    names.emplace_back("in_peelRigid");
-  }
-  if (c.Feature)
-  {
-    names.emplace_back("in_peelFeature");
-    names.emplace_back("in_peelTexToFeature");
-    names.emplace_back("in_peelFeatureReach");
+    if (spec.UsedBy(c))
+    {
+      names.emplace_back(spec.Name);
+    }
   }
   return names;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::PackMatrix(const double m[4][4], float values[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      values[4 * c + r] = static_cast<float>(m[r][c]);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -160,20 +264,12 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
 
   // Custom uniforms can only be scalars, vectors and matrices: samplers are
   // declared as int (their texture unit) and retyped here.
-  if (!c.Analytic)
+  for (const Spec& spec : UniformTable)
   {
-    r.push_back(
-      { "uniform int in_peelTemplate;", false, "uniform sampler3D in_peelTemplate;", false });
-  }
-  if (c.SeparateTransferFunction)
-  {
-    r.push_back({ "uniform int in_peelTransferFunction;", false,
-      "uniform sampler2D in_peelTransferFunction;", false });
-  }
-  if (c.Feature)
-  {
-    r.push_back(
-      { "uniform int in_peelFeature;", false, "uniform sampler3D in_peelFeature;", false });
+    if (IsSampler(spec.Type) && spec.UsedBy(c))
+    {
+      r.push_back({ IntDeclaration(spec), false, SamplerDeclaration(spec), false });
+    }
   }
   return r;
 }
@@ -192,57 +288,30 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
   this->Remove();
 
   vtkUniforms* uniforms = property->GetFragmentCustomUniforms();
-  const int n = c.PeelCount;
-  std::vector<float> identities(16 * n, 0.f);
-  for (int i = 0; i < n; ++i)
+  // Declared now with a neutral value; the mapper sets the real values
+  // before every render.
+  for (const Spec& spec : UniformTable)
   {
-    for (int d = 0; d < 4; ++d)
+    if (!spec.UsedBy(c))
     {
-      identities[16 * i + 5 * d] = 1.f;
+      continue;
     }
-  }
-  const std::vector<float> zeros(4 * n, 0.f);
-  for (const std::string& name : GetUniformNames(c))
-  {
-    // Declared now with a neutral value; the mapper sets the real values
-    // before every render. Per-peel values are arrays of n.
-    const char* key = name.c_str();
-    if (name == "in_peelTexToFeature")
+    const int values = spec.PerPeel ? c.PeelCount : 1;
+    const int components = GetComponentCount(spec.Type);
+    std::vector<float> neutral(static_cast<size_t>(values) * components, spec.Neutral);
+    if (spec.Type == UniformType::Mat4)
     {
-      uniforms->SetUniformMatrix4x4(key, identities.data());
+      std::fill(neutral.begin(), neutral.end(), 0.f);
+      for (int i = 0; i < values; ++i)
+      {
+        for (int d = 0; d < 4; ++d)
+        {
+          neutral[16 * i + 5 * d] = 1.f;
+        }
+      }
     }
-    else if (name == "in_peelTexToTemplate" || name == "in_peelTemplateToTex" ||
-      name == "in_peelInverseRotation" || name == "in_peelGradientTransform")
-    {
-      uniforms->SetUniformMatrix4x4v(key, n, identities.data());
-    }
-    else if (name == "in_peelRayBoxMin" || name == "in_peelRayBoxMax")
-    {
-      uniforms->SetUniform3f(key, zeros.data());
-    }
-    else if (name == "in_peelTemplatePoints" || name == "in_peelTemplateOrigin")
-    {
-      uniforms->SetUniform3fv(key, n, reinterpret_cast<const float(*)[3]>(zeros.data()));
-    }
-    else if (name == "in_peelFeatureReach")
-    {
-      uniforms->SetUniform2fv(key, n, reinterpret_cast<const float(*)[2]>(zeros.data()));
-    }
-    else if (name == "in_peelGradientReach" || name == "in_peelThesisRegions" ||
-      name == "in_peelRigid")
-    {
-      uniforms->SetUniform1fv(key, n, zeros.data());
-    }
-    else if (name == "in_peelTemplate" || name == "in_peelTransferFunction" ||
-      name == "in_peelFeature")
-    {
-      uniforms->SetUniformi(key, 0);
-    }
-    else
-    {
-      uniforms->SetUniformf(key, name == "in_peelOpacityUnitDistance" ? 1.f : 0.f);
-    }
-    this->InstalledUniforms.push_back(name);
+    this->Upload(uniforms, spec, values, neutral.data());
+    this->InstalledUniforms.emplace_back(spec.Name);
   }
   this->InstalledReplacements = MakeReplacements(c);
   for (const Replacement& r : this->InstalledReplacements)
@@ -252,6 +321,103 @@ void vtkPeelShaderInjector::Install(vtkShaderProperty* property, const Configura
   this->Property = property;
   this->Current = c;
   this->Installed = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::Upload(
+  vtkUniforms* uniforms, const UniformSpec& spec, int count, const float* values)
+{
+  const char* name = spec.Name;
+  if (IsSampler(spec.Type))
+  {
+    uniforms->SetUniformi(name, static_cast<int>(values[0]));
+    return;
+  }
+  if (!spec.PerPeel)
+  {
+    switch (spec.Type)
+    {
+      case UniformType::Float:
+        uniforms->SetUniformf(name, values[0]);
+        break;
+      case UniformType::Vec2:
+        uniforms->SetUniform2f(name, values);
+        break;
+      case UniformType::Vec3:
+        uniforms->SetUniform3f(name, values);
+        break;
+      default:
+        uniforms->SetUniformMatrix4x4(name, const_cast<float*>(values));
+        break;
+    }
+    return;
+  }
+  switch (spec.Type)
+  {
+    case UniformType::Float:
+      uniforms->SetUniform1fv(name, count, values);
+      break;
+    case UniformType::Vec2:
+      uniforms->SetUniform2fv(name, count, reinterpret_cast<const float(*)[2]>(values));
+      break;
+    case UniformType::Vec3:
+      uniforms->SetUniform3fv(name, count, reinterpret_cast<const float(*)[3]>(values));
+      break;
+    default:
+      uniforms->SetUniformMatrix4x4v(name, count, const_cast<float*>(values));
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::SetUniform(Uniform id, const float* values)
+{
+  const Spec& spec = UniformTable[id];
+  if (!this->Installed || !this->Property || !spec.UsedBy(this->Current) || IsSampler(spec.Type))
+  {
+    vtkErrorMacro("The peel shader has no value uniform " << spec.Name << " now.");
+    return;
+  }
+  this->Upload(this->Property->GetFragmentCustomUniforms(), spec,
+    spec.PerPeel ? this->Current.PeelCount : 1, values);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::SetUniform(Uniform id, const std::vector<float>& values)
+{
+  const Spec& spec = UniformTable[id];
+  const size_t expected =
+    static_cast<size_t>(spec.PerPeel ? this->Current.PeelCount : 1) * GetComponentCount(spec.Type);
+  if (values.size() != expected)
+  {
+    vtkErrorMacro("The uniform " << spec.Name << " takes " << expected << " floats, not "
+                                 << values.size() << ".");
+    return;
+  }
+  this->SetUniform(id, values.data());
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelShaderInjector::SetSamplerUnit(Uniform id, int unit)
+{
+  const Spec& spec = UniformTable[id];
+  if (!this->Installed || !this->Property || !spec.UsedBy(this->Current) || !IsSampler(spec.Type))
+  {
+    vtkErrorMacro("The peel shader has no sampler " << spec.Name << " now.");
+    return;
+  }
+  this->Property->GetFragmentCustomUniforms()->SetUniformi(spec.Name, unit);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPeelShaderInjector::GetInjectedText(const Configuration& c)
+{
+  std::string text;
+  for (const Replacement& r : MakeReplacements(c))
+  {
+    text += r.Value + "\n";
+  }
+  return text;
 }
 
 //------------------------------------------------------------------------------

@@ -26,6 +26,7 @@
 #include <vector>
 
 class vtkShaderProperty;
+class vtkUniforms;
 
 class vtkPeelShaderInjector : public vtkObject
 {
@@ -56,6 +57,68 @@ public:
   };
 
   /**
+   * The peel shader's custom uniforms, one row each in the uniform table
+   * (GetUniformTable): the table decides which configurations declare a
+   * uniform, its GLSL type, whether it holds one value per peel and its
+   * neutral value, and SetUniform uploads by the same row. Samplers are
+   * declared as int (their texture unit: custom uniforms can only be
+   * scalars, vectors and matrices) and retyped by a replacement.
+   */
+  enum Uniform : int
+  {
+    TexToTemplate,
+    TemplateToTex,
+    EmptyRaw,
+    GradientReach,
+    InverseRotation,
+    GradientTransform,
+    RayBoxMin,
+    RayBoxMax,
+    Template,
+    TemplatePoints,
+    TemplateOrigin,
+    ThesisRegions,
+    TransferFunction,
+    OpacityUnitDistance,
+    Rigid,
+    Feature,
+    TexToFeature,
+    FeatureReach,
+    NumberOfUniforms
+  };
+
+  enum class UniformType
+  {
+    Float,
+    Vec2,
+    Vec3,
+    Mat4,
+    Sampler2D,
+    Sampler3D
+  };
+
+  /// One row of the uniform table.
+  struct UniformSpec
+  {
+    Uniform Id;
+    const char* Name;
+    UniformType Type;
+    /// One value per peel (an array of PeelCount values) or one in all.
+    bool PerPeel;
+    /// The value installed with the declaration, before the first upload
+    /// (matrices: the identity).
+    float Neutral;
+    /// Whether a configuration uses the uniform.
+    bool (*UsedBy)(const Configuration&);
+  };
+
+  /// The uniform table: NumberOfUniforms rows, in Uniform order.
+  static const UniformSpec* GetUniformTable();
+
+  /// The floats one value of a type holds (samplers: 1, the unit).
+  static int GetComponentCount(UniformType type);
+
+  /**
    * Installs the replacements for a configuration on a shader property,
    * replacing those installed before (on this or another property). Does
    * nothing when the same configuration is already installed there.
@@ -68,10 +131,30 @@ public:
   /// Whether replacements are installed at the moment.
   bool IsInstalled() const { return this->Installed; }
 
-  /// Names of the custom uniforms a configuration uses (all of them are set
-  /// by the mapper every frame). Those that hold one value per peel are
-  /// arrays of PeelCount values.
+  /**
+   * Uploads a uniform of the installed configuration: values holds
+   * GetComponentCount floats per value, one value or (per-peel uniforms)
+   * PeelCount values; matrices as PackMatrix stores them. A uniform the
+   * installed configuration does not use is refused with an error (a
+   * mapper bug), as is a sampler given floats or a value given a unit.
+   */
+  void SetUniform(Uniform id, const float* values);
+  void SetUniform(Uniform id, const std::vector<float>& values);
+  void SetSamplerUnit(Uniform id, int unit);
+
+  /// Stores a row-major 4x4 matrix as GLSL reads a custom matrix uniform
+  /// (uploaded row by row with transpose off, GLSL sees the transpose).
+  static void PackMatrix(const double m[4][4], float values[16]);
+
+  /// Names of the custom uniforms a configuration uses, in table order.
   static std::vector<std::string> GetUniformNames(const Configuration& configuration);
+
+  /**
+   * Every text the injector adds to the shader for a configuration (the
+   * replacement values and the retyped declarations), for tests that check
+   * the GLSL against the uniform table.
+   */
+  static std::string GetInjectedText(const Configuration& configuration);
 
 protected:
   vtkPeelShaderInjector();
@@ -89,6 +172,9 @@ private:
     bool All;
   };
   static std::vector<Replacement> MakeReplacements(const Configuration& configuration);
+  // The vtkUniforms setter a row's type and arity call for.
+  static void Upload(
+    vtkUniforms* uniforms, const UniformSpec& spec, int count, const float* values);
 
   vtkWeakPointer<vtkShaderProperty> Property;
   Configuration Current;

@@ -34,13 +34,13 @@
 #include "vtkNew.h"                  // For vtkNew
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>
-#include "vtkVolumeTexture.h"    // For vtkVolumeTexture::VolumeBlock
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
 class vtkColorTransferFunction;
 class vtkPeel;
+class vtkPeelProxyGeometry;
 class vtkPeelShaderInjector;
 class vtkPeelStack;
 class vtkPeelTextures;
@@ -48,7 +48,6 @@ class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
 class vtkProp3D;
-class vtkUniforms;
 
 class PEELAWAYRENDERING_EXPORT vtkPeelVolumeMapper : public vtkOpenGLGPUVolumeRayCastMapper
 {
@@ -211,11 +210,9 @@ public:
   vtkIdType GetNumberOfTemplateUploads();
 
   /**
-   * Orients a view-dependent peel for the renderer's active camera and the
-   * prop's matrix, as every render does (DESIGN.md §3.4; Fixed peels keep
-   * their matrix). For geometry that must follow the peel in the same frame,
-   * such as vtkPeelRepresentation's outline. Returns false, leaving the
-   * matrix as it was, where no usable matrix results.
+   * Orients a peel for the renderer's active camera and the prop's matrix,
+   * as every render does: a convenience for
+   * vtkPeelCameraOrientation::OrientPeel, which says how.
    */
   static bool OrientPeel(vtkPeel* peel, vtkRenderer* ren, vtkProp3D* prop);
 
@@ -236,23 +233,21 @@ protected:
   bool CanPeel(vtkVolume* vol);
 
   /// Prepares textures and uniforms for one render; false: render stock.
+  /// The steps below, in order.
   bool PreparePeel(vtkRenderer* ren, vtkVolume* vol);
 
-  /// The unit view vector in the volume's data space (see vtkPeel).
-  static void ComputeViewVector(
-    vtkRenderer* ren, vtkProp3D* prop, const double surfacePoint[3], double view[3]);
-
-  /// Sets the proxy box to the union of the volume's and the templates'
-  /// boxes; returns that box in texture coordinates.
-  void UpdateProxyBox(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
-    vtkMatrix4x4* dataToTex, float rayBoxMin[3], float rayBoxMax[3]);
-
-  /// Per-peel uniforms of the gradient's fast path and the template
-  /// neighbourhood, for the peels rendered (ActivePeels).
-  void SetGradientUniforms(vtkUniforms* uniforms, bool feature);
-
-  /// The bounds the view-independent reach of one peel adds to bounds.
-  static void GrowBoundsForPeel(vtkPeel* peel, double bounds[6]);
+  struct RenderState;
+  /// The volume's texture and the frames between texture and data space.
+  bool PrepareFrames(vtkRenderer* ren, vtkVolume* vol, RenderState& state);
+  /// Orients the peels for the view and keeps those with a usable matrix
+  /// (ActivePeels); says why the others were left out, once.
+  bool CollectPeels(vtkRenderer* ren, vtkVolume* vol, RenderState& state);
+  /// The shader's configuration, with the textures it reads.
+  bool Configure(vtkOpenGLRenderWindow* window, vtkVolume* vol, RenderState& state);
+  /// Every uniform of the configuration, for this render.
+  void UploadUniforms(vtkVolume* vol, RenderState& state);
+  /// Binds the configuration's textures until the render ends.
+  void ActivateTextures(const RenderState& state);
 
   /// Whether this render aligns the peel with a usable feature; says why
   /// not (once per problem) if Feature alignment was asked for.
@@ -278,8 +273,7 @@ private:
   bool FeatureActive;
   std::string FeatureProblem;
   double PeelBounds[6];
-  double OriginalGeometry[24];
-  double InstalledGeometry[24];
+  vtkPeelProxyGeometry* ProxyGeometry;
   bool ShaderUpdated;
   bool Partitioned;
   bool TemplateActive;

@@ -26,6 +26,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx
+  TestPeelVolumeMapperUniformTable.cxx
   TestPeelVolumeMapperUserShader.cxx)
 # The large extreme cases (a 512^3 volume, a 512^3 template: about 3 GiB of
 # memory) have their own test and label, so that CI can skip them with
