@@ -10,7 +10,7 @@
  * In ViewDependent mode (the default) M is computed for each view from the
  * surface point p0, the outward normal n, the depth d of the cut below the
  * surface and the half extents, so that the flap always bends away from the
- * viewer (DESIGN.md §3.4): x = the view vector projected onto the surface,
+ * viewer (docs/DESIGN.md §3.4): x = the view vector projected onto the surface,
  * z = n, centre p0 - d n. When the view runs along the normal the previous x
  * axis is kept. In Fixed mode M is the matrix given to SetTemplateMatrix.
  *

@@ -3,7 +3,7 @@
  * @brief   applies a peel to a volume in object space, on the CPU
  *
  * vtkPeelDeformFilter resamples its input volume through the template of a
- * vtkPeel with exactly the rules of the GPU mapper (DESIGN.md §3.3): for each
+ * vtkPeel with exactly the rules of the GPU mapper (docs/DESIGN.md §3.3): for each
  * output point p, u' = M^-1 p; outside the template box or in region 0 the
  * output is f(p); region 2 (the cut) is empty; region 1 reads the source
  * p_s = M(u' + D); region 3 reads p_s where the scalar opacity function gives

@@ -3,7 +3,7 @@
  * @brief   a segmented feature of interest as a signed distance field
  *
  * vtkPeelFeatureField holds a feature of interest, a label image and one
- * label, for feature-aligned peels (thesis Eq. 3.5, DESIGN.md §3.3): samples
+ * label, for feature-aligned peels (thesis Eq. 3.5, docs/DESIGN.md §3.3.5): samples
  * inside the feature are never displaced, and displaced samples whose
  * source lies inside it are empty. vtkPeelVolumeMapper and
  * vtkPeelDeformFilter both read the feature through this class, so that the

@@ -1,6 +1,6 @@
 /**
  * @file vtkPeelMath.h
- * @brief VTK-free math of the rigid peel (DESIGN.md §3.2), written with GLM so
+ * @brief VTK-free math of the rigid peel (docs/DESIGN.md §3.2), written with GLM so
  * that it reads like the GLSL that mirrors it.
  *
  * Template space is u in [-1, 1]^3. The hinge is the template's y axis
@@ -107,7 +107,7 @@ glm::tvec3<T> InverseRotateAboutHinge(const glm::tvec3<T>& u, const PeelAngle<T>
   return glm::tvec3<T>(u.x * a.Cos + u.z * a.Sin, u.y, -u.x * a.Sin + u.z * a.Cos);
 }
 
-/// Region of template point u' given its source s (DESIGN.md §3.2).
+/// Region of template point u' given its source s (docs/DESIGN.md §3.2).
 template <typename T>
 Region Classify(const glm::tvec3<T>& target, const glm::tvec3<T>& source)
 {
@@ -158,7 +158,7 @@ TemplateSample<T> EvaluateRigidPeel(
 }
 
 /**
- * The curling peel (DESIGN.md §3.5): the flap bends progressively from the
+ * The curling peel (docs/DESIGN.md §3.2.2): the flap bends progressively from the
  * hinge like skin instead of turning as a rigid plate. Of the angle phi
  * (radians), the part c phi (c the curl fraction, in (0, 1]) bends the flap
  * along its length and the rest turns it about the hinge as the rigid peel
@@ -249,7 +249,7 @@ inline glm::dvec3 CurlSource(const glm::dvec3& u, const CurlParameters& curl)
 }
 
 /**
- * Evaluates the curling template at template point u' (DESIGN.md §3.2's
+ * Evaluates the curling template at template point u' (docs/DESIGN.md §3.2's
  * regions with s = CurlSource(u')).
  */
 inline TemplateSample<double> EvaluateCurlPeel(
@@ -259,7 +259,7 @@ inline TemplateSample<double> EvaluateCurlPeel(
 }
 
 /**
- * The view-dependent frame of an explore-mode peel (DESIGN.md §3.4).
+ * The view-dependent frame of an explore-mode peel (docs/DESIGN.md §3.4.1).
  * surfacePoint p0 and outward unit normal n are in data space, viewVector is
  * the unit vector from p0 toward the eye (parallel projection: minus the
  * direction of projection), depth d puts the cut plane below the surface,
@@ -321,7 +321,7 @@ inline glm::dmat4 ViewDependentFrame(const glm::dvec3& surfacePoint, const glm::
 }
 
 /**
- * The screen-aligned frame of a presentation-mode peel (DESIGN.md §3.4):
+ * The screen-aligned frame of a presentation-mode peel (docs/DESIGN.md §3.4.3):
  * z = the unit view vector (toward the eye), x = the camera's right vector
  * projected onto the plane normal to z, y = z cross x, centre
  * c = p0 - d*z, so that the peel bends the same way on screen from every
@@ -423,7 +423,7 @@ glm::tvec3<T> TemplateGridIndex(const glm::tvec3<T>& u, const glm::ivec3& n)
 }
 
 /**
- * What a template-aware sample reads (DESIGN.md §3.3), decided from the
+ * What a template-aware sample reads (docs/DESIGN.md §3.3), decided from the
  * template at u' = M^-1 p.
  */
 enum class SampleSource : int
@@ -521,7 +521,7 @@ inline int FeatureAlignedRegion(int region, bool insideHere, bool insideSource)
 }
 
 /**
- * One peel of a stack (DESIGN.md §3.5, several peels at once): its
+ * One peel of a stack (docs/DESIGN.md §3.5, several peels at once): its
  * template-to-data matrix M, M^-1, its template grid and whether region 3
  * reads as 1 (the thesis's regions).
  */
@@ -605,7 +605,7 @@ double SampleStage(int k, const glm::dvec3& p, const PeelStage* stages, double e
 } // namespace detail
 
 /**
- * The template-aware sampling function f'(p) of DESIGN.md §3.3 for a stack
+ * The template-aware sampling function f'(p) of docs/DESIGN.md §3.3 for a stack
  * of count peels, on the CPU. Stage k applies to what stages 0..k-1 show:
  * the later peel samples through the earlier ones, so a later peel can open
  * the floor (or the flap) of an earlier one. volume(p) returns f at data
@@ -633,7 +633,7 @@ double SamplePeeledStack(const glm::dvec3& p, const PeelStage* stages, int count
 }
 
 /**
- * The template-aware sampling function f'(p) of DESIGN.md §3.3 for one
+ * The template-aware sampling function f'(p) of docs/DESIGN.md §3.3 for one
  * peel, on the CPU (SamplePeeledStack with one stage). With thesisRegions
  * region 3 reads as 1 in smooth mode (the template holds the regions
  * otherwise).

@@ -1,7 +1,7 @@
 /**
  * @file vtkPeelPickMath.h
  * @brief VTK-free first-hit ray casting for picking on a peeled volume
- * (DESIGN.md §3.4: the clicked surface point and its outward normal), with
+ * (docs/DESIGN.md §3.4.4: the clicked surface point and its outward normal), with
  * GLM.
  *
  * The sampling function and the opacity are callbacks, so that a pick uses

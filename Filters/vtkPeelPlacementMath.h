@@ -1,7 +1,7 @@
 /**
  * @file vtkPeelPlacementMath.h
  * @brief VTK-free placement of a presentation-mode peel that reveals a
- * feature (thesis §3.2.2, Alg. 4; DESIGN.md §3.4), with GLM.
+ * feature (thesis §3.2.2, Alg. 4; docs/DESIGN.md §3.4.3), with GLM.
  *
  * The input is the feature's projection from the current view: for each
  * ray of a screen grid that meets the feature, its screen position, its
@@ -11,7 +11,7 @@
  * normal to z.
  *
  * Where the thesis centres the box on the feature, our template opens only
- * its +x half (the flap region u_x > 0, DESIGN.md §3.2): the hinge (the box
+ * its +x half (the flap region u_x > 0, docs/DESIGN.md §3.2): the hinge (the box
  * centre) is therefore put at the feature's left extreme on screen and the
  * x half extent spans the feature's width, so that the opening covers it.
  * The cut plane runs through the deepest first hit, so that the opening

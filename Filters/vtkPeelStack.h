@@ -4,7 +4,7 @@
  *
  * vtkPeelStack holds the peels that vtkPeelVolumeMapper and
  * vtkPeelDeformFilter apply to one volume, in the order they were added
- * (DESIGN.md §3.5, several peels at once). The order is the rule where boxes
+ * (docs/DESIGN.md §3.5, several peels at once). The order is the rule where boxes
  * overlap: each peel applies to the volume as the peels added before it
  * left it, so a later peel samples through the earlier ones and can open
  * the floor, or the flap, of an earlier peel. Without overlap the order

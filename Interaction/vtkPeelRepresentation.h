@@ -2,7 +2,7 @@
  * @class   vtkPeelRepresentation
  * @brief   Geometry, picking and the peel's state for vtkPeelWidget.
  *
- * vtkPeelRepresentation owns what the peel widget does (DESIGN.md §3.4,
+ * vtkPeelRepresentation owns what the peel widget does (docs/DESIGN.md §3.4.4,
  * thesis §4.4): it places its vtkPeel on the first visible surface under a
  * display position (vtkPeelPicker, so that a click on a peeled view hits the
  * opening's floor or the flap, never the peeled-away material) with the

@@ -3,7 +3,7 @@
  * @brief   places a peel automatically so that a segmented feature is revealed
  *
  * vtkPeelFeaturePlacement is the presentation mode of the thesis (§3.2.2,
- * §4.3, Alg. 4; DESIGN.md §3.4): given a label image, a label and a
+ * §4.3, Alg. 4; docs/DESIGN.md §3.4.3): given a label image, a label and a
  * renderer's camera, it computes the peel that fully reveals the feature
  * from that view. It projects the feature with a first-hit cast (a grid of
  * rays over the feature's screen bounds, each stopping at the feature's

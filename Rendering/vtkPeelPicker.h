@@ -5,7 +5,7 @@
  *
  * vtkPeelPicker is a vtkVolumePicker that, for volumes drawn by a
  * vtkPeelVolumeMapper with an active peel, casts its ray through the same
- * template-aware sampling function the renderer uses (DESIGN.md §3.3, the
+ * template-aware sampling function the renderer uses (docs/DESIGN.md §3.3, the
  * peel's template matrix of the last render, the mapper's region mode, the
  * separate transfer function of flap material). A pick on a peeled view so
  * hits what is visible, the opening's floor or the flap, and never the

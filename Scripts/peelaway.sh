@@ -122,7 +122,7 @@ run_fuzzer() {
   done
 }
 
-# The ParaView plugin (issue 7), in $BUILD_DIR-paraview: Debian's paraview,
+# The ParaView plugin, in $BUILD_DIR-paraview: Debian's paraview,
 # paraview-dev and python3-paraview unpacked with dpkg -x into root/ (never
 # installed: python3-paraview conflicts with python3-vtk9), the plugin
 # built against them (Module/ParaView), then its tests: pvpython against the

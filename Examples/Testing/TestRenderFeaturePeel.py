@@ -1,4 +1,4 @@
-"""RenderFeaturePeel.py (issue 5): the automatic peel of an atlas region of
+"""RenderFeaturePeel.py: the automatic peel of an atlas region of
 Colin27 by name and by number writes an image in which the region shows
 (green pixels); bad requests give one line naming the problem, a non-zero
 exit status and no image: an unknown name, a label with no voxel, an atlas

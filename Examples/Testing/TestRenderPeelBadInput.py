@@ -1,4 +1,4 @@
-"""RenderPeel.py on bad input files (issue 8): each gives one line naming
+"""RenderPeel.py on bad input files: each gives one line naming
 the problem on stderr and a non-zero exit status, with no Python traceback
 and no VTK error dump, and writes no image.
 

@@ -1,4 +1,4 @@
-"""RenderPeel.py under valgrind's memcheck (issue 8): no leak, invalid
+"""RenderPeel.py under valgrind's memcheck: no leak, invalid
 access or use of uninitialised memory that starts in PeelAway's code.
 
     TestRenderPeelValgrind.py <RenderPeel.py> <scratch folder>

@@ -1,4 +1,4 @@
-# The PeelAway ParaView plugin (issue 7): the Filters module's sources
+# The PeelAway ParaView plugin: the Filters module's sources
 # built against ParaView 5.11's own VTK (9.2), in a build directory of its
 # own. Scripts/peelaway.sh plugin unpacks Debian's paraview packages into
 # build-paraview/root (python3-paraview conflicts with python3-vtk9, so they

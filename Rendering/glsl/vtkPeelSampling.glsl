@@ -1,6 +1,6 @@
 //PeelAway fills: inserted before the ray caster's "uniform float in_scale;"
 // (raw template), after all declarations. The template-aware sampling
-// function f'(p) of DESIGN.md §3.3, in the volume's texture coordinates. It
+// function f'(p) of docs/DESIGN.md §3.3, in the volume's texture coordinates. It
 // replaces texture3D(in_volume[0], g_dataPos), and computeLighting's call of
 // computeGradient() by one whose central differences see the peel too.
 // PEEL_COUNT peels are applied one after the other, as
@@ -44,7 +44,7 @@ float peelBoundaryDistance(vec3 u, vec3 s)
 }
 
 #if defined(PEEL_ANALYTIC) || defined(PEEL_SMOOTH_REGIONS)
-// The region of DESIGN.md section 3.2 for a point u in the box of stage k
+// The region of docs/DESIGN.md §3.2 for a point u in the box of stage k
 // and its source s, as vtkPeelMath::Classify (region 3 reads as 1 with the
 // thesis's regions).
 int peelRegion(int k, vec3 u, vec3 s)
@@ -93,7 +93,7 @@ float g_peelFeatureSlack = 0.0;
 
 // The region at stage k of point texPos inside its box (u: texPos in the
 // stage's template space): 0 untouched, 1 displaced, 2 empty, 3 flap or
-// what lies below (DESIGN.md section 3.2); displacedPos is where a
+// what lies below (docs/DESIGN.md §3.2); displacedPos is where a
 // displaced value comes from.
 int peelLocate(int k, vec3 texPos, vec3 u, out vec3 displacedPos)
 {

@@ -1,5 +1,5 @@
 // Image error against frame time for every way vtkPeelVolumeMapper can
-// sample a peel (issue 6): template resolutions 16 to 256 with binary and
+// sample a peel: template resolutions 16 to 256 with binary and
 // smooth regions, the analytic mode, and the CPU object-space deformation
 // rendered by the stock mapper, each at sample distances 2, 1, 0.5 and 0.25
 // voxels, on peel scenes of the phantom and of Colin27.

@@ -1,4 +1,4 @@
-// Features of interest (issue 5): how much of a feature the automatic peel
+// Features of interest: how much of a feature the automatic peel
 // reveals, how large its box is, how long a placement takes, and what the
 // feature-aligned and automatic peels cost against the stock ray caster.
 //

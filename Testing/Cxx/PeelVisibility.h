@@ -1,4 +1,4 @@
-// How much of a feature a peel reveals (issue 5): the feature is rendered
+// How much of a feature a peel reveals: the feature is rendered
 // in an opaque, distinct colour (pure green, unshaded) inside the volume;
 // its footprint is the set of pixels where it shows when rendered alone
 // (everything else transparent); the visible fraction is the share of the

@@ -1,4 +1,4 @@
-// libFuzzer target for PeelAway's filters (issue 8). The input is decoded
+// libFuzzer target for PeelAway's filters. The input is decoded
 // into the parameters of a vtkPeelTemplateSource and of a vtkPeelDeformFilter
 // run: a small volume (1 to 12 points per axis) of any scalar type with any
 // values (NaN and infinities included), any origin, spacing and extent, a

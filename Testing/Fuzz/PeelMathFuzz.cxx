@@ -1,4 +1,4 @@
-// libFuzzer target for PeelAway's VTK-free math (issue 8): vtkPeelMath.h
+// libFuzzer target for PeelAway's VTK-free math: vtkPeelMath.h
 // (the rigid template, the view-dependent frame, matrix checks, the flap's
 // motion) and vtkPeelPickMath.h (the picker's first hit and normal), which
 // the picker and the mapper's orientation run on every click and frame. The

@@ -1,4 +1,4 @@
-// vtkPeel: the view-dependent frame of DESIGN.md §3.4 (axes, centre, scale),
+// vtkPeel: the view-dependent frame of docs/DESIGN.md §3.4.1 (axes, centre, scale),
 // no flip or NaN when the view runs along the normal, Fixed mode, bounds,
 // and clear errors for invalid input.
 #include "PeelTestCheck.h"

@@ -1,4 +1,4 @@
-// vtkPeelDeformFilter applies the sampling rules of DESIGN.md §3.3 on the
+// vtkPeelDeformFilter applies the sampling rules of docs/DESIGN.md §3.3 on the
 // CPU. On a linear volume f = x + 2y + 3z (trilinear interpolation is exact)
 // with a fixed axis-aligned peel at 90 degrees, chosen output points have
 // exactly known values in each region; the output grows to hold the box; the

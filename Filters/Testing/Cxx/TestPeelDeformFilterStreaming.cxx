@@ -1,4 +1,4 @@
-// vtkPeelDeformFilter streams (issue 7): an output piece asks only for the
+// vtkPeelDeformFilter streams: an output piece asks only for the
 // input it reads (its own points and, in the template box, their sources
 // through the peel, plus a voxel), and the pieces, computed one by one from
 // input pieces that the phantom makes to that request, equal the whole

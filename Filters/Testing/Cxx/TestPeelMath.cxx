@@ -1,6 +1,6 @@
 // Unit tests of the VTK-free peel math (vtkPeelMath.h): exact trigonometry at
 // quadrant angles, the hinge rotation and its inverse, and the region rules
-// of DESIGN.md §3.2 at hand-picked points.
+// of docs/DESIGN.md §3.2 at hand-picked points.
 #include "PeelTestCheck.h"
 #include "vtkPeelMath.h"
 

@@ -1,4 +1,4 @@
-// vtkPeelTemplateSource against a direct evaluation of DESIGN.md §3.2 at
+// vtkPeelTemplateSource against a direct evaluation of docs/DESIGN.md §3.2 at
 // every grid point, for several angles and resolutions (including non-cubic
 // ones), plus geometry, clamping, thesis regions and streaming.
 #include "PeelTestCheck.h"

@@ -1,4 +1,4 @@
-// Interaction replays for vtkPeelWidget (issue: interactive peeling). Event
+// Interaction replays for vtkPeelWidget. Event
 // streams are replayed through vtkInteractorEventRecorder:
 //  1. a click on the phantom places the peel on the analytic outer surface
 //     (within one voxel) with the analytic outward normal (within 5 degrees);

@@ -1,4 +1,4 @@
-"""The peel's opening animation (vtkPeelRepresentation, DESIGN.md section 4).
+"""The peel's opening animation (vtkPeelRepresentation, docs/DESIGN.md §4.1).
 
 A vtkPeelRepresentation and a vtkVolume whose vtkPeelVolumeMapper draws the
 representation's peel render offscreen. With the angle set to 120 degrees,
@@ -10,14 +10,14 @@ StartAnimation(0) and AdvanceAnimation(t) on a fake clock t = 0, 0.1, ...,
     GetAnimating() turning false there (and staying so);
   - regenerate the template every frame for the frame's angle (the source's
     and the template's MTime rise, and the template's displacement and
-    regions equal the rigid peel of DESIGN.md section 3.2 at that angle);
+    regions equal the rigid peel of docs/DESIGN.md §3.2.1 at that angle);
   - upload the template once per frame (GetNumberOfTemplateUploads grows by
     exactly one) and never rebuild the shader after the first frame;
   - visibly open the surface (the first and last images differ).
 
 It prints the median time of peel.GetTemplate() right after the angle change
-(the per-frame regeneration of the default 64^3 template; DESIGN.md asks for a
-few milliseconds on two cores).
+(the per-frame regeneration of the default 64^3 template, which an
+animation pays every frame; docs/PERFORMANCE.md has the measured times).
 """
 
 import math
@@ -48,7 +48,7 @@ def grab(window):
 
 
 def rigid_peel(resolution, degrees):
-    """DESIGN.md section 3.2 / vtkPeelMath.h in numpy (double, as the source
+    """docs/DESIGN.md §3.2.1 / vtkPeelMath.h in numpy (double, as the source
     computes): D = R^-1 u - u and the region A, x fastest."""
     nx, ny, nz = resolution
     axis = [-1.0 + (2.0 * np.arange(n)) / (n - 1) for n in resolution]

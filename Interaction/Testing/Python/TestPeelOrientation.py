@@ -1,4 +1,4 @@
-"""View-dependent peel orientation over camera orbits (DESIGN.md section 3.4).
+"""View-dependent peel orientation over camera orbits (docs/DESIGN.md §3.4.1).
 
 A peel sits on the phantom's outer ellipsoid with its analytic outward
 normal. The camera orbits it and, at every step, the peel is oriented for the

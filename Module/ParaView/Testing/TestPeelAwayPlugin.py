@@ -1,4 +1,4 @@
-"""The PeelAway ParaView plugin in pvpython (issue 7): it loads, its
+"""The PeelAway ParaView plugin in pvpython: it loads, its
 sources and the Peel Deform filter run on the phantom, view-dependent,
 aligned with a feature of its labels and placed by a box (the box widget's
 properties), and their outputs equal what

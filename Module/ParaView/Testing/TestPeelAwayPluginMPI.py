@@ -1,4 +1,4 @@
-"""The Peel Deform filter on two MPI ranks (issue 7): under
+"""The Peel Deform filter on two MPI ranks: under
 `mpiexec -n 2 pvbatch`, the phantom and the deformed phantom are computed
 piece by piece (each rank its own sub-extent, the filter asking only for the
 input its piece reads), each rank writes its piece (.pvti), and the pieces

@@ -1,4 +1,4 @@
-// Helpers of the extreme-case tests (issue 6): one volume rendered three
+// Helpers of the extreme-case tests: one volume rendered three
 // ways in one window (the peel mapper, the stock ray caster, and the CPU
 // reference: vtkPeelDeformFilter's output through the stock ray caster),
 // checks for non-finite matrices and pixels, and the screen region of the

@@ -155,7 +155,7 @@ struct Scene
 };
 
 /**
- * The CPU reference of DESIGN.md §5 for a scene: vtkPeelDeformFilter on its
+ * The CPU reference of docs/DESIGN.md §5 for a scene: vtkPeelDeformFilter on its
  * phantom with the scene's peels' rules (the scene volume's scalar opacity,
  * a twice finer grid) drawn by the stock ray caster. Add peels to Deform.
  */

@@ -1,4 +1,4 @@
-// Automatic placement (issue 5, thesis §3.2.2 and Alg. 4): from six views
+// Automatic placement (thesis §3.2.2 and Alg. 4): from six views
 // around the phantom, vtkPeelFeaturePlacement places a screen-aligned peel
 // that reveals the inner feature, rendered feature-aligned. The feature is
 // marked opaque green (PeelVisibility.h); at least 99% of its footprint

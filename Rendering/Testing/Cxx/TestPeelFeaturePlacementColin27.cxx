@@ -1,4 +1,4 @@
-// An automatic peel on real data (issue 5): Colin27 (Debian's mricron-data
+// An automatic peel on real data: Colin27 (Debian's mricron-data
 // ch2.nii.gz) with the AAL atlas's left precentral gyrus, placed by
 // vtkPeelFeaturePlacement from a left-front view and aligned with the
 // region, which is drawn opaque green. Checked by the baseline image

@@ -1,4 +1,4 @@
-// Bad input to the peel mapper and the CPU path (issue 8): a 2D image, an
+// Bad input to the peel mapper and the CPU path: a 2D image, an
 // empty image, an image without scalars, zero and negative spacing. Each
 // gives a message that names the problem, renders without crashing and
 // without a non-finite pixel, and leaves the input as it was. A peeled

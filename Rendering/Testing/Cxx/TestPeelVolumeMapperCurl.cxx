@@ -1,4 +1,4 @@
-// A curling peel (vtkPeel::SetTemplateTypeToCurl; DESIGN.md §3.5): the flap
+// A curling peel (vtkPeel::SetTemplateTypeToCurl; docs/DESIGN.md §3.2.2): the flap
 // bends progressively from the hinge instead of turning as a rigid plate.
 //  - the baseline: the phantom with a curling peel at 100 degrees, its
 //    matrix held and seen along the hinge (the bent flap in profile);

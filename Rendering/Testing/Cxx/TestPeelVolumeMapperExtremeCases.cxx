@@ -1,4 +1,4 @@
-// Extreme peel parameters and views (issue 6, DESIGN.md section 5): peel
+// Extreme peel parameters and views (docs/DESIGN.md §5): peel
 // angles 0 to 180 and out of range, half extents from 1e-6 to 1e6 of the
 // volume, unusable frames, singular and non-finite fixed matrices, the view
 // exactly along the normal, the camera inside the template box and a

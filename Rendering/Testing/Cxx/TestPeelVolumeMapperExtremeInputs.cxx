@@ -1,4 +1,4 @@
-// Extreme inputs for the peel (issue 6, DESIGN.md section 5): anisotropic
+// Extreme inputs for the peel (docs/DESIGN.md §5): anisotropic
 // spacing (0.1 x 1 x 5), a volume one voxel thick (1 x 32 x 32: a 2D image,
 // refused with a message), a volume of
 // 2 x 2 x 2 voxels, scalar types (unsigned char, CT-like short with negative
@@ -257,7 +257,7 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     rig.Renderer->ResetCamera();
     // Material touches every face: where the template makes the gradient
     // use the full rule, neighbours outside the volume read as empty (as
-    // DESIGN.md section 3.3 says), where the stock ray caster clamps to the
+    // docs/DESIGN.md §3.3.1 says), where the stock ray caster clamps to the
     // edge, so shading differs from stock even at angle 0. No strict image
     // checks; the CPU bound is the measured value plus 20%.
     // The CPU reference is not comparable either: its output grid (5 units)

@@ -1,4 +1,4 @@
-// The large extreme cases (issue 6), in their own test so that CI can label
+// The large extreme cases, in their own test so that CI can label
 // or skip them: a 512^3 volume (128 MiB of unsigned char) rendered a few
 // times in a 64x64 window, and a 512^3 template (2 GiB of RGBA32F, more than
 // llvmpipe and many GPUs take in one 3D texture). Each prints one line with

@@ -1,4 +1,4 @@
-// Feature-aligned peels (issue 5, thesis Eq. 3.5 and Fig. 5.4): the same peel
+// Feature-aligned peels (thesis Eq. 3.5 and Fig. 5.4): the same peel
 // over the phantom's inner feature, axis-aligned (left: the cut plane runs
 // through the feature, whose upper half goes with the flap) and aligned with
 // the feature (right: the feature stays whole in the opening, and the flap

@@ -1,4 +1,4 @@
-// Bad feature masks (issues 5 and 8): a mask on another grid (other
+// Bad feature masks: a mask on another grid (other
 // dimensions, a shifted origin, other spacing), of another type (float
 // labels, two components, no scalars), with no voxel of the label, and no
 // mask at all. Each gives the mapper and vtkPeelDeformFilter an error that

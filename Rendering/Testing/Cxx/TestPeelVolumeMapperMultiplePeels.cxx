@@ -1,4 +1,4 @@
-// Several peels at once (vtkPeelVolumeMapper::AddPeel; DESIGN.md §3.5):
+// Several peels at once (vtkPeelVolumeMapper::AddPeel; docs/DESIGN.md §3.5):
 //  - the baseline (up close): two overlapping explore peels on the phantom,
 //    the second (B) placed on the floor of the first's (A) opening and added
 //    after it, so that it opens that floor in turn: the later peel samples

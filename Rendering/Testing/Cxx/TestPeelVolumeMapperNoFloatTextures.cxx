@@ -1,4 +1,4 @@
-// An OpenGL without float 3D textures (issue 8): the mapper cannot create
+// An OpenGL without float 3D textures: the mapper cannot create
 // its template texture. Played here by an object-factory override of
 // vtkPeelTextures whose texture creation fails, as such a driver's would
 // (llvmpipe has them, so the failure cannot be had for real on this

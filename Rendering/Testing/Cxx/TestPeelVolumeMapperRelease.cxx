@@ -1,4 +1,4 @@
-// Graphics resources (issue 8): ReleaseGraphicsResources frees the peel's
+// Graphics resources: ReleaseGraphicsResources frees the peel's
 // textures with the ray caster's, and the next frame builds everything
 // again and draws the same image, the flap standing outside the volume's
 // box included; so does a window that is closed and opened again, and a

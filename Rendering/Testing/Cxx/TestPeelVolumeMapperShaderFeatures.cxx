@@ -1,4 +1,4 @@
-// A scene pays only for what it uses (DESIGN.md §4): the generated fragment
+// A scene pays only for what it uses (docs/DESIGN.md §4.1): the generated fragment
 // shader of each scene, reduced to the text its preprocessor keeps, holds
 // the code of the features in use and none of the others:
 //  - no peel: no peel code at all (the stock shader, see also

@@ -1,4 +1,4 @@
-"""A long animation keeps memory flat (issue 8): 1,000 frames of a peel
+"""A long animation keeps memory flat: 1,000 frames of a peel
 opening and closing while the camera orbits (so the view-dependent peel is
 re-oriented and its template regenerated and uploaded every frame). The
 resident set size after the first 200 frames (textures, shaders and
