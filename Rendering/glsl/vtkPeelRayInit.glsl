@@ -35,10 +35,11 @@
       // region renders as without the peel: when the ray meets a template
       // box a step or more before the volume (volumeSpan.x > 0), on the
       // lattice that starts at the volume's entry; otherwise from the
-      // rasterised start, as the stock ray does. (Measured: the stock image
-      // up to one 8-bit level in all but 0.01% of the pixels in
-      // TestPeelVolumeMapperStock; taking the volume's entry for
-      // volumeSpan.x in (-1, 0) too made it worse, 0.2% up to 10 levels.)
+      // rasterised start, as the stock ray does. Where the volume's entry
+      // lies less than a step before the start (volumeSpan.x in (-1, 0)),
+      // the rasterised start is kept too: re-anchoring on the entry there
+      // moves samples further from the stock ray's (docs/ACCURACY.md,
+      // "Sample lattice").
       float lattice = (hitsVolume && volumeSpan.x > 0.0) ? fract(volumeSpan.x) : 0.0;
       float jump = lattice + max(floor(first - lattice), 0.0);
       g_dataPos += jump * g_dirStep;

@@ -58,8 +58,9 @@ int peelRegion(int k, vec3 u, vec3 s)
 
 // How the shader is written for speed. Rasterisers that run SIMD lanes
 // under masks (llvmpipe) execute the code behind a branch whether or not a
-// lane takes it, and (measured) a texture fetch behind a branch or inside an
-// inner loop slows the whole ray loop down even where it never runs. So the
+// lane takes it, and a texture fetch behind a branch or inside an inner
+// loop slows the whole ray loop down even where it never runs
+// (docs/PERFORMANCE.md, "What llvmpipe charges for"). So the
 // ray loop holds one template evaluation and one volume fetch, in
 // straight-line code with positions chosen by selects; the loops over the
 // stages hold only arithmetic. Samples that need more evaluations (a point

@@ -13,8 +13,8 @@
 //
 // The phantom uses SmoothWidth 3: with the default 1.5 its voxel gradient
 // itself (central differences of the trilinear interpolant) deviates from
-// the analytic normal by up to 7 degrees at 96^3 (measured), which no pick
-// could undo.
+// the analytic normal by more than any pick could undo (docs/ACCURACY.md,
+// "Image-test bounds").
 #include "PeelEventReplay.h"
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"

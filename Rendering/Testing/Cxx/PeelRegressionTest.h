@@ -2,10 +2,9 @@
 // baseline (vtkTesting, thresholded error 0.05), and a pixel check on top.
 //
 // vtkTesting's image difference forgives every pixel that some neighbour's
-// value comes close to, and per-pixel differences below its threshold: the
-// switch from the binary region mask to smooth regions (RMSE 1.4 to 3.8
-// against the old baselines, 2.3% to 4.7% of the pixels off by up to 149)
-// scored an error of exactly 0. The pixel check therefore also bounds the
+// value comes close to, and per-pixel differences below its threshold, so
+// it can score 0 for a real change of the cut surfaces (docs/ACCURACY.md,
+// "Image-test bounds"). The pixel check therefore also bounds the
 // RMSE (8-bit units, all RGB channels) and the fraction of pixels that
 // differ at all. The same Mesa renders the same image, so the bounds only
 // leave room for rounding.

@@ -3,8 +3,8 @@
 // vtkPeelFeaturePlacement from a left-front view and aligned with the
 // region, which is drawn opaque green. Checked by the baseline image
 // (PeelRegressionTest.h's bounds) and by the region's visibility measured as
-// in PeelVisibility.h: at least 99% of its footprint shows (measured: 100%
-// of 2921 pixels; without the peel none).
+// in PeelVisibility.h: at least 99% of its footprint shows (docs/ACCURACY.md
+// has the measured share).
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelVisibility.h"

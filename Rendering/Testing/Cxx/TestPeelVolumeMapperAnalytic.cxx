@@ -47,9 +47,10 @@ int TestPeelVolumeMapperAnalytic(int, char*[])
   d = peeltest::Compare(analytic, templated);
   std::cout << "binary template 64^3 vs analytic at 110 degrees: RMSE " << d.RMSE << ", max "
             << d.Max << ", block RMSE " << d.BlockRMSE << "\n";
-  // Measured on llvmpipe: RMSE 2.89, block RMSE 0.60 (the differences sit on
-  // the cut surfaces, where the template's regions step at its texels); the
-  // bounds add 25%. An open peel is far from a closed one (RMSE > 10).
+  // The differences sit on the cut surfaces, where the template's regions
+  // step at its texels; the bounds are the measured values plus 25%
+  // (docs/ACCURACY.md, "Image-test bounds"). An open peel is far from a
+  // closed one (RMSE > 10).
   Check(
     d.Valid && d.RMSE < 3.55 && d.BlockRMSE < 0.74, "the template agrees with the analytic peel");
 
@@ -69,7 +70,7 @@ int TestPeelVolumeMapperAnalytic(int, char*[])
     std::cout << "smooth template " << resolution << "^3 vs analytic at 110 degrees: RMSE "
               << s.RMSE << ", max " << s.Max << ", differing pixels " << 100.0 * s.DiffFraction
               << "%\n";
-    // Measured on llvmpipe: max 1, at most 0.01% of the pixels.
+    // Rounding only (docs/ACCURACY.md, "Image-test bounds").
     Check(s.Valid && s.Max <= 2 && s.DiffFraction < 0.001,
       "smooth regions: the analytic image at template resolution " + std::to_string(resolution));
   }

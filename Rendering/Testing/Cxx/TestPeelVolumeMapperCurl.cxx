@@ -54,8 +54,8 @@ int TestPeelVolumeMapperCurl(int argc, char* argv[])
   reference.Deform->SetPeel(peel);
   vtkVolume* stockVolume = reference.Volume;
   auto render = [&](vtkVolume* v) { return peeltest::GrabAlone(renderer, window, v); };
-  // Measured on llvmpipe at 60, 120, 170 degrees: RMSE 7.4 to 8.5, block
-  // RMSE 3.7 to 4.4 (the CPU rigid peel against the GPU curl: 8.1).
+  // The largest values measured at 60, 120, 170 degrees plus 20%; the CPU
+  // rigid peel against the GPU curl exceeds them (docs/SEVERAL_PEELS.md).
   const double RMSEBound = 10.2;
   const double BlockRMSEBound = 5.3;
   int failures = 0;

@@ -6,9 +6,10 @@
 // cut on its grid and the ray caster interpolates across it (a one-voxel ramp
 // from tissue to empty whose intermediate values take other tissues' colours).
 // The CPU output is therefore computed on a twice finer grid (Subdivision 2).
-// Measured on llvmpipe at 256x256: RMSE 8.0 to 8.9, block RMSE (8x8 means)
-// 4.2 to 4.5. The bounds are the largest measured values plus 20%; a
-// negative control (the CPU peel 30 degrees off) must exceed them.
+// The bounds on the RMSE and the block RMSE (of 8x8 means) are the largest
+// values measured on llvmpipe plus 20% (docs/ACCURACY.md, "Image-test
+// bounds"); a negative control (the CPU peel 30 degrees off) must exceed
+// them.
 #include "PeelTestScene.h"
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"

@@ -114,9 +114,9 @@ void Angles(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
       else
       {
         // At 1e-3 degrees the ray box has grown with the flap's motion, so
-        // rays entering through a grown face sample at other depths
-        // (measured: max 16, 2.2% of the pixels, smooth and analytic alike;
-        // max 5 at 1/8 voxel steps: sampling phase, not the peel).
+        // rays entering through a grown face sample at other depths: a
+        // sampling phase, not the peel (it shrinks with the step;
+        // docs/ACCURACY.md, "Image-test bounds").
         Check(smooth.Max <= 24 && smooth.DiffFraction < 0.03 && analytic.Max <= 24 &&
             analytic.DiffFraction < 0.03,
           what + ": smooth and analytic close to the stock image");
@@ -224,7 +224,7 @@ void HalfExtents(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
       // The template's texture coordinate (u + 1) / 2 holds u to about 6e-8
       // in float: with a box 1e6 times the volume that is a few voxels, so
       // the template path's cut and hinge move by up to that much there
-      // (measured at 1e6: RMSE 15.0, block RMSE 7.9; the bound is +20%).
+      // (the bound: the value measured at 1e6 plus 20%, docs/ACCURACY.md).
       const double scale = factor >= 1e5 ? 1.9 : 1.0;
       Check(d.Valid && d.RMSE <= scale * peeltest::ReferenceRMSEBound &&
           d.BlockRMSE <= scale * peeltest::ReferenceBlockRMSEBound,
@@ -429,8 +429,8 @@ void Views(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
     // Right next to the cut surfaces their known GPU/CPU difference (the CPU
     // output interpolates across each cut, a ramp through other tissues'
     // colours, see TestPeelVolumeMapperDeformReference) fills the view: the
-    // bound there is the measured close-up value plus 20% (RMSE 19.7, block
-    // RMSE 12.0 above the surface).
+    // bound there is the measured close-up value plus 20% (docs/ACCURACY.md,
+    // "Image-test bounds").
     const double scale = where == 0 ? 1.0 : 2.7;
     Check(r.Valid && r.RMSE <= scale * peeltest::ReferenceRMSEBound &&
         r.BlockRMSE <= scale * peeltest::ReferenceBlockRMSEBound,

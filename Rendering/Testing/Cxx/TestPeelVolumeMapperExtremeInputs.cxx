@@ -187,7 +187,7 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     Check(std::isfinite(range[0]) && std::isfinite(range[1]), "float with NaN: a finite range");
     // NaN voxels read through the template (and its gradients) are not
     // bit-identical to the stock fetches: a few pixels near them differ
-    // (measured at angle 0: max 29, 0.16% of the pixels), none is NaN.
+    // (docs/ACCURACY.md), none is NaN.
     Measure(rig, "float with NaN voxels", 90.0, 1.0, true, false);
   }
 
@@ -262,7 +262,7 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     // checks; the CPU bound is the measured value plus 20%.
     // The CPU reference is not comparable either: its output grid (5 units)
     // makes the stock ray caster interpolate across every cut over half the
-    // volume (measured RMSE 42). Reported only.
+    // volume (docs/ACCURACY.md). Reported only.
     Measure(rig, "2 x 2 x 2 voxels", 90.0, 0.0, true, false);
   }
 

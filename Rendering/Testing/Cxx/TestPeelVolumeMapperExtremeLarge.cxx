@@ -55,7 +55,7 @@ int TestPeelVolumeMapperExtremeLarge(int, char*[])
     std::cout << "512^3 volume: phantom " << make << " s, first stock render " << stockTime
               << " s, first peel render " << peelTime << " s; angle 0 vs stock "
               << peeltest::Describe(d) << "; angle 90 vs stock " << peeltest::Describe(o) << "\n";
-    // Measured: max 15 in 0.46% of the pixels, block RMSE 0.05.
+    // Rounding in a few pixels (docs/ACCURACY.md, "Image-test bounds").
     Check(d.Valid && d.DiffFraction < 0.01 && d.BlockRMSE < 0.2,
       "512^3, angle 0: the stock image up to rounding");
     Check(o.DiffFraction > 0.02, "512^3, angle 90: the peel shows");

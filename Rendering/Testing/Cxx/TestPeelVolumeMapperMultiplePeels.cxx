@@ -126,11 +126,10 @@ int TestPeelVolumeMapperMultiplePeels(int argc, char* argv[])
   };
   const double RMSEBound = 10.7;
   const double BlockRMSEBound = 5.4;
-  // Measured on llvmpipe: RMSE 29.4 where B changes the image (606 pixels,
-  // mostly B's cut surfaces: the CPU's grid ramps across them) and 61.2
-  // without B; 36.2 where the order changes it (234 pixels) and 50.7 in the
-  // other order; four peels RMSE 11.0, block RMSE 6.0, and 9.2 without C
-  // and D. Bounds: those plus 20%.
+  // Where B changes the image the differences are mostly B's cut surfaces
+  // (the CPU's grid ramps across them). Bounds: the values measured on
+  // llvmpipe plus 20%; each negative control exceeds its bound
+  // (docs/SEVERAL_PEELS.md, "Tests").
   const double MaskedRMSEBound = 35.3;
   const double OrderRMSEBound = 43.4;
   const double FourRMSEBound = 13.2;

@@ -82,7 +82,7 @@ int TestPeelVolumeMapperStock(int, char*[])
   std::cout << "angle 0: RMSE " << d.RMSE << ", max " << d.Max << ", differing pixels "
             << 100.0 * d.DiffFraction << "%\n";
   Check(stock.Recorder.Source != peeled.Recorder.Source, "peel on: a peel shader");
-  // Measured on llvmpipe: max 1, 0.012% of the pixels differ.
+  // Rounding only (docs/ACCURACY.md, "Image-test bounds").
   Check(d.Valid && d.Max <= 1 && d.DiffFraction < 0.001, "angle 0: the stock image up to rounding");
 
   // The camera inside the volume and the template box (the near plane cuts

@@ -3,8 +3,8 @@ opening and closing while the camera orbits (so the view-dependent peel is
 re-oriented and its template regenerated and uploaded every frame). The
 resident set size after the first 200 frames (textures, shaders and
 Mesa's caches in place) and after all 1,000 must agree within 8 MiB
-(measured: 0.0 MiB): a leak of one template (64^3 RGBA32F, 4 MiB) every
-400 frames would exceed it."""
+(docs/ACCURACY.md has the measured growth): a leak of one template (64^3
+RGBA32F, 4 MiB) every 400 frames would exceed it."""
 
 import math
 import os
