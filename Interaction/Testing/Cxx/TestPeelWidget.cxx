@@ -1,4 +1,4 @@
-// Interaction replays for vtkPeelWidget (issue: interactive peeling). Event
+// Interaction replays for vtkPeelWidget. Event
 // streams are replayed through vtkInteractorEventRecorder:
 //  1. a click on the phantom places the peel on the analytic outer surface
 //     (within one voxel) with the analytic outward normal (within 5 degrees);
@@ -13,8 +13,8 @@
 //
 // The phantom uses SmoothWidth 3: with the default 1.5 its voxel gradient
 // itself (central differences of the trilinear interpolant) deviates from
-// the analytic normal by up to 7 degrees at 96^3 (measured), which no pick
-// could undo.
+// the analytic normal by more than any pick could undo (docs/ACCURACY.md,
+// "Image-test bounds").
 #include "PeelEventReplay.h"
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"

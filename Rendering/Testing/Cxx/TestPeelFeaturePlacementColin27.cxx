@@ -1,10 +1,10 @@
-// An automatic peel on real data (issue 5): Colin27 (Debian's mricron-data
+// An automatic peel on real data: Colin27 (Debian's mricron-data
 // ch2.nii.gz) with the AAL atlas's left precentral gyrus, placed by
 // vtkPeelFeaturePlacement from a left-front view and aligned with the
 // region, which is drawn opaque green. Checked by the baseline image
 // (PeelRegressionTest.h's bounds) and by the region's visibility measured as
-// in PeelVisibility.h: at least 99% of its footprint shows (measured: 100%
-// of 2921 pixels; without the peel none).
+// in PeelVisibility.h: at least 99% of its footprint shows (docs/ACCURACY.md
+// has the measured share).
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelVisibility.h"

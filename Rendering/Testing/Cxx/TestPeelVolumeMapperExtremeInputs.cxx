@@ -1,4 +1,4 @@
-// Extreme inputs for the peel (issue 6, DESIGN.md section 5): anisotropic
+// Extreme inputs for the peel (docs/DESIGN.md §5): anisotropic
 // spacing (0.1 x 1 x 5), a volume one voxel thick (1 x 32 x 32: a 2D image,
 // refused with a message), a volume of
 // 2 x 2 x 2 voxels, scalar types (unsigned char, CT-like short with negative
@@ -187,7 +187,7 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     Check(std::isfinite(range[0]) && std::isfinite(range[1]), "float with NaN: a finite range");
     // NaN voxels read through the template (and its gradients) are not
     // bit-identical to the stock fetches: a few pixels near them differ
-    // (measured at angle 0: max 29, 0.16% of the pixels), none is NaN.
+    // (docs/ACCURACY.md), none is NaN.
     Measure(rig, "float with NaN voxels", 90.0, 1.0, true, false);
   }
 
@@ -257,12 +257,12 @@ int TestPeelVolumeMapperExtremeInputs(int, char*[])
     rig.Renderer->ResetCamera();
     // Material touches every face: where the template makes the gradient
     // use the full rule, neighbours outside the volume read as empty (as
-    // DESIGN.md section 3.3 says), where the stock ray caster clamps to the
+    // docs/DESIGN.md §3.3.1 says), where the stock ray caster clamps to the
     // edge, so shading differs from stock even at angle 0. No strict image
     // checks; the CPU bound is the measured value plus 20%.
     // The CPU reference is not comparable either: its output grid (5 units)
     // makes the stock ray caster interpolate across every cut over half the
-    // volume (measured RMSE 42). Reported only.
+    // volume (docs/ACCURACY.md). Reported only.
     Measure(rig, "2 x 2 x 2 voxels", 90.0, 0.0, true, false);
   }
 

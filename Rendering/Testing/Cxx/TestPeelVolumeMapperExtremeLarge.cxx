@@ -1,4 +1,4 @@
-// The large extreme cases (issue 6), in their own test so that CI can label
+// The large extreme cases, in their own test so that CI can label
 // or skip them: a 512^3 volume (128 MiB of unsigned char) rendered a few
 // times in a 64x64 window, and a 512^3 template (2 GiB of RGBA32F, more than
 // llvmpipe and many GPUs take in one 3D texture). Each prints one line with
@@ -55,7 +55,7 @@ int TestPeelVolumeMapperExtremeLarge(int, char*[])
     std::cout << "512^3 volume: phantom " << make << " s, first stock render " << stockTime
               << " s, first peel render " << peelTime << " s; angle 0 vs stock "
               << peeltest::Describe(d) << "; angle 90 vs stock " << peeltest::Describe(o) << "\n";
-    // Measured: max 15 in 0.46% of the pixels, block RMSE 0.05.
+    // Rounding in a few pixels (docs/ACCURACY.md, "Image-test bounds").
     Check(d.Valid && d.DiffFraction < 0.01 && d.BlockRMSE < 0.2,
       "512^3, angle 0: the stock image up to rounding");
     Check(o.DiffFraction > 0.02, "512^3, angle 90: the peel shows");
