@@ -1,7 +1,7 @@
 /**
  * @file vtkPeelCameraMath.h
  * @brief VTK-free math that turns a camera into the vectors a peel is
- * oriented by (docs/DESIGN.md, orientation), in the volume's data space.
+ * oriented by (docs/DESIGN.md §3.4), in the volume's data space.
  *
  * A view-dependent peel needs the unit view vector at its surface point
  * (from the point toward the eye); a screen-aligned one also needs the

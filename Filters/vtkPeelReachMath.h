@@ -1,7 +1,7 @@
 /**
  * @file vtkPeelReachMath.h
- * @brief VTK-free math of the gradient rule's reach (docs/DESIGN.md, the
- * gradient rule): how far a sample's central differences can carry it
+ * @brief VTK-free math of the gradient rule's reach (docs/DESIGN.md
+ * §4.4): how far a sample's central differences can carry it
  * through the peels, and the matrices that take a gradient through a peel.
  *
  * The GPU's fast gradient (the stock central differences, transformed by

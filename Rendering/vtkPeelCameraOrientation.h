@@ -3,13 +3,12 @@
  * @brief   orients peels for a renderer's camera
  *
  * vtkPeelCameraOrientation turns a renderer's active camera and a prop's
- * matrix into the vectors a vtkPeel is oriented by (docs/DESIGN.md,
- * orientation): the unit view vector at the peel's surface point and the
- * camera's right vector, both in the volume's data space, then updates the
- * peel's template matrix with them. vtkPeelVolumeMapper orients its peels
- * this way at every render, and vtkPeelRepresentation and vtkPeelPicker do
- * the same where geometry or a pick must follow the peel in the same frame.
- * Fixed peels keep their matrix. The math is in vtkPeelCameraMath.h.
+ * matrix into the vectors a vtkPeel is oriented by (docs/DESIGN.md §3.4): the unit view vector at
+ * the peel's surface point and the camera's right vector, both in the volume's data space, then
+ * updates the peel's template matrix with them. vtkPeelVolumeMapper orients its peels this way at
+ * every render, and vtkPeelRepresentation does the same where its outline must follow the peel
+ * in the same frame. Fixed peels keep their matrix. The math is in
+ * vtkPeelCameraMath.h.
  *
  * @sa
  * vtkPeel vtkPeelVolumeMapper vtkPeelRepresentation

@@ -7,7 +7,7 @@
  * lifted like a flap of skin that stays visible next to the opening and, in
  * the peel's ViewDependent mode, always bends away from the viewer.
  *
- * It injects the template-aware sampling function of DESIGN.md §3.3 into
+ * It injects the template-aware sampling function of docs/DESIGN.md §3.3 into
  * VTK's ray caster through the volume's shader property: every volume fetch,
  * including the central differences of the gradient, goes through the peel
  * template, so cut surfaces are shaded by their own normals. Rays run through
@@ -132,8 +132,8 @@ public:
    * position (u, u + D) instead of the nearest grid point, so that cut
    * surfaces fall between template texels and show no staircase. For a
    * rigid peel the interpolated displacement is exact, so the image is the
-   * analytic mode's at any template resolution, at about the binary mask's
-   * cost (docs/ACCURACY.md). Default on; off gives the thesis's binary
+   * analytic mode's at any template resolution, for no more than the binary
+   * mask costs (docs/ACCURACY.md, docs/PERFORMANCE.md). Default on; off gives the thesis's binary
    * mask, for comparison. Changing it rebuilds the shader once.
    */
   vtkSetMacro(SmoothRegions, bool);
@@ -151,7 +151,7 @@ public:
   /**
    * How the peel meets the feature of interest. Axis (the default): the
    * template's regions alone decide. Feature: the peel is aligned with the
-   * feature mask's feature (thesis Eq. 3.5, DESIGN.md §3.3): samples inside
+   * feature mask's feature (thesis Eq. 3.5, docs/DESIGN.md §3.3.5): samples inside
    * the feature are never displaced, and displaced samples whose source lies
    * in it are empty, so the cut follows the feature's surface (between
    * voxels: see vtkPeelFeatureField). Needs a usable feature mask; without
