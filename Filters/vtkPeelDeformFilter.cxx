@@ -84,16 +84,18 @@ struct OutputWorker
 
 //------------------------------------------------------------------------------
 vtkPeelDeformFilter::vtkPeelDeformFilter()
-  : Peels(vtkPeelStack::New())
+  : Peels(nullptr)
   , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , Subdivision(1)
   , SmoothRegions(true)
   , MaximumNumberOfPoints(vtkIdType(1) << 28)
-  , Alignment(Axis)
+  , Alignment(vtkPeelFeatureField::Axis)
   , FeatureField(vtkPeelFeatureField::New())
   , ViewVector{ 0.0, 0.0, 0.0 }
 {
+  vtkNew<vtkPeelStack> peels;
+  vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, peels);
   // Port 1: the optional feature mask (label image).
   this->SetNumberOfInputPorts(2);
 }
@@ -112,20 +114,27 @@ int vtkPeelDeformFilter::FillInputPortInformation(int port, vtkInformation* info
 //------------------------------------------------------------------------------
 vtkPeelDeformFilter::~vtkPeelDeformFilter()
 {
-  this->Peels->Delete();
+  vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   this->SetScalarOpacity(nullptr);
   this->FeatureField->Delete();
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelDeformFilter::SetPeel(vtkPeel* peel)
+void vtkPeelDeformFilter::SetPeels(vtkPeelStack* peels)
 {
-  const vtkMTimeType before = this->Peels->vtkObject::GetMTime();
-  this->Peels->SetPeel(peel);
-  if (this->Peels->vtkObject::GetMTime() != before)
+  // The stack's membership events modify the filter (Hold); its peels'
+  // changes reach the filter through GetMTime.
+  if (vtkPeelStack::Hold(
+        this, this->Peels, this->PeelsObserver, peels ? peels : vtkNew<vtkPeelStack>().Get()))
   {
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetPeel(vtkPeel* peel)
+{
+  this->Peels->SetPeel(peel);
 }
 
 //------------------------------------------------------------------------------
@@ -137,44 +146,25 @@ vtkPeel* vtkPeelDeformFilter::GetPeel(int i)
 //------------------------------------------------------------------------------
 bool vtkPeelDeformFilter::AddPeel(vtkPeel* peel)
 {
-  const bool added = this->Peels->AddPeel(peel);
-  if (added)
-  {
-    this->Modified();
-  }
-  return added;
+  return this->Peels->AddPeel(peel);
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelDeformFilter::RemovePeel(vtkPeel* peel)
 {
-  if (this->Peels->IndexOf(peel) >= 0)
-  {
-    this->Peels->RemovePeel(peel);
-    this->Modified();
-  }
+  this->Peels->RemovePeel(peel);
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelDeformFilter::RemoveAllPeels()
 {
-  if (this->Peels->GetNumberOfPeels() > 0)
-  {
-    this->Peels->RemoveAllPeels();
-    this->Modified();
-  }
+  this->Peels->RemoveAllPeels();
 }
 
 //------------------------------------------------------------------------------
 int vtkPeelDeformFilter::GetNumberOfPeels()
 {
   return this->Peels->GetNumberOfPeels();
-}
-
-//------------------------------------------------------------------------------
-const char* vtkPeelDeformFilter::GetAlignmentAsString()
-{
-  return this->Alignment == Feature ? "Feature" : "Axis";
 }
 
 //------------------------------------------------------------------------------
@@ -218,7 +208,7 @@ vtkMTimeType vtkPeelDeformFilter::GetMTime()
   {
     t = std::max(t, this->ScalarOpacity->GetMTime());
   }
-  if (this->Alignment == Feature)
+  if (this->Alignment == vtkPeelFeatureField::Feature)
   {
     t = std::max(t, this->FeatureField->GetMTime());
   }
@@ -403,65 +393,17 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
     return 1;
   }
-  // The piece reads the input at its own points and, inside each template
-  // box, at their sources M R^-1 M^-1 p; the peels apply one after the
-  // other, so from the top: what peel k reads is what the peels below it
-  // must show. The bounds of all of it, grown by the interpolation's voxel,
-  // are all the piece needs (the pre-image of the piece). Peels without a
-  // usable matrix are left out, as RequestData leaves them out.
-  double need[6];
+  // The piece reads the input at its own points and, through the peels, at
+  // their sources (the pre-image of the piece, vtkPeelStack::GetSourceBounds).
+  // Grown by the interpolation's voxel, that is all the piece needs.
+  double pieceBounds[6], need[6];
   for (int axis = 0; axis < 3; ++axis)
   {
     const double step = spacing[axis] / this->Subdivision;
-    need[2 * axis] = origin[axis] + piece[2 * axis] * step;
-    need[2 * axis + 1] = origin[axis] + piece[2 * axis + 1] * step;
+    pieceBounds[2 * axis] = origin[axis] + piece[2 * axis] * step;
+    pieceBounds[2 * axis + 1] = origin[axis] + piece[2 * axis + 1] * step;
   }
-  for (int i = count - 1; i >= 0; --i)
-  {
-    vtkPeel* peel = this->Peels->GetPeel(i);
-    const glm::dmat4 m = ToGlm(peel->GetTemplateMatrix());
-    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
-    {
-      continue;
-    }
-    double box[6];
-    peel->GetTemplateBounds(box);
-    bool overlaps = true;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      box[2 * axis] = std::max(box[2 * axis], need[2 * axis]);
-      box[2 * axis + 1] = std::min(box[2 * axis + 1], need[2 * axis + 1]);
-      overlaps = overlaps && box[2 * axis] <= box[2 * axis + 1];
-    }
-    if (!overlaps)
-    {
-      continue;
-    }
-    if (!peel->IsRigid())
-    {
-      // A curling flap's sources lie in its box: all of the box.
-      peel->GetTemplateBounds(box);
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        need[2 * axis] = std::min(need[2 * axis], box[2 * axis]);
-        need[2 * axis + 1] = std::max(need[2 * axis + 1], box[2 * axis + 1]);
-      }
-      continue;
-    }
-    const glm::dmat4 toSource = glm::inverse(
-      vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle())));
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const glm::dvec4 p(
-        box[(corner & 1) ? 1 : 0], box[(corner & 2) ? 3 : 2], box[(corner & 4) ? 5 : 4], 1.0);
-      const glm::dvec4 q = toSource * p;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        need[2 * axis] = std::min(need[2 * axis], q[axis]);
-        need[2 * axis + 1] = std::max(need[2 * axis + 1], q[axis]);
-      }
-    }
-  }
+  this->Peels->GetSourceBounds(pieceBounds, need);
   int extent[6];
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -519,7 +461,7 @@ int vtkPeelDeformFilter::RequestData(
   {
     this->FeatureField->SetMask(connected); // the pipeline's mask wins
   }
-  if (this->Alignment == Feature)
+  if (this->Alignment == vtkPeelFeatureField::Feature)
   {
     // Against the whole input's grid: a streamed piece is part of it.
     vtkNew<vtkImageData> grid;
@@ -583,7 +525,7 @@ int vtkPeelDeformFilter::RequestData(
   worker.SmoothRegions = this->SmoothRegions;
   worker.Out = values->GetPointer(0);
   std::copy(extent, extent + 6, worker.Extent);
-  worker.Feature = this->Alignment == Feature ? &feature : nullptr;
+  worker.Feature = this->Alignment == vtkPeelFeatureField::Feature ? &feature : nullptr;
   std::vector<std::string> problems;
   worker.Stages = this->Peels->GetStages(&problems);
   for (const std::string& problem : problems)

@@ -33,9 +33,9 @@
 
 #include "PeelAwayFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkPeelFeatureField.h" // For vtkPeelFeatureField::AlignmentModes
 
 class vtkPeel;
-class vtkPeelFeatureField;
 class vtkPeelStack;
 class vtkPiecewiseFunction;
 
@@ -50,10 +50,22 @@ public:
   /**
    * The peels to apply, in order: each applies to the volume as the peels
    * added before it left it (vtkPeelStack), as vtkPeelVolumeMapper applies
-   * them. SetPeel makes a peel the only one (null: none); GetPeel() is the
-   * first. AddPeel refuses a null peel, one already applied and more than
-   * vtkPeelStack::GetMaximumNumberOfPeels(), with an error. Without a peel
-   * the input is passed through unchanged (resampled to float).
+   * them. Without a peel the input is passed through unchanged (resampled
+   * to float). The filter has a stack of its own; SetPeels shares another
+   * one (with a vtkPeelVolumeMapper, a vtkPeelRepresentation; null gives the
+   * filter a new empty stack), and GetPeels is never null. The filter's
+   * modification time follows the stack's.
+   */
+  void SetPeels(vtkPeelStack* peels);
+  vtkPeelStack* GetPeels() { return this->Peels; }
+  ///@}
+
+  ///@{
+  /**
+   * Conveniences that edit GetPeels() (see vtkPeelStack): SetPeel makes a
+   * peel the only one (null: none); GetPeel() is the first. AddPeel refuses
+   * a null peel, one already applied and more than
+   * vtkPeelStack::GetMaximumNumberOfPeels(), with an error.
    */
   void SetPeel(vtkPeel* peel);
   vtkPeel* GetPeel() { return this->GetPeel(0); }
@@ -62,7 +74,6 @@ public:
   void RemovePeel(vtkPeel* peel);
   void RemoveAllPeels();
   int GetNumberOfPeels();
-  vtkPeelStack* GetPeels() { return this->Peels; }
   ///@}
 
   ///@{
@@ -131,15 +142,10 @@ public:
   vtkGetVector3Macro(ViewVector, double);
   ///@}
 
-  enum AlignmentModes
-  {
-    Axis = 0,
-    Feature = 1
-  };
-
   ///@{
   /**
-   * How the peel meets the feature of interest. Axis (the default): the
+   * How the peel meets the feature of interest
+   * (vtkPeelFeatureField::AlignmentModes). Axis (the default): the
    * template's regions alone decide. Feature: the peel is aligned with the
    * feature (thesis Eq. 3.5, as vtkPeelVolumeMapper's): points inside the
    * feature are never displaced, and displaced points whose source lies in
@@ -147,11 +153,14 @@ public:
    * feature mask; otherwise RequestData fails with an error that names the
    * problem.
    */
-  vtkSetClampMacro(Alignment, int, Axis, Feature);
+  vtkSetClampMacro(Alignment, int, vtkPeelFeatureField::Axis, vtkPeelFeatureField::Feature);
   vtkGetMacro(Alignment, int);
-  void SetAlignmentToAxis() { this->SetAlignment(Axis); }
-  void SetAlignmentToFeature() { this->SetAlignment(Feature); }
-  const char* GetAlignmentAsString();
+  void SetAlignmentToAxis() { this->SetAlignment(vtkPeelFeatureField::Axis); }
+  void SetAlignmentToFeature() { this->SetAlignment(vtkPeelFeatureField::Feature); }
+  const char* GetAlignmentAsString()
+  {
+    return vtkPeelFeatureField::GetAlignmentAsString(this->Alignment);
+  }
   ///@}
 
   ///@{
@@ -203,6 +212,8 @@ protected:
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;
   void operator=(const vtkPeelDeformFilter&) = delete;
+
+  unsigned long PeelsObserver = 0;
 };
 
 #endif

@@ -26,6 +26,10 @@
  * grid (same dimensions, origin, spacing and direction); Check() says what
  * is wrong otherwise.
  *
+ * The feature API of the classes that use it is named after it: their
+ * SetFeatureMask / SetFeatureLabel set this class's Mask and Label, and
+ * their Alignment takes this class's AlignmentModes.
+ *
  * @sa
  * vtkPeelVolumeMapper vtkPeelDeformFilter vtkPeelFeaturePlacement
  */
@@ -47,6 +51,25 @@ public:
   static vtkPeelFeatureField* New();
   vtkTypeMacro(vtkPeelFeatureField, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * How a peel meets the feature (vtkPeelVolumeMapper::SetAlignment,
+   * vtkPeelDeformFilter::SetAlignment). Axis: the template's regions alone
+   * decide. Feature: the peel is aligned with the feature (thesis Eq. 3.5):
+   * samples inside it are never displaced, and displaced samples whose
+   * source lies in it are empty.
+   */
+  enum AlignmentModes
+  {
+    Axis = 0,
+    Feature = 1
+  };
+
+  /// "Axis" or "Feature" (anything but Feature reads as Axis).
+  static const char* GetAlignmentAsString(int alignment)
+  {
+    return alignment == Feature ? "Feature" : "Axis";
+  }
 
   /// Distances are clamped at this many voxels.
   static constexpr int MaximumDistance = 6;

@@ -1,10 +1,12 @@
 #include "vtkPeelStack.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPointData.h"
 
@@ -38,7 +40,7 @@ bool vtkPeelStack::AddPeel(vtkPeel* peel)
     return false;
   }
   this->Peels.emplace_back(peel);
-  this->Modified();
+  this->MembershipChanged();
   return true;
 }
 
@@ -49,7 +51,7 @@ void vtkPeelStack::RemovePeel(vtkPeel* peel)
   if (i >= 0)
   {
     this->Peels.erase(this->Peels.begin() + i);
-    this->Modified();
+    this->MembershipChanged();
   }
 }
 
@@ -59,7 +61,7 @@ void vtkPeelStack::RemoveAllPeels()
   if (!this->Peels.empty())
   {
     this->Peels.clear();
-    this->Modified();
+    this->MembershipChanged();
   }
 }
 
@@ -75,7 +77,42 @@ void vtkPeelStack::SetPeel(vtkPeel* peel)
   {
     this->Peels.emplace_back(peel);
   }
+  this->MembershipChanged();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::MembershipChanged()
+{
+  this->MembershipTime.Modified();
   this->Modified();
+  this->InvokeEvent(MembershipChangedEvent);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelStack::Hold(
+  vtkObject* owner, vtkPeelStack*& held, unsigned long& observer, vtkPeelStack* stack)
+{
+  if (stack == held)
+  {
+    return false;
+  }
+  if (held)
+  {
+    held->RemoveObserver(observer);
+    held->UnRegister(owner);
+  }
+  held = stack;
+  observer = 0;
+  if (stack)
+  {
+    stack->Register(owner);
+    vtkNew<vtkCallbackCommand> onMembership;
+    onMembership->SetClientData(owner);
+    onMembership->SetCallback([](vtkObject*, unsigned long, void* who, void*)
+      { static_cast<vtkObject*>(who)->Modified(); });
+    observer = stack->AddObserver(MembershipChangedEvent, onMembership);
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -118,6 +155,58 @@ void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6
   {
     peel->GetPeeledBounds(below, bounds);
     std::copy(bounds, bounds + 6, below);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetSourceBounds(const double box[6], double need[6])
+{
+  std::copy(box, box + 6, need);
+  for (int i = this->GetNumberOfPeels() - 1; i >= 0; --i)
+  {
+    vtkPeel* peel = this->Peels[i];
+    const glm::dmat4 m = vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix());
+    if (!vtkPeelMath::IsUsableTemplateMatrix(m))
+    {
+      continue;
+    }
+    double inside[6];
+    peel->GetTemplateBounds(inside);
+    bool overlaps = true;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      inside[2 * axis] = std::max(inside[2 * axis], need[2 * axis]);
+      inside[2 * axis + 1] = std::min(inside[2 * axis + 1], need[2 * axis + 1]);
+      overlaps = overlaps && inside[2 * axis] <= inside[2 * axis + 1];
+    }
+    if (!overlaps)
+    {
+      continue;
+    }
+    if (!peel->IsRigid())
+    {
+      // A curling flap's sources lie in its box: all of the box.
+      peel->GetTemplateBounds(inside);
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        need[2 * axis] = std::min(need[2 * axis], inside[2 * axis]);
+        need[2 * axis + 1] = std::max(need[2 * axis + 1], inside[2 * axis + 1]);
+      }
+      continue;
+    }
+    const glm::dmat4 toSource = glm::inverse(
+      vtkPeelMath::FlapMotion(m, vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle())));
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec4 p(inside[(corner & 1) ? 1 : 0], inside[(corner & 2) ? 3 : 2],
+        inside[(corner & 4) ? 5 : 4], 1.0);
+      const glm::dvec4 q = toSource * p;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        need[2 * axis] = std::min(need[2 * axis], q[axis]);
+        need[2 * axis + 1] = std::max(need[2 * axis + 1], q[axis]);
+      }
+    }
   }
 }
 
@@ -172,6 +261,7 @@ void vtkPeelStack::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfPeels: " << this->GetNumberOfPeels() << "\n";
+  os << indent << "MembershipTime: " << this->GetMembershipTime() << "\n";
   for (int i = 0; i < this->GetNumberOfPeels(); ++i)
   {
     os << indent << "Peel " << i << ": " << this->Peels[i].Get() << "\n";

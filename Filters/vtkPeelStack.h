@@ -12,16 +12,24 @@
  *
  * A peel is held once (adding it again is an error) and at most
  * GetMaximumNumberOfPeels() peels are held. The stack's modification time
- * follows its peels' (placement, angle, template matrix).
+ * follows its peels' (placement, angle, template matrix). Its membership
+ * (which peels, in which order) has a time of its own and fires
+ * MembershipChangedEvent: vtkPeelVolumeMapper rebuilds its shader on it,
+ * and never when a peel is merely moved or animated.
+ *
+ * One stack can be shared: vtkPeelVolumeMapper::SetPeels,
+ * vtkPeelDeformFilter::SetPeels and vtkPeelRepresentation::SetPeels take
+ * it, so that the peels a widget adds are the ones rendered and resampled.
  *
  * @sa
- * vtkPeel vtkPeelVolumeMapper vtkPeelDeformFilter
+ * vtkPeel vtkPeelVolumeMapper vtkPeelDeformFilter vtkPeelRepresentation
  */
 
 #ifndef vtkPeelStack_h
 #define vtkPeelStack_h
 
 #include "PeelAwayFiltersModule.h" // For export macro
+#include "vtkCommand.h"            // For vtkCommand::UserEvent
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
@@ -40,6 +48,15 @@ public:
   static vtkPeelStack* New();
   vtkTypeMacro(vtkPeelStack, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Fired when a peel is added or removed (and only then; not when a peel
+   * is moved, turned or animated).
+   */
+  enum EventIds
+  {
+    MembershipChangedEvent = vtkCommand::UserEvent + 3101
+  };
 
   /// How many peels a stack holds at most (8).
   static int GetMaximumNumberOfPeels() { return 8; }
@@ -76,11 +93,27 @@ public:
   vtkMTimeType GetMTime() override;
 
   /**
+   * The time of the last change of membership (a peel added or removed),
+   * whatever the peels did since.
+   */
+  vtkMTimeType GetMembershipTime() { return this->MembershipTime.GetMTime(); }
+
+  /**
    * The bounds of everything the stack can show of a volume with the given
    * bounds: each peel's vtkPeel::GetPeeledBounds applied to what the peels
    * below it can show.
    */
   void GetPeeledBounds(const double volumeBounds[6], double bounds[6]);
+
+  /**
+   * The pre-image of a box: the bounds of every point the stack reads to
+   * fill it, the box itself and, inside each template box, the points'
+   * sources through the peels, from the top peel down (what peel k reads is
+   * what the peels below it must show). A curling peel's sources are its
+   * whole box. Peels without a usable matrix are left out, as GetStages
+   * leaves them out.
+   */
+  void GetSourceBounds(const double box[6], double bounds[6]);
 
 #ifndef __VTK_WRAP__
   /**
@@ -90,6 +123,15 @@ public:
    * out; problems, if given, gets one sentence for each.
    */
   std::vector<vtkPeelMath::PeelStage> GetStages(std::vector<std::string>* problems = nullptr);
+
+  /**
+   * For the stack's owners (vtkPeelVolumeMapper, vtkPeelDeformFilter):
+   * makes held hold stack (a reference; null releases it) and observe it,
+   * so that owner->Modified() is called on each MembershipChangedEvent;
+   * observer is the observer's tag. Returns whether held changed.
+   */
+  static bool Hold(
+    vtkObject* owner, vtkPeelStack*& held, unsigned long& observer, vtkPeelStack* stack);
 #endif
 
 protected:
@@ -100,7 +142,11 @@ private:
   vtkPeelStack(const vtkPeelStack&) = delete;
   void operator=(const vtkPeelStack&) = delete;
 
+  /// Records and announces a change of membership.
+  void MembershipChanged();
+
   std::vector<vtkSmartPointer<vtkPeel>> Peels;
+  vtkTimeStamp MembershipTime;
 };
 
 #endif

@@ -1,4 +1,6 @@
 vtk_module_add_module(PeelAway::Interaction
   CLASSES
     vtkPeelRepresentation
-    vtkPeelWidget)
+    vtkPeelWidget
+  SOURCES vtkPeelOutlineGeometry.cxx
+  PRIVATE_HEADERS vtkPeelOutlineGeometry.h)

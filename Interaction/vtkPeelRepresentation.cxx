@@ -1,12 +1,12 @@
 #include "vtkPeelRepresentation.h"
 
 #include "vtkActor.h"
-#include "vtkCellArray.h"
 #include "vtkInteractorObserver.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelOutlineGeometry.h"
 #include "vtkPeelPicker.h"
 #include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
@@ -24,37 +24,8 @@
 
 vtkStandardNewMacro(vtkPeelRepresentation);
 
-namespace
-{
-// The 12 edges of the box as pairs of corner indices (x fastest).
-const int BoxEdges[12][2] = { { 0, 1 }, { 2, 3 }, { 4, 5 }, { 6, 7 }, { 0, 2 }, { 1, 3 }, { 4, 6 },
-  { 5, 7 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
-
-// Distance from q to the segment [a, b] in the plane, and the segment's
-// parameter of the closest point.
-double SegmentDistance(const double q[2], const double a[2], const double b[2], double& t)
-{
-  const double d[2] = { b[0] - a[0], b[1] - a[1] };
-  const double length2 = d[0] * d[0] + d[1] * d[1];
-  t = length2 > 0.0 ? ((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / length2 : 0.0;
-  t = std::min(1.0, std::max(0.0, t));
-  const double c[2] = { a[0] + t * d[0] - q[0], a[1] + t * d[1] - q[1] };
-  return std::sqrt(c[0] * c[0] + c[1] * c[1]);
-}
-
-// The volume's data-to-world matrix (identity without a volume).
-void PropMatrix(vtkVolume* volume, vtkMatrix4x4* matrix)
-{
-  if (volume)
-  {
-    matrix->DeepCopy(volume->GetMatrix());
-  }
-  else
-  {
-    matrix->Identity();
-  }
-}
-}
+using vtkPeelOutlineGeometry::BoxEdges;
+using vtkPeelOutlineGeometry::PropMatrix;
 
 //------------------------------------------------------------------------------
 vtkPeelRepresentation::vtkPeelRepresentation()
@@ -81,14 +52,8 @@ vtkPeelRepresentation::vtkPeelRepresentation()
   {
     this->OutlinePoints->SetPoint(i, 0.0, 0.0, 0.0);
   }
-  vtkNew<vtkCellArray> lines;
-  for (const auto& edge : BoxEdges)
-  {
-    const vtkIdType ids[2] = { edge[0], edge[1] };
-    lines->InsertNextCell(2, ids);
-  }
   this->Outline->SetPoints(this->OutlinePoints);
-  this->Outline->SetLines(lines);
+  vtkPeelOutlineGeometry::SetBoxLines(this->Outline);
   this->OutlineMapper->SetInputData(this->Outline);
   this->OutlineActor->SetMapper(this->OutlineMapper);
   this->OutlineProperty->SetColor(0.2, 0.4, 1.0);
@@ -131,6 +96,29 @@ void vtkPeelRepresentation::SetPeel(vtkPeel* peel)
 vtkPeel* vtkPeelRepresentation::GetPeel()
 {
   return this->Peel;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelRepresentation::SetPeels(vtkPeelStack* peels)
+{
+  if (peels != this->Peels)
+  {
+    this->Peels = peels;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPeelStack* vtkPeelRepresentation::GetEditedPeels()
+{
+  if (this->Peels)
+  {
+    return this->Peels;
+  }
+  // The convenience of the default: the stack the volume's mapper draws.
+  auto* mapper =
+    this->Volume ? vtkPeelVolumeMapper::SafeDownCast(this->Volume->GetMapper()) : nullptr;
+  return mapper ? mapper->GetPeels() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -271,39 +259,21 @@ void vtkPeelRepresentation::ComputeCorners(double corners[8][3])
 //------------------------------------------------------------------------------
 void vtkPeelRepresentation::ComputeCorners(vtkPeel* peel, double corners[8][3])
 {
-  vtkNew<vtkMatrix4x4> toWorld, templateToWorld;
-  PropMatrix(this->Volume, toWorld);
-  vtkMatrix4x4::Multiply4x4(toWorld, peel->GetTemplateMatrix(), templateToWorld);
-  for (int i = 0; i < 8; ++i)
-  {
-    const double u[4] = { (i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0, 1.0 };
-    double w[4];
-    templateToWorld->MultiplyPoint(u, w);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      corners[i][axis] = w[axis] / w[3];
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-vtkPeelVolumeMapper* vtkPeelRepresentation::GetPeelMapper()
-{
-  return this->Volume ? vtkPeelVolumeMapper::SafeDownCast(this->Volume->GetMapper()) : nullptr;
+  vtkPeelOutlineGeometry::ComputeCorners(this->Volume, peel, corners);
 }
 
 //------------------------------------------------------------------------------
 bool vtkPeelRepresentation::IsPeelDrawn()
 {
-  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
-  return !this->MultiplePeels || !mapper || mapper->GetPeels()->IndexOf(this->Peel) >= 0;
+  vtkPeelStack* peels = this->GetEditedPeels();
+  return !this->MultiplePeels || !peels || peels->IndexOf(this->Peel) >= 0;
 }
 
 //------------------------------------------------------------------------------
 int vtkPeelRepresentation::PickPeelBox(int x, int y)
 {
-  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
-  if (!mapper || !this->Renderer || !this->Renderer->IsActiveCameraCreated())
+  vtkPeelStack* peels = this->GetEditedPeels();
+  if (!peels || !this->Renderer || !this->Renderer->IsActiveCameraCreated())
   {
     return -1;
   }
@@ -311,55 +281,19 @@ int vtkPeelRepresentation::PickPeelBox(int x, int y)
   double nearPoint[4], farPoint[4];
   vtkInteractorObserver::ComputeDisplayToWorld(this->Renderer, x, y, 0.0, nearPoint);
   vtkInteractorObserver::ComputeDisplayToWorld(this->Renderer, x, y, 1.0, farPoint);
-  vtkNew<vtkMatrix4x4> toWorld;
-  PropMatrix(this->Volume, toWorld);
-  int best = -1;
-  double bestEntry = VTK_DOUBLE_MAX;
-  for (int i = 0; i < mapper->GetNumberOfPeels(); ++i)
-  {
-    // The ray in the peel's template space, and its slab test against the
-    // box [-1, 1]^3.
-    vtkNew<vtkMatrix4x4> templateToWorld, worldToTemplate;
-    vtkMatrix4x4::Multiply4x4(toWorld, mapper->GetPeel(i)->GetTemplateMatrix(), templateToWorld);
-    vtkMatrix4x4::Invert(templateToWorld, worldToTemplate);
-    double a[4], b[4];
-    worldToTemplate->MultiplyPoint(nearPoint, a);
-    worldToTemplate->MultiplyPoint(farPoint, b);
-    double entry = 0.0, exit = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double from = a[axis] / a[3], d = b[axis] / b[3] - from;
-      if (std::abs(d) < 1e-300)
-      {
-        if (std::abs(from) > 1.0)
-        {
-          entry = 2.0;
-        }
-        continue;
-      }
-      const double t0 = (-1.0 - from) / d, t1 = (1.0 - from) / d;
-      entry = std::max(entry, std::min(t0, t1));
-      exit = std::min(exit, std::max(t0, t1));
-    }
-    if (entry <= exit && entry < bestEntry)
-    {
-      bestEntry = entry;
-      best = i;
-    }
-  }
-  return best;
+  return vtkPeelOutlineGeometry::PickBox(this->Volume, peels, nearPoint, farPoint);
 }
 
 //------------------------------------------------------------------------------
 int vtkPeelRepresentation::Click(int x, int y, bool add)
 {
-  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
-  if (!this->MultiplePeels || !mapper)
+  vtkPeelStack* peels = this->GetEditedPeels();
+  if (!this->MultiplePeels || !peels)
   {
     return this->PlaceAtDisplayPosition(x, y) ? Placed : Nothing;
   }
   const int box = this->PickPeelBox(x, y);
-  vtkPeel* hit = box >= 0 ? mapper->GetPeel(box) : nullptr;
+  vtkPeel* hit = box >= 0 ? peels->GetPeel(box) : nullptr;
   if (!add && hit && hit != this->Peel)
   {
     this->SetPeel(hit);
@@ -370,7 +304,7 @@ int vtkPeelRepresentation::Click(int x, int y, bool add)
     return this->PlaceAtDisplayPosition(x, y) ? Placed : Nothing;
   }
   // A new peel like the selected one (or the selected peel itself, where
-  // the mapper no longer draws it), placed at the hit.
+  // the stack no longer holds it), placed at the hit.
   vtkSmartPointer<vtkPeel> peel = this->Peel;
   if (this->IsPeelDrawn())
   {
@@ -385,7 +319,7 @@ int vtkPeelRepresentation::Click(int x, int y, bool add)
   }
   vtkSmartPointer<vtkPeel> selected = this->Peel;
   this->SetPeel(peel);
-  if (!this->PlaceAtDisplayPosition(x, y) || !mapper->AddPeel(peel))
+  if (!this->PlaceAtDisplayPosition(x, y) || !peels->AddPeel(peel))
   {
     this->SetPeel(selected);
     return Nothing;
@@ -396,17 +330,17 @@ int vtkPeelRepresentation::Click(int x, int y, bool add)
 //------------------------------------------------------------------------------
 bool vtkPeelRepresentation::RemoveSelectedPeel()
 {
-  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
-  if (!this->MultiplePeels || !mapper || !this->IsPeelDrawn())
+  vtkPeelStack* peels = this->GetEditedPeels();
+  if (!this->MultiplePeels || !peels || !this->IsPeelDrawn())
   {
     return false;
   }
-  mapper->RemovePeel(this->Peel);
+  peels->RemovePeel(this->Peel);
   // The last peel left is selected; with none left the peel stays, not
   // drawn, and the next click adds it again.
-  if (mapper->GetNumberOfPeels() > 0)
+  if (peels->GetNumberOfPeels() > 0)
   {
-    this->SetPeel(mapper->GetPeel(mapper->GetNumberOfPeels() - 1));
+    this->SetPeel(peels->GetPeel(peels->GetNumberOfPeels() - 1));
   }
   this->Modified();
   return true;
@@ -439,7 +373,8 @@ int vtkPeelRepresentation::ComputeInteractionState(int x, int y, int)
   for (const auto& edge : BoxEdges)
   {
     double t;
-    const double d = SegmentDistance(q, display[edge[0]], display[edge[1]], t);
+    const double d =
+      vtkPeelOutlineGeometry::SegmentDistance(q, display[edge[0]], display[edge[1]], t);
     if (d <= best)
     {
       best = d;
@@ -576,35 +511,16 @@ void vtkPeelRepresentation::BuildRepresentation()
   }
   this->OutlinePoints->Modified();
   this->Outline->Modified();
-  // The other peels' outlines (MultiplePeels).
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  vtkPeelVolumeMapper* mapper = this->GetPeelMapper();
-  for (int p = 0; this->MultiplePeels && mapper && p < mapper->GetNumberOfPeels(); ++p)
+  // The other peels' outlines (MultiplePeels), oriented as the selected one.
+  vtkPeelStack* peels = this->MultiplePeels ? this->GetEditedPeels() : nullptr;
+  for (int p = 0; peels && this->Renderer && p < peels->GetNumberOfPeels(); ++p)
   {
-    vtkPeel* peel = mapper->GetPeel(p);
-    if (peel == this->Peel)
+    if (peels->GetPeel(p) != this->Peel)
     {
-      continue;
-    }
-    if (this->Renderer)
-    {
-      vtkPeelVolumeMapper::OrientPeel(peel, this->Renderer, this->Volume);
-    }
-    this->ComputeCorners(peel, corners);
-    const vtkIdType first = points->GetNumberOfPoints();
-    for (int i = 0; i < 8; ++i)
-    {
-      points->InsertNextPoint(corners[i]);
-    }
-    for (const auto& edge : BoxEdges)
-    {
-      const vtkIdType ids[2] = { first + edge[0], first + edge[1] };
-      lines->InsertNextCell(2, ids);
+      vtkPeelVolumeMapper::OrientPeel(peels->GetPeel(p), this->Renderer, this->Volume);
     }
   }
-  this->OtherOutlines->SetPoints(points);
-  this->OtherOutlines->SetLines(lines);
+  vtkPeelOutlineGeometry::BuildOutlines(this->Volume, peels, this->Peel, this->OtherOutlines);
   this->BuildTime.Modified();
 }
 
@@ -660,6 +576,7 @@ void vtkPeelRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Peel: " << this->Peel << "\n";
+  os << indent << "Peels: " << this->Peels.Get() << "\n";
   os << indent << "Volume: " << this->Volume << "\n";
   os << indent << "PickOpacityThreshold: " << this->Picker->GetVolumeOpacityIsovalue() << "\n";
   os << indent << "OutlineVisibility: " << (this->OutlineVisibility ? "On" : "Off") << "\n";

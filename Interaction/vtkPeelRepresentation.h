@@ -16,19 +16,20 @@
  * The volume to peel is set with SetVolume; its mapper should be a
  * vtkPeelVolumeMapper that draws this representation's peel (GetPeel).
  *
- * With MultiplePeels on, the representation edits all the peels of that
- * mapper (vtkPeelVolumeMapper::AddPeel): Click adds a peel where it hits a
+ * With MultiplePeels on, the representation edits a stack of peels
+ * (vtkPeelStack; SetPeels, which a vtkPeelVolumeMapper and a
+ * vtkPeelDeformFilter can share): Click adds a peel to it where it hits a
  * surface outside every template box, selects the peel whose box it hits
  * (the nearest along the ray), places the selected peel when it hits that
  * peel's box, and always adds one when asked to; RemoveSelectedPeel
- * removes the selected peel from the mapper. The selected peel is GetPeel():
+ * removes the selected peel from the stack. The selected peel is GetPeel():
  * scaling, angle, depth and animation act on it; its outline is drawn in
  * the outline property, the others' in the other-outline property.
  * Picking and placement need the renderer (SetRenderer), which
  * vtkPeelWidget sets.
  *
  * @sa
- * vtkPeelWidget vtkPeel vtkPeelPicker vtkPeelVolumeMapper vtkBoxRepresentation
+ * vtkPeelWidget vtkPeel vtkPeelStack vtkPeelPicker vtkPeelVolumeMapper vtkBoxRepresentation
  */
 
 #ifndef vtkPeelRepresentation_h
@@ -36,13 +37,13 @@
 
 #include "PeelAwayInteractionModule.h" // For export macro
 #include "vtkNew.h"                    // For vtkNew
-#include "vtkSmartPointer.h"           // For AnimatedPeel
+#include "vtkSmartPointer.h"           // For AnimatedPeel, Peels
 #include "vtkWidgetRepresentation.h"
 
 class vtkActor;
 class vtkPeel;
 class vtkPeelPicker;
-class vtkPeelVolumeMapper;
+class vtkPeelStack;
 class vtkPoints;
 class vtkPolyData;
 class vtkPolyDataMapper;
@@ -63,6 +64,19 @@ public:
    */
   void SetPeel(vtkPeel* peel);
   vtkPeel* GetPeel();
+  ///@}
+
+  ///@{
+  /**
+   * The peels that MultiplePeels edits: the representation adds, removes
+   * and selects peels there, and draws their outlines. Default none: the
+   * stack of the volume's mapper where that is a vtkPeelVolumeMapper
+   * (vtkPeelVolumeMapper::GetPeels), so that the peels added are the ones
+   * drawn; without either, MultiplePeels has nothing to edit and a click
+   * places the one peel.
+   */
+  void SetPeels(vtkPeelStack* peels);
+  vtkPeelStack* GetPeels() { return this->Peels; }
   ///@}
 
   ///@{
@@ -119,14 +133,14 @@ public:
   int Click(int x, int y, bool add = false);
 
   /**
-   * With MultiplePeels: removes the selected peel from the volume's mapper
+   * With MultiplePeels: removes the selected peel from the edited stack
    * and selects the peel added last of those left. Returns whether a peel
    * was removed.
    */
   bool RemoveSelectedPeel();
 
   /**
-   * The index in the mapper's peels of the peel whose template box the ray
+   * The index in the edited stack of the peel whose template box the ray
    * through display position (x, y) meets first, or -1.
    */
   int PickPeelBox(int x, int y);
@@ -276,8 +290,9 @@ protected:
   vtkNew<vtkActor> OtherOutlinesActor;
   vtkNew<vtkProperty> OtherOutlineProperty;
 
-  /// The volume's vtkPeelVolumeMapper, or null.
-  vtkPeelVolumeMapper* GetPeelMapper();
+  /// The stack MultiplePeels edits (see SetPeels), or null.
+  vtkPeelStack* GetEditedPeels();
+  vtkSmartPointer<vtkPeelStack> Peels;
   /// Whether the selected peel is drawn (always with one peel).
   bool IsPeelDrawn();
   /// The box corners (world) of any peel.

@@ -204,13 +204,44 @@ void vtkPeelWidget::EndSelectAction(vtkAbstractWidget* w)
 //------------------------------------------------------------------------------
 namespace
 {
-// The keys vtkPeelWidget answers (key symbols); Delete and BackSpace only
-// where the representation edits several peels.
-bool IsPeelKey(const std::string& key, vtkPeelRepresentation* rep)
+enum class PeelKey
 {
-  return key == "Up" || key == "Down" || key == "plus" || key == "equal" || key == "KP_Add" ||
-    key == "minus" || key == "KP_Subtract" || key == "a" || key == "b" ||
-    ((key == "Delete" || key == "BackSpace") && rep && rep->GetMultiplePeels());
+  None,
+  AngleUp,
+  AngleDown,
+  DepthUp,
+  DepthDown,
+  Animate,
+  ToggleOutline,
+  RemovePeel
+};
+
+// The keys vtkPeelWidget answers (key symbols), the one table that both the
+// key press and the character it types are matched against.
+const struct
+{
+  const char* Key;
+  PeelKey Action;
+} PeelKeys[] = { { "Up", PeelKey::AngleUp }, { "Down", PeelKey::AngleDown },
+  { "plus", PeelKey::DepthUp }, { "equal", PeelKey::DepthUp }, { "KP_Add", PeelKey::DepthUp },
+  { "minus", PeelKey::DepthDown }, { "KP_Subtract", PeelKey::DepthDown }, { "a", PeelKey::Animate },
+  { "b", PeelKey::ToggleOutline }, { "Delete", PeelKey::RemovePeel },
+  { "BackSpace", PeelKey::RemovePeel } };
+
+// What a key does; RemovePeel only where the representation edits several
+// peels.
+PeelKey FindKeyAction(const char* keySym, vtkPeelRepresentation* rep)
+{
+  const std::string key = keySym ? keySym : "";
+  for (const auto& entry : PeelKeys)
+  {
+    if (key == entry.Key)
+    {
+      const bool several = rep && rep->GetMultiplePeels();
+      return entry.Action != PeelKey::RemovePeel || several ? entry.Action : PeelKey::None;
+    }
+  }
+  return PeelKey::None;
 }
 }
 
@@ -218,8 +249,7 @@ bool IsPeelKey(const std::string& key, vtkPeelRepresentation* rep)
 void vtkPeelWidget::CharAction(vtkAbstractWidget* w)
 {
   auto* self = static_cast<vtkPeelWidget*>(w);
-  const char* keySym = self->Interactor->GetKeySym();
-  if (IsPeelKey(keySym ? keySym : "", self->GetPeelRepresentation()))
+  if (FindKeyAction(self->Interactor->GetKeySym(), self->GetPeelRepresentation()) != PeelKey::None)
   {
     self->EventCallbackCommand->SetAbortFlag(1);
   }
@@ -229,36 +259,32 @@ void vtkPeelWidget::CharAction(vtkAbstractWidget* w)
 void vtkPeelWidget::KeyAction(vtkAbstractWidget* w)
 {
   auto* self = static_cast<vtkPeelWidget*>(w);
-  const char* keySym = self->Interactor->GetKeySym();
-  const std::string key = keySym ? keySym : "";
   vtkPeelRepresentation* rep = self->GetPeelRepresentation();
-  if (!IsPeelKey(key, rep))
+  switch (FindKeyAction(self->Interactor->GetKeySym(), rep))
   {
-    return;
-  }
-  if (key == "Up" || key == "Down")
-  {
-    rep->StepAngle(key == "Up" ? self->AngleStep : -self->AngleStep);
-  }
-  else if (key == "plus" || key == "equal" || key == "KP_Add")
-  {
-    rep->StepDepth(self->DepthStep);
-  }
-  else if (key == "minus" || key == "KP_Subtract")
-  {
-    rep->StepDepth(-self->DepthStep);
-  }
-  else if (key == "a")
-  {
-    self->Animate();
-  }
-  else if (key == "Delete" || key == "BackSpace")
-  {
-    rep->RemoveSelectedPeel();
-  }
-  else // "b"
-  {
-    rep->SetOutlineVisibility(!rep->GetOutlineVisibility());
+    case PeelKey::None:
+      return;
+    case PeelKey::AngleUp:
+      rep->StepAngle(self->AngleStep);
+      break;
+    case PeelKey::AngleDown:
+      rep->StepAngle(-self->AngleStep);
+      break;
+    case PeelKey::DepthUp:
+      rep->StepDepth(self->DepthStep);
+      break;
+    case PeelKey::DepthDown:
+      rep->StepDepth(-self->DepthStep);
+      break;
+    case PeelKey::Animate:
+      self->Animate();
+      break;
+    case PeelKey::RemovePeel:
+      rep->RemoveSelectedPeel();
+      break;
+    case PeelKey::ToggleOutline:
+      rep->SetOutlineVisibility(!rep->GetOutlineVisibility());
+      break;
   }
   self->EventCallbackCommand->SetAbortFlag(1);
   self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);

@@ -98,23 +98,23 @@ vtkPeelFeaturePlacement::~vtkPeelFeaturePlacement()
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelFeaturePlacement::SetLabelImage(vtkImageData* labels)
+void vtkPeelFeaturePlacement::SetFeatureMask(vtkImageData* mask)
 {
-  if (labels != this->Feature->GetMask())
+  if (mask != this->Feature->GetMask())
   {
-    this->Feature->SetMask(labels);
+    this->Feature->SetMask(mask);
     this->Modified();
   }
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkPeelFeaturePlacement::GetLabelImage()
+vtkImageData* vtkPeelFeaturePlacement::GetFeatureMask()
 {
   return this->Feature->GetMask();
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelFeaturePlacement::SetLabel(int label)
+void vtkPeelFeaturePlacement::SetFeatureLabel(int label)
 {
   if (label != this->Feature->GetLabel())
   {
@@ -124,7 +124,7 @@ void vtkPeelFeaturePlacement::SetLabel(int label)
 }
 
 //------------------------------------------------------------------------------
-int vtkPeelFeaturePlacement::GetLabel()
+int vtkPeelFeaturePlacement::GetFeatureLabel()
 {
   return this->Feature->GetLabel();
 }
@@ -331,7 +331,7 @@ bool vtkPeelFeaturePlacement::Update()
     return false;
   }
   vtkImageData* field = this->Feature->GetField();
-  vtkImageData* surfaceImage = this->SurfaceImage ? this->SurfaceImage : this->GetLabelImage();
+  vtkImageData* surfaceImage = this->SurfaceImage ? this->SurfaceImage : this->GetFeatureMask();
   vtkDataArray* surfaceScalars = surfaceImage->GetPointData()->GetScalars();
   if (!surfaceScalars || surfaceScalars->GetNumberOfTuples() != surfaceImage->GetNumberOfPoints())
   {
@@ -406,8 +406,8 @@ bool vtkPeelFeaturePlacement::Update()
   hi = glm::min(hi, glm::dvec2(1.0));
   if (!(lo.x < hi.x && lo.y < hi.y))
   {
-    vtkWarningMacro(
-      "The feature (label " << this->GetLabel() << ") is not in view; the peel is left as it was.");
+    vtkWarningMacro("The feature (label " << this->GetFeatureLabel()
+                                          << ") is not in view; the peel is left as it was.");
     return false;
   }
   const int* size = renderer->GetSize();
@@ -489,8 +489,8 @@ bool vtkPeelFeaturePlacement::Update()
   this->NumberOfFeatureHits = static_cast<vtkIdType>(hits.size());
   if (hits.empty())
   {
-    vtkWarningMacro(
-      "No ray met the feature (label " << this->GetLabel() << "); the peel is left as it was.");
+    vtkWarningMacro("No ray met the feature (label " << this->GetFeatureLabel()
+                                                     << "); the peel is left as it was.");
     return false;
   }
 
@@ -550,8 +550,8 @@ bool vtkPeelFeaturePlacement::Update()
 void vtkPeelFeaturePlacement::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "LabelImage: " << this->GetLabelImage() << "\n";
-  os << indent << "Label: " << this->GetLabel() << "\n";
+  os << indent << "FeatureMask: " << this->GetFeatureMask() << "\n";
+  os << indent << "FeatureLabel: " << this->GetFeatureLabel() << "\n";
   os << indent << "SurfaceImage: " << this->SurfaceImage << "\n";
   os << indent << "SurfaceValue: " << this->SurfaceValue << "\n";
   os << indent << "Peel: " << this->Peel << "\n";

@@ -26,8 +26,8 @@
  * renderer's StartEvent places the peel again before each render whose
  * camera, size or inputs changed.
  *
- * Pair it with vtkPeelVolumeMapper's Feature alignment (the same label
- * image as its feature mask) so that the feature itself is not cut.
+ * Pair it with vtkPeelVolumeMapper's Feature alignment (the same feature
+ * mask and label) so that the feature itself is not cut.
  *
  * @sa
  * vtkPeel vtkPeelVolumeMapper vtkPeelFeatureField
@@ -56,13 +56,26 @@ public:
 
   ///@{
   /**
-   * The label image (single-component integer point scalars) and the
-   * feature's label (default 1). Not modified.
+   * The feature: a label image (single-component integer point scalars) and
+   * the feature's label (default 1), named as vtkPeelVolumeMapper's and
+   * vtkPeelDeformFilter's (see vtkPeelFeatureField). The mask is not
+   * modified.
    */
-  void SetLabelImage(vtkImageData* labels);
-  vtkImageData* GetLabelImage();
-  void SetLabel(int label);
-  int GetLabel();
+  void SetFeatureMask(vtkImageData* mask);
+  vtkImageData* GetFeatureMask();
+  void SetFeatureLabel(int label);
+  int GetFeatureLabel();
+  ///@}
+
+  ///@{
+  /**
+   * Deprecated: use SetFeatureMask, GetFeatureMask, SetFeatureLabel and
+   * GetFeatureLabel, of which these are aliases.
+   */
+  void SetLabelImage(vtkImageData* labels) { this->SetFeatureMask(labels); }
+  vtkImageData* GetLabelImage() { return this->GetFeatureMask(); }
+  void SetLabel(int label) { this->SetFeatureLabel(label); }
+  int GetLabel() { return this->GetFeatureLabel(); }
   ///@}
 
   ///@{

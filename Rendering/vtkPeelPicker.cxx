@@ -132,7 +132,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // Aligned with the feature as the mapper draws it, where it can.
   vtkPeelFeatureField* field = peelMapper->GetFeatureField();
   const bool aligned =
-    peelMapper->GetAlignment() == vtkPeelVolumeMapper::Feature && field->Check(data).empty();
+    peelMapper->GetAlignment() == vtkPeelFeatureField::Feature && field->Check(data).empty();
   vtkPeelImageInterpolator::FeatureDistance feature;
   if (aligned)
   {

@@ -131,14 +131,14 @@ void CornerBounds(const double corners[24], double bounds[6])
 
 //------------------------------------------------------------------------------
 vtkPeelVolumeMapper::vtkPeelVolumeMapper()
-  : Peels(vtkPeelStack::New())
+  : Peels(nullptr)
   , PeelEnabled(true)
   , PeeledColor(nullptr)
   , PeeledScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , SamplingMode(Template)
   , SmoothRegions(true)
-  , Alignment(Axis)
+  , Alignment(vtkPeelFeatureField::Axis)
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , OriginalGeometry{}
@@ -174,25 +174,34 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
         static_cast<vtkPeelVolumeMapper*>(self), "Rendering without the peel: " << text);
     });
   this->Textures->AddObserver(vtkCommand::ErrorEvent, onTextureError);
+  this->SetPeels(nullptr);
 }
 
 //------------------------------------------------------------------------------
 vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
 {
-  this->Peels->Delete();
+  vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetPeel(vtkPeel* peel)
+void vtkPeelVolumeMapper::SetPeels(vtkPeelStack* peels)
 {
-  const vtkMTimeType before = this->Peels->vtkObject::GetMTime();
-  this->Peels->SetPeel(peel);
-  if (this->Peels->vtkObject::GetMTime() != before)
+  // The ray caster rebuilds its shader whenever the mapper is modified, so
+  // the mapper is modified on a change of membership (Hold's observer) or of
+  // stack, never when a peel moves.
+  if (vtkPeelStack::Hold(
+        this, this->Peels, this->PeelsObserver, peels ? peels : vtkNew<vtkPeelStack>().Get()))
   {
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::SetPeel(vtkPeel* peel)
+{
+  this->Peels->SetPeel(peel);
 }
 
 //------------------------------------------------------------------------------
@@ -204,32 +213,19 @@ vtkPeel* vtkPeelVolumeMapper::GetPeel(int i)
 //------------------------------------------------------------------------------
 bool vtkPeelVolumeMapper::AddPeel(vtkPeel* peel)
 {
-  const bool added = this->Peels->AddPeel(peel);
-  if (added)
-  {
-    this->Modified();
-  }
-  return added;
+  return this->Peels->AddPeel(peel);
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelVolumeMapper::RemovePeel(vtkPeel* peel)
 {
-  if (this->Peels->IndexOf(peel) >= 0)
-  {
-    this->Peels->RemovePeel(peel);
-    this->Modified();
-  }
+  this->Peels->RemovePeel(peel);
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelVolumeMapper::RemoveAllPeels()
 {
-  if (this->Peels->GetNumberOfPeels() > 0)
-  {
-    this->Peels->RemoveAllPeels();
-    this->Modified();
-  }
+  this->Peels->RemoveAllPeels();
 }
 
 //------------------------------------------------------------------------------
@@ -242,12 +238,6 @@ int vtkPeelVolumeMapper::GetNumberOfPeels()
 const char* vtkPeelVolumeMapper::GetSamplingModeAsString()
 {
   return this->SamplingMode == Analytic ? "Analytic" : "Template";
-}
-
-//------------------------------------------------------------------------------
-const char* vtkPeelVolumeMapper::GetAlignmentAsString()
-{
-  return this->Alignment == Feature ? "Feature" : "Axis";
 }
 
 //------------------------------------------------------------------------------
@@ -281,7 +271,7 @@ int vtkPeelVolumeMapper::GetFeatureLabel()
 //------------------------------------------------------------------------------
 bool vtkPeelVolumeMapper::UseFeature(vtkOpenGLRenderWindow* window)
 {
-  if (this->Alignment != Feature)
+  if (this->Alignment != vtkPeelFeatureField::Feature)
   {
     this->FeatureProblem.clear();
     return false;

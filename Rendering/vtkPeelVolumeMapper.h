@@ -33,7 +33,7 @@
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkNew.h"                  // For vtkNew
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
-#include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>
+#include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>, AlignmentModes
 #include "vtkVolumeTexture.h"    // For vtkVolumeTexture::VolumeBlock
 
 #include <string> // For std::string
@@ -62,14 +62,27 @@ public:
    * The peels to render, in order (vtkPeelStack): each applies to the volume
    * as the peels added before it left it, so where boxes overlap a later
    * peel samples through the earlier ones and can open the floor (or the
-   * flap) of an earlier one. SetPeel makes a peel the only one (null: none,
-   * the stock ray caster; the default); GetPeel() is the first. AddPeel
-   * refuses a null peel, one already rendered and more than
-   * vtkPeelStack::GetMaximumNumberOfPeels(), with an error. The shader is
-   * built for the number of peels in use: adding or removing one rebuilds it
-   * once; placing, turning or animating them never does. A sample inside no
-   * template box, or inside one, takes one evaluation (one template and one
-   * volume fetch), as with one peel, plus a box test per peel.
+   * flap) of an earlier one. The mapper has a stack of its own; SetPeels
+   * shares another one (with a vtkPeelDeformFilter, a vtkPeelRepresentation;
+   * null gives the mapper a new empty stack), and GetPeels is never null.
+   * The shader is built for the number of peels in use: a change of the
+   * stack's membership (vtkPeelStack::MembershipChangedEvent) or of the
+   * stack rebuilds it once; placing, turning or animating the peels never
+   * does. A sample inside no template box, or inside one, takes one
+   * evaluation (one template and one volume fetch), as with one peel, plus
+   * a box test per peel.
+   */
+  void SetPeels(vtkPeelStack* peels);
+  vtkPeelStack* GetPeels() { return this->Peels; }
+  ///@}
+
+  ///@{
+  /**
+   * Conveniences that edit GetPeels() (see vtkPeelStack): SetPeel makes a
+   * peel the only one (null: none, the stock ray caster; the default);
+   * GetPeel() is the first. AddPeel refuses a null peel, one already
+   * rendered and more than vtkPeelStack::GetMaximumNumberOfPeels(), with an
+   * error.
    */
   void SetPeel(vtkPeel* peel);
   vtkPeel* GetPeel() { return this->GetPeel(0); }
@@ -78,7 +91,6 @@ public:
   void RemovePeel(vtkPeel* peel);
   void RemoveAllPeels();
   int GetNumberOfPeels();
-  vtkPeelStack* GetPeels() { return this->Peels; }
   ///@}
 
   ///@{
@@ -142,15 +154,10 @@ public:
   vtkBooleanMacro(SmoothRegions, bool);
   ///@}
 
-  enum AlignmentModes
-  {
-    Axis = 0,
-    Feature = 1
-  };
-
   ///@{
   /**
-   * How the peel meets the feature of interest. Axis (the default): the
+   * How the peel meets the feature of interest
+   * (vtkPeelFeatureField::AlignmentModes). Axis (the default): the
    * template's regions alone decide. Feature: the peel is aligned with the
    * feature mask's feature (thesis Eq. 3.5, DESIGN.md §3.3): samples inside
    * the feature are never displaced, and displaced samples whose source lies
@@ -159,11 +166,14 @@ public:
    * one the peel renders axis-aligned, with an error that names the
    * problem. Changing it rebuilds the shader once.
    */
-  vtkSetClampMacro(Alignment, int, Axis, Feature);
+  vtkSetClampMacro(Alignment, int, vtkPeelFeatureField::Axis, vtkPeelFeatureField::Feature);
   vtkGetMacro(Alignment, int);
-  void SetAlignmentToAxis() { this->SetAlignment(Axis); }
-  void SetAlignmentToFeature() { this->SetAlignment(Feature); }
-  const char* GetAlignmentAsString();
+  void SetAlignmentToAxis() { this->SetAlignment(vtkPeelFeatureField::Axis); }
+  void SetAlignmentToFeature() { this->SetAlignment(vtkPeelFeatureField::Feature); }
+  const char* GetAlignmentAsString()
+  {
+    return vtkPeelFeatureField::GetAlignmentAsString(this->Alignment);
+  }
   ///@}
 
   ///@{
@@ -259,6 +269,7 @@ protected:
   bool UseFeature(vtkOpenGLRenderWindow* window);
 
   vtkPeelStack* Peels;
+  unsigned long PeelsObserver = 0;
   bool PeelEnabled;
   vtkColorTransferFunction* PeeledColor;
   vtkPiecewiseFunction* PeeledScalarOpacity;

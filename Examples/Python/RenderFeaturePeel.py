@@ -170,8 +170,8 @@ def main(argv=None):
     camera.Zoom(1.2)
 
     placement = peelaway.vtkPeelFeaturePlacement()
-    placement.SetLabelImage(labels)
-    placement.SetLabel(label)
+    placement.SetFeatureMask(labels)
+    placement.SetFeatureLabel(label)
     placement.SetSurfaceImage(image)
     placement.SetSurfaceValue(args.surface)
     placement.SetPeel(peel)

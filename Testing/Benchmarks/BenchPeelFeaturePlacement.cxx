@@ -103,8 +103,8 @@ struct VisibilityScene
     this->Alone->SetMapper(this->AloneMapper);
     this->Alone->SetProperty(this->AloneProperty);
     peeltest::ConfigureWindow(this->Window, this->Renderer, 384, 384);
-    this->Placement->SetLabelImage(labels);
-    this->Placement->SetLabel(label);
+    this->Placement->SetFeatureMask(labels);
+    this->Placement->SetFeatureLabel(label);
     this->Placement->SetSurfaceImage(surface);
     // The surface: where the rendered opacity starts (the default).
     this->Placement->SetPeel(this->Peel);
@@ -223,8 +223,8 @@ void TimePart(const std::string& templates)
     vtkNew<vtkRenderWindow> window;
     peeltest::ConfigureWindow(window, renderer, 512, 512);
     vtkNew<vtkPeelFeaturePlacement> placement;
-    placement->SetLabelImage(c.Labels);
-    placement->SetLabel(c.Label);
+    placement->SetFeatureMask(c.Labels);
+    placement->SetFeatureLabel(c.Label);
     placement->SetSurfaceImage(c.Surface);
     placement->SetSurfaceValue(c.SurfaceValue);
     placement->SetPeel(peel);
@@ -316,8 +316,8 @@ void FramesPart()
   vtkNew<vtkPeelFeaturePlacement> placements[2];
   for (int i = 0; i < 2; ++i)
   {
-    placements[i]->SetLabelImage(labels);
-    placements[i]->SetLabel(featureLabels[i + 1]);
+    placements[i]->SetFeatureMask(labels);
+    placements[i]->SetFeatureLabel(featureLabels[i + 1]);
     placements[i]->SetSurfaceImage(phantom->GetDensityOutput());
     placements[i]->SetSurfaceValue(20.0);
     placements[i]->SetPeel(peels[i + 1]);

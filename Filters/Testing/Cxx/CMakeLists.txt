@@ -10,6 +10,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelPickMath.cxx
   TestPeelPlacementMath.cxx
   TestPeelStack.cxx
+  TestPeelStackMembership.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (PeelTestCheck.h).

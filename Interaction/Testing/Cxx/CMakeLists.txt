@@ -5,6 +5,10 @@
 vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
   TestPeelWidget.cxx
   TestPeelWidgetMultiplePeels.cxx)
+# Checks of state only, no image.
+vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
+  NO_VALID
+  TestPeelSharedStack.cxx)
 vtk_test_cxx_executable(PeelAwayInteractionCxxTests tests RENDERING_FACTORY)
 # Shared test helpers (PeelTestCheck.h, PeelTestScene.h).
 target_include_directories(PeelAwayInteractionCxxTests PRIVATE

@@ -57,8 +57,8 @@ int TestPeelFeaturePlacement(int, char*[])
   peeltest::ConfigureWindow(window, renderer, 320, 320);
 
   vtkNew<vtkPeelFeaturePlacement> placement;
-  placement->SetLabelImage(labels);
-  placement->SetLabel(vtkPeelPhantomSource::Feature);
+  placement->SetFeatureMask(labels);
+  placement->SetFeatureLabel(vtkPeelPhantomSource::Feature);
   placement->SetSurfaceImage(marked);
   placement->SetSurfaceValue(20.0); // anything denser than air
   placement->SetPeel(peel);
@@ -140,17 +140,23 @@ int TestPeelFeaturePlacement(int, char*[])
   std::copy(peel->GetSurfacePoint(), peel->GetSurfacePoint() + 3, kept);
   std::copy(peel->GetHalfExtents(), peel->GetHalfExtents() + 3, kept + 3);
   errors->Clear();
-  placement->SetLabel(42);
+  placement->SetFeatureLabel(42);
   Check(!placement->Update() &&
       errors->GetErrorMessage().find("no voxel of label 42") != std::string::npos,
     "a label with no voxel: an error that says so");
-  placement->SetLabel(vtkPeelPhantomSource::Feature);
-  placement->SetLabelImage(nullptr);
+  placement->SetFeatureLabel(vtkPeelPhantomSource::Feature);
+  placement->SetFeatureMask(nullptr);
   errors->Clear();
   Check(!placement->Update() &&
       errors->GetErrorMessage().find("no feature mask is set") != std::string::npos,
     "no label image: an error");
+  // The deprecated names are aliases of the feature's.
   placement->SetLabelImage(labels);
+  placement->SetLabel(7);
+  Check(placement->GetFeatureMask() == labels && placement->GetFeatureLabel() == 7 &&
+      placement->GetLabelImage() == labels && placement->GetLabel() == 7,
+    "SetLabelImage and SetLabel set the feature mask and label");
+  placement->SetLabel(vtkPeelPhantomSource::Feature);
   // A camera looking away from the feature.
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(1000.0, 1000.0, 1000.0);

@@ -88,8 +88,8 @@ int TestPeelFeaturePlacementColin27(int argc, char* argv[])
   peeltest::Orbit(renderer, c, -60.0, 25.0, 1.3);
 
   vtkNew<vtkPeelFeaturePlacement> placement;
-  placement->SetLabelImage(aal);
-  placement->SetLabel(precentralL);
+  placement->SetFeatureMask(aal);
+  placement->SetFeatureLabel(precentralL);
   placement->SetSurfaceImage(marked);
   placement->SetPeel(peel);
   placement->SetRenderer(renderer);

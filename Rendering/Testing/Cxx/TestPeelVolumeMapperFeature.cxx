@@ -176,7 +176,7 @@ int TestPeelVolumeMapperFeature(int argc, char* argv[])
       rig.Renderer->GetDisplayPoint(pixel); // a copy: Pick moves the renderer's
       vtkNew<vtkPeelPicker> picker;
       double z[2];
-      for (int alignment : { vtkPeelVolumeMapper::Feature, vtkPeelVolumeMapper::Axis })
+      for (int alignment : { vtkPeelFeatureField::Feature, vtkPeelFeatureField::Axis })
       {
         rig.Mapper->SetAlignment(alignment);
         rig.Render(0);
@@ -190,7 +190,7 @@ int TestPeelVolumeMapperFeature(int argc, char* argv[])
           const double d = (q[i] - c[i] - a[i] * f[i]) / (radius * a[i]);
           r2 += d * d;
         }
-        z[alignment == vtkPeelVolumeMapper::Feature ? 0 : 1] = std::sqrt(r2);
+        z[alignment == vtkPeelFeatureField::Feature ? 0 : 1] = std::sqrt(r2);
         Check(picker->GetPeelPicked(), "the pick goes through the peel");
       }
       std::cout << "pick toward the feature's dome: normalised radius " << z[0] << " aligned, "
