@@ -109,6 +109,12 @@ void vtkPeelRepresentation::SetPeels(vtkPeelStack* peels)
 }
 
 //------------------------------------------------------------------------------
+vtkPeelStack* vtkPeelRepresentation::GetPeels()
+{
+  return this->Peels;
+}
+
+//------------------------------------------------------------------------------
 vtkPeelStack* vtkPeelRepresentation::GetEditedPeels()
 {
   if (this->Peels)

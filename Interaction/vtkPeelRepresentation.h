@@ -76,7 +76,7 @@ public:
    * places the one peel.
    */
   void SetPeels(vtkPeelStack* peels);
-  vtkPeelStack* GetPeels() { return this->Peels; }
+  vtkPeelStack* GetPeels();
   ///@}
 
   ///@{

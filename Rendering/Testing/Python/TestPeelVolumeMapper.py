@@ -150,6 +150,22 @@ class TestPeelVolumeMapper(Testing.vtkTest):
         deform.Update()
         self.assertEqual(deform.GetPeels().GetNumberOfPeels(), 2)
 
+        # One stack for the mapper and the filter, from Python.
+        mapper.SetPeels(deform.GetPeels())
+        self.assertIs(mapper.GetPeels(), deform.GetPeels())
+        self.assertEqual(mapper.GetNumberOfPeels(), 2)
+        self.assertTrue((grab(window) == two).all(), "the shared stack draws both peels")
+        changes = []
+        deform.GetPeels().AddObserver(peelaway.vtkPeelStack.MembershipChangedEvent,
+                                      lambda *args: changes.append(1))
+        peels[1].SetAngle(100)
+        self.assertEqual(changes, [], "moving a peel: no change of membership")
+        deform.RemovePeel(peels[1])
+        self.assertEqual((changes, mapper.GetNumberOfPeels()), ([1], 1))
+        mapper.SetPeels(None)
+        self.assertEqual(mapper.GetNumberOfPeels(), 0)
+        self.assertIsNot(mapper.GetPeels(), deform.GetPeels())
+
 
 if __name__ == "__main__":
     Testing.main([(TestPeelVolumeMapper, "test")])
