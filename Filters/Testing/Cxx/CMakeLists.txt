@@ -12,6 +12,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelPlacementMath.cxx
   TestPeelReachMath.cxx
   TestPeelStack.cxx
+  TestPeelStackMembership.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (PeelTestCheck.h).
