@@ -159,6 +159,20 @@ void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6
 }
 
 //------------------------------------------------------------------------------
+void vtkPeelStack::GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  // Each peel shows what the peels below it show: grow in their order.
+  double below[6];
+  std::copy(volumeBounds, volumeBounds + 6, below);
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  for (const auto& peel : this->Peels)
+  {
+    peel->GetViewIndependentPeeledBounds(below, bounds);
+    std::copy(bounds, bounds + 6, below);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPeelStack::GetSourceBounds(const double box[6], double need[6])
 {
   std::copy(box, box + 6, need);

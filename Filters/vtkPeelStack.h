@@ -106,6 +106,13 @@ public:
   void GetPeeledBounds(const double volumeBounds[6], double bounds[6]);
 
   /**
+   * As GetPeeledBounds, with each peel's
+   * vtkPeel::GetViewIndependentPeeledBounds: what the stack can show from
+   * any view (a renderer's clipping range must hold it).
+   */
+  void GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6]);
+
+  /**
    * The pre-image of a box: the bounds of every point the stack reads to
    * fill it, the box itself and, inside each template box, the points'
    * sources through the peels, from the top peel down (what peel k reads is

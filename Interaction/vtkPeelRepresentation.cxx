@@ -10,7 +10,6 @@
 #include "vtkPeelOutlineGeometry.h"
 #include "vtkPeelPicker.h"
 #include "vtkPeelStack.h"
-#include "vtkPeelVolumeMapper.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -118,14 +117,7 @@ vtkPeelStack* vtkPeelRepresentation::GetPeels()
 //------------------------------------------------------------------------------
 vtkPeelStack* vtkPeelRepresentation::GetEditedPeels()
 {
-  if (this->Peels)
-  {
-    return this->Peels;
-  }
-  // The convenience of the default: the stack the volume's mapper draws.
-  auto* mapper =
-    this->Volume ? vtkPeelVolumeMapper::SafeDownCast(this->Volume->GetMapper()) : nullptr;
-  return mapper ? mapper->GetPeels() : nullptr;
+  return this->Peels;
 }
 
 //------------------------------------------------------------------------------

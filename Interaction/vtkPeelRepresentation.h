@@ -69,10 +69,10 @@ public:
   ///@{
   /**
    * The peels that MultiplePeels edits: the representation adds, removes
-   * and selects peels there, and draws their outlines. Default none: the
-   * stack of the volume's mapper where that is a vtkPeelVolumeMapper
-   * (vtkPeelVolumeMapper::GetPeels), so that the peels added are the ones
-   * drawn; without either, MultiplePeels has nothing to edit and a click
+   * and selects peels there, and draws their outlines. Give it the stack
+   * that draws them (vtkPeelVolumeMapper::GetPeels, or a stack shared with
+   * SetPeels): the representation edits peels and knows nothing of who
+   * draws them. Default none: MultiplePeels has nothing to edit and a click
    * places the one peel.
    */
   void SetPeels(vtkPeelStack* peels);

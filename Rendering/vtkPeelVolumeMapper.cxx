@@ -138,73 +138,9 @@ void vtkPeelVolumeMapper::SetPeels(vtkPeelStack* peels)
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetPeel(vtkPeel* peel)
-{
-  this->Peels->SetPeel(peel);
-}
-
-//------------------------------------------------------------------------------
-vtkPeel* vtkPeelVolumeMapper::GetPeel(int i)
-{
-  return this->Peels->GetPeel(i);
-}
-
-//------------------------------------------------------------------------------
-bool vtkPeelVolumeMapper::AddPeel(vtkPeel* peel)
-{
-  return this->Peels->AddPeel(peel);
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::RemovePeel(vtkPeel* peel)
-{
-  this->Peels->RemovePeel(peel);
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::RemoveAllPeels()
-{
-  this->Peels->RemoveAllPeels();
-}
-
-//------------------------------------------------------------------------------
-int vtkPeelVolumeMapper::GetNumberOfPeels()
-{
-  return this->Peels->GetNumberOfPeels();
-}
-
-//------------------------------------------------------------------------------
 const char* vtkPeelVolumeMapper::GetSamplingModeAsString()
 {
   return this->SamplingMode == Analytic ? "Analytic" : "Template";
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetFeatureMask(vtkImageData* mask)
-{
-  // Not this->Modified(): the ray caster rebuilds its shader whenever the
-  // mapper is modified, and a new mask or label only needs a texture upload
-  // (the field's own modification time triggers it).
-  this->FeatureField->SetMask(mask);
-}
-
-//------------------------------------------------------------------------------
-vtkImageData* vtkPeelVolumeMapper::GetFeatureMask()
-{
-  return this->FeatureField->GetMask();
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::SetFeatureLabel(int label)
-{
-  // Not this->Modified(), as for the mask.
-  this->FeatureField->SetLabel(label);
-}
-
-//------------------------------------------------------------------------------
-int vtkPeelVolumeMapper::GetFeatureLabel()
-{
-  return this->FeatureField->GetLabel();
 }
 
 //------------------------------------------------------------------------------
@@ -248,14 +184,7 @@ double* vtkPeelVolumeMapper::GetBounds()
   {
     return bounds;
   }
-  // Each peel shows what the peels below it show: grow in their order.
-  std::copy(bounds, bounds + 6, this->PeelBounds);
-  for (int i = 0; i < this->Peels->GetNumberOfPeels(); ++i)
-  {
-    double below[6];
-    std::copy(this->PeelBounds, this->PeelBounds + 6, below);
-    this->Peels->GetPeel(i)->GetViewIndependentPeeledBounds(below, this->PeelBounds);
-  }
+  this->Peels->GetViewIndependentPeeledBounds(bounds, this->PeelBounds);
   return this->PeelBounds;
 }
 

@@ -34,6 +34,7 @@
 #include "vtkNew.h"                  // For vtkNew
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>, AlignmentModes
+#include "vtkPeelStack.h"        // For the inline conveniences
 
 #include <string> // For std::string
 #include <vector> // For std::vector
@@ -83,13 +84,13 @@ public:
    * rendered and more than vtkPeelStack::GetMaximumNumberOfPeels(), with an
    * error.
    */
-  void SetPeel(vtkPeel* peel);
+  void SetPeel(vtkPeel* peel) { this->Peels->SetPeel(peel); }
   vtkPeel* GetPeel() { return this->GetPeel(0); }
-  vtkPeel* GetPeel(int i);
-  bool AddPeel(vtkPeel* peel);
-  void RemovePeel(vtkPeel* peel);
-  void RemoveAllPeels();
-  int GetNumberOfPeels();
+  vtkPeel* GetPeel(int i) { return this->Peels->GetPeel(i); }
+  bool AddPeel(vtkPeel* peel) { return this->Peels->AddPeel(peel); }
+  void RemovePeel(vtkPeel* peel) { this->Peels->RemovePeel(peel); }
+  void RemoveAllPeels() { this->Peels->RemoveAllPeels(); }
+  int GetNumberOfPeels() { return this->Peels->GetNumberOfPeels(); }
   ///@}
 
   ///@{
@@ -181,12 +182,14 @@ public:
    * input's grid (single-component integer scalars; same dimensions,
    * origin, spacing and direction) and the feature's label (default 1).
    * The mask is never modified. Without Feature alignment it is not used,
-   * and the shader holds no mask fetch.
+   * and the shader holds no mask fetch. Setting either leaves the mapper
+   * unmodified (a modified mapper rebuilds its shader): the field's own
+   * time brings the texture upload.
    */
-  void SetFeatureMask(vtkImageData* mask);
-  vtkImageData* GetFeatureMask();
-  void SetFeatureLabel(int label);
-  int GetFeatureLabel();
+  void SetFeatureMask(vtkImageData* mask) { this->FeatureField->SetMask(mask); }
+  vtkImageData* GetFeatureMask() { return this->FeatureField->GetMask(); }
+  void SetFeatureLabel(int label) { this->FeatureField->SetLabel(label); }
+  int GetFeatureLabel() { return this->FeatureField->GetLabel(); }
   ///@}
 
   /// The feature field the mapper aligns the peel with (its mask and label

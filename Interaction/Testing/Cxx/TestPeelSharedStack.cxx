@@ -81,14 +81,16 @@ int TestPeelSharedStack(int, char*[])
   scene.Window->Render();
   Check(mapper->GetNumberOfShaderBuilds() == builds + 2, "a second peel rebuilds once");
 
-  // Without a stack of its own, a representation edits the stack of its
-  // volume's mapper: it sees the shared peels' boxes.
+  // A representation edits only the stack it is given (it knows nothing of
+  // the mapper): without one it sees no boxes, with the mapper's it does.
   vtkNew<vtkPeelRepresentation> plain;
   plain->SetVolume(scene.Volume);
   plain->SetRenderer(scene.Renderer);
   plain->MultiplePeelsOn();
-  Check(plain->GetPeels() == nullptr && plain->PickPeelBox(150, 150) >= 0,
-    "by default, the stack of the volume's vtkPeelVolumeMapper");
+  Check(plain->GetPeels() == nullptr && plain->PickPeelBox(150, 150) < 0,
+    "without a stack, no peels to edit");
+  plain->SetPeels(mapper->GetPeels());
+  Check(plain->PickPeelBox(150, 150) >= 0, "given the mapper's stack, its peels' boxes");
 
   Check(rep->RemoveSelectedPeel() && shared->GetNumberOfPeels() == 1 &&
       mapper->GetPeel() == scene.Peel && rep->GetPeel() == scene.Peel,

@@ -74,6 +74,7 @@ int TestPeelWidgetMultiplePeels(int argc, char* argv[])
   scene.Peel->SetHalfExtents(0.3 * r, 0.25 * r, 0.3 * r);
   scene.Peel->SetDepth(0.3 * r);
   mapper->RemoveAllPeels();
+  rep->SetPeels(mapper->GetPeels());
   rep->MultiplePeelsOn();
   peeltest::EventCounter placed, selected;
   int& placements = placed.Count;
