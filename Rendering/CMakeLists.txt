@@ -24,6 +24,7 @@ vtk_module_add_module(PeelAway::Rendering
     vtkPeelTransferFunctionPresets
     vtkPeelVolumeMapper
   PRIVATE_CLASSES
+    vtkPeelContexts
     vtkPeelProxyGeometry
     vtkPeelShaderInjector
     vtkPeelTextures

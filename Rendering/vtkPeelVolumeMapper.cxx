@@ -10,6 +10,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPeel.h"
 #include "vtkPeelCameraOrientation.h"
+#include "vtkPeelContexts.h"
 #include "vtkPeelInputCheck.h"
 #include "vtkPeelProxyGeometry.h"
 #include "vtkPeelShaderInjector.h"
@@ -111,7 +112,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
       vtkErrorWithObjectMacro(
         static_cast<vtkPeelVolumeMapper*>(self), "Rendering without the peel: " << text);
     });
-  this->Textures->AddObserver(vtkCommand::ErrorEvent, onTextureError);
+  this->Contexts = new vtkPeelContexts(onTextureError);
   this->SetPeels(nullptr);
 }
 
@@ -120,6 +121,7 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
 {
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   delete this->ProxyGeometry;
+  delete this->Contexts;
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
 }
@@ -173,7 +175,7 @@ bool vtkPeelVolumeMapper::UseFeature(vtkOpenGLRenderWindow* window)
 //------------------------------------------------------------------------------
 vtkIdType vtkPeelVolumeMapper::GetNumberOfTemplateUploads()
 {
-  return this->Textures->GetNumberOfTemplateUploads();
+  return this->Contexts->GetNumberOfTemplateUploads();
 }
 
 //------------------------------------------------------------------------------
@@ -238,6 +240,7 @@ bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
 bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  this->Textures = this->Contexts->GetTextures(window);
   RenderState state;
   if (!window || !this->PrepareFrames(ren, vol, state) || !this->CollectPeels(ren, vol, state) ||
     !this->Configure(window, vol, state))
@@ -506,6 +509,8 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->LastWarning.clear();
   }
 
+  this->InRender = true;
+  this->Injector = this->Contexts->GetInjector(vol->GetShaderProperty());
   const bool peel = this->Peels->GetNumberOfPeels() > 0 && this->PeelEnabled &&
     this->CanPeel(vol) && this->PreparePeel(ren, vol);
   if (!peel && this->Injector->IsInstalled())
@@ -544,13 +549,24 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       this->Textures->GetTransferFunctionTexture()->Deactivate();
     }
   }
+  this->InRender = false;
 }
 
 //------------------------------------------------------------------------------
 void vtkPeelVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->Textures->ReleaseGraphicsResources(window);
+  // The ray caster keeps its own resources in one window at a time and
+  // frees them from the last one (calling this again, nested, with that
+  // window) when it moves to another or is released: those calls say
+  // nothing of the peel's textures in that window, which stays open.
+  const bool nested = this->InRender || this->InRelease;
+  if (!nested)
+  {
+    this->Contexts->Release(window);
+  }
+  this->InRelease = true;
   this->Superclass::ReleaseGraphicsResources(window);
+  this->InRelease = nested && this->InRelease;
 }
 
 //------------------------------------------------------------------------------

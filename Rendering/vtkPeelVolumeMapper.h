@@ -41,6 +41,7 @@
 
 class vtkColorTransferFunction;
 class vtkPeel;
+class vtkPeelContexts;
 class vtkPeelProxyGeometry;
 class vtkPeelShaderInjector;
 class vtkPeelStack;
@@ -281,8 +282,15 @@ private:
   vtkPeelVolumeMapper(const vtkPeelVolumeMapper&) = delete;
   void operator=(const vtkPeelVolumeMapper&) = delete;
 
-  vtkNew<vtkPeelShaderInjector> Injector;
-  vtkNew<vtkPeelTextures> Textures;
+  // Per window and per volume (see vtkPeelContexts); Injector and Textures
+  // are the current render's.
+  vtkPeelContexts* Contexts = nullptr;
+  vtkPeelShaderInjector* Injector = nullptr;
+  vtkPeelTextures* Textures = nullptr;
+  // Set while rendering and while the ray caster releases its resources
+  // (see ReleaseGraphicsResources).
+  bool InRender = false;
+  bool InRelease = false;
   vtkNew<vtkPeelFeatureField> FeatureField;
   bool FeatureActive;
   std::string FeatureProblem;

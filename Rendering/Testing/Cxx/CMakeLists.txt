@@ -25,6 +25,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperNoFloatTextures.cxx
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
+  TestPeelVolumeMapperSharedWindows.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUniformTable.cxx
   TestPeelVolumeMapperUserShader.cxx)
