@@ -86,6 +86,10 @@ if (PEELAWAY_WRAP_PYTHON)
 endif ()
 
 vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+# Header-only helpers that the modules' C++ tests and the benchmarks share.
+if (BUILD_TESTING OR PEELAWAY_BUILD_EXAMPLES)
+  add_subdirectory(Testing/Cxx)
+endif ()
 vtk_module_scan(
   MODULE_FILES        ${peelaway_module_files}
   REQUEST_MODULES     PeelAway::Filters PeelAway::Rendering PeelAway::Interaction

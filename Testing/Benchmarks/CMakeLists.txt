@@ -12,8 +12,7 @@ vtk_module_autoinit(TARGETS BenchPeelVolumeMapper
 # Image error against frame time for every sampling configuration (issue 6;
 # docs/ACCURACY.md is made from its CSV by Scripts/peel_accuracy_report.py).
 add_executable(BenchPeelAccuracy BenchPeelAccuracy.cxx)
-target_include_directories(BenchPeelAccuracy PRIVATE "${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx")
-target_link_libraries(BenchPeelAccuracy PRIVATE
+target_link_libraries(BenchPeelAccuracy PRIVATE PeelAway::TestingHelpers
   PeelAway::Interaction PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
   VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchPeelAccuracy
@@ -22,9 +21,7 @@ vtk_module_autoinit(TARGETS BenchPeelAccuracy
 # Features of interest (issue 5): visibility of automatically revealed
 # features, placement time, and the cost of feature-aligned peels.
 add_executable(BenchPeelFeaturePlacement BenchPeelFeaturePlacement.cxx)
-target_include_directories(BenchPeelFeaturePlacement PRIVATE
-  "${PROJECT_SOURCE_DIR}/Rendering/Testing/Cxx" "${PROJECT_SOURCE_DIR}/Testing/Cxx")
-target_link_libraries(BenchPeelFeaturePlacement PRIVATE
+target_link_libraries(BenchPeelFeaturePlacement PRIVATE PeelAway::TestingHelpers
   PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
   VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchPeelFeaturePlacement

@@ -12,5 +12,5 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelStack.cxx
   TestPeelTemplateSource.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
-# Shared test helpers (PeelTestCheck.h).
-target_include_directories(PeelAwayFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+# Shared test helpers (Testing/Cxx: PeelTestCheck.h).
+target_link_libraries(PeelAwayFiltersCxxTests PRIVATE PeelAway::TestingHelpers)

@@ -1,5 +1,5 @@
 # GL tests: run under Xvfb (Debian's VTK is built for X only).
-# Image baselines are in ../Data/Baseline. PeelRegressionTest.h
+# Image baselines are in ../Data/Baseline. Testing/Cxx/PeelRegressionTest.h
 # compares with vtkTesting (thresholded error 0.05, against VTK's default of
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
@@ -36,5 +36,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
 vtk_test_cxx_executable(PeelAwayRenderingCxxTests tests RENDERING_FACTORY)
 set_property(TEST PeelAway::RenderingCxx-TestPeelVolumeMapperExtremeLarge APPEND
   PROPERTY LABELS PeelAwayLarge)
-# Shared test helpers (PeelTestCheck.h).
-target_include_directories(PeelAwayRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+# Shared test helpers (Testing/Cxx: PeelTestCheck.h, PeelTestScene.h,
+# PeelRegressionTest.h, PeelVisibility.h); PeelShaderRecorder.h and
+# PeelTestExtreme.h, here, are this module's own.
+target_link_libraries(PeelAwayRenderingCxxTests PRIVATE PeelAway::TestingHelpers)
