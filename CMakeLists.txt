@@ -12,7 +12,8 @@ include(CTest)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PEELAWAY_WRAP_PYTHON "Build the peelaway Python package" ON)
-option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples and benchmarks" ON)
+option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples (Examples/Cxx)" ON)
+option(PEELAWAY_BUILD_BENCHMARKS "Build the benchmark programs (Testing/Benchmarks)" ON)
 option(PEELAWAY_SANITIZE
   "Build PeelAway's own targets (not VTK) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEELAWAY_FUZZ "Build the libFuzzer targets in Testing/Fuzz (needs clang)" OFF)
@@ -87,7 +88,7 @@ endif ()
 
 vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 # Header-only helpers that the modules' C++ tests and the benchmarks share.
-if (BUILD_TESTING OR PEELAWAY_BUILD_EXAMPLES)
+if (BUILD_TESTING OR PEELAWAY_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Cxx)
 endif ()
 vtk_module_scan(
@@ -129,6 +130,12 @@ if (BUILD_TESTING)
 endif ()
 
 if (PEELAWAY_BUILD_EXAMPLES)
+  # The standalone find_package(PeelAway) project, here on the build tree's
+  # targets (PeelAway-InstallTree builds it on the install tree).
+  add_subdirectory(Examples/Cxx)
+endif ()
+
+if (PEELAWAY_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Benchmarks)
 endif ()
 

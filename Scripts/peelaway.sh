@@ -85,7 +85,7 @@ sanitizer_env=(
 run_sanitizer_tests() {
   local dir="$build_dir-asan"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_SANITIZE=ON \
-    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF
+    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DPEELAWAY_BUILD_BENCHMARKS=OFF
   cmake --build "$dir" -j "$jobs" --target PeelAwayFiltersCxxTests
   env "${sanitizer_env[@]}" ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
     -L '^PeelAwayFilters$' --no-tests=error
@@ -98,7 +98,8 @@ run_fuzzer() {
   local dir="$build_dir-fuzz"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_FUZZ=ON \
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DBUILD_TESTING=OFF
+    -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DPEELAWAY_BUILD_BENCHMARKS=OFF \
+    -DBUILD_TESTING=OFF
   cmake --build "$dir" -j "$jobs" --target PeelFuzz PeelMathFuzz
   local artifacts
   artifacts="$(cd "$dir" && pwd)/fuzz-artifacts"

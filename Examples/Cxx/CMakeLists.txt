@@ -1,9 +1,13 @@
 # A standalone project that uses an installed PeelAway:
 #   cmake -S Examples/Cxx -B build-example -DCMAKE_PREFIX_PATH=<prefix>
+# PeelAway's own build also adds it (PEELAWAY_BUILD_EXAMPLES), on the
+# targets it has just defined.
 cmake_minimum_required(VERSION 3.13)
 project(PeelAwayExamples LANGUAGES C CXX)
 
-find_package(PeelAway REQUIRED)
+if (NOT TARGET PeelAway::Filters)
+  find_package(PeelAway REQUIRED)
+endif ()
 # PeelViewer's own needs besides PeelAway's: the reader, the PNG writer, the
 # camera style, the sliders, text, and the OpenGL and X window factories
 # (RenderingUI implements vtkRenderWindowInteractor for X).
