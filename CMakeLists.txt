@@ -86,7 +86,12 @@ if (PEELAWAY_WRAP_PYTHON)
     --package-path "${CMAKE_BINARY_DIR}/${peelaway_python_destination}")
 endif ()
 
-vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+# The three library modules only: Module/ParaView has a module of its own
+# for ParaView's VTK, which this build must not see.
+set(peelaway_module_files "")
+foreach (peelaway_module_dir IN ITEMS Filters Rendering Interaction)
+  list(APPEND peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}/${peelaway_module_dir}/vtk.module")
+endforeach ()
 # Header-only helpers that the modules' C++ tests and the benchmarks share.
 if (BUILD_TESTING OR PEELAWAY_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Cxx)
@@ -122,7 +127,7 @@ if (PEELAWAY_WRAP_PYTHON)
     CMAKE_DESTINATION   "${peelaway_cmake_destination}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     BUILD_STATIC        OFF)
-  add_subdirectory(Module)
+  add_subdirectory(Module/Python)
 endif ()
 
 if (BUILD_TESTING)

@@ -24,8 +24,8 @@
 # of Testing/Fuzz/corpus, and the math target for half as long. Any
 # sanitizer report fails the script. Last it builds the ParaView plugin
 # against Debian's ParaView 5.11, unpacked (not installed) into
-# $BUILD_DIR-paraview/root, and runs its pvpython and pvbatch (2 MPI ranks)
-# tests and a smoke test of its box widget in the paraview GUI.
+# $BUILD_DIR-paraview/root, and runs its tests with ctest: pvpython, pvbatch
+# (2 MPI ranks) and a smoke test of its box widget in the paraview GUI.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -123,11 +123,13 @@ run_fuzzer() {
   done
 }
 
-# The ParaView plugin (issue 7), in $BUILD_DIR-paraview: Debian's paraview,
+# The ParaView plugin, in $BUILD_DIR-paraview: Debian's paraview,
 # paraview-dev and python3-paraview unpacked with dpkg -x into root/ (never
 # installed: python3-paraview conflicts with python3-vtk9), the plugin
-# built against them (Module/ParaView), then its tests: pvpython against the
-# VTK build's results, 2 MPI ranks of pvbatch, and the Qt GUI (paraview).
+# project (Module/ParaView) configured and built against them in build/,
+# and its tests run by that build's ctest (Module/ParaView/Plugin/Testing):
+# pvpython against the VTK build's results, 2 MPI ranks of pvbatch, and the
+# Qt GUI (paraview). Their logs and outputs are in build/Testing/Temporary.
 plugin_packages=(
   openmpi-bin python3-mpi4py python3-six libavcodec59 libavformat59 libavutil57
   libswscale6 libdouble-conversion3 libgdal32 libgl2ps1.4 libglew2.2 libhdf5-openmpi-103-1
@@ -153,43 +155,11 @@ run_plugin() {
   fi
   cmake -S Module/ParaView -B "$dir/build" -DCMAKE_BUILD_TYPE=Release \
     -DParaView_DIR="$root/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11" \
-    -DPython3_EXECUTABLE="$python"
+    -DPython3_EXECUTABLE="$python" -DPEELAWAY_REFERENCE_PYTHON="$python" \
+    -DPEELAWAY_PYTHONPATH="$(cd "$build_dir" && pwd)/lib/python3/dist-packages"
   cmake --build "$dir/build" -j "$jobs"
-  local plugin="$dir/build/lib/PeelAway/PeelAway.so" out="$dir/Testing"
-  local tests="$here/Module/ParaView/Testing"
-  mkdir -p "$out"
-  PYTHONPATH="$build_dir/lib/python3/dist-packages:$tests" "$python" \
-    "$tests/peelaway_reference.py" "$out/reference"
-  PYTHONPATH="$tests" "$root/usr/bin/pvpython" "$tests/TestPeelAwayPlugin.py" \
-    "$plugin" "$out/reference"
-  local mpi=(mpiexec --oversubscribe -n 2)
-  [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
-  # (pvbatch waits for ever where it finds no display to render with: the
-  # timeout turns that into a failure.)
-  # A rank that cannot open the display (seen once in CI: "bad X server
-  # connection" from a fresh Xvfb) says nothing about the plugin: that one
-  # failure is run again, once, on a new server; any other failure stands.
-  local attempt
-  for attempt in 1 2; do
-    timeout 300 "${xvfb[@]}" env PYTHONPATH="$tests" "${mpi[@]}" "$root/usr/bin/pvbatch" \
-      "$tests/TestPeelAwayPluginMPI.py" "$plugin" "$out/reference" "$out" \
-      "$tests/Data/Baseline/TestPeelAwayPluginMPI.png" 2>&1 | tee "$out/mpi.log" || true
-    if grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log" ||
-      ! grep -q "bad X server connection" "$out/mpi.log"; then
-      break
-    fi
-    echo "== pvbatch could not open its display; running it again on a new Xvfb"
-  done
-  grep -q "TestPeelAwayPluginMPI: passed" "$out/mpi.log"
-  # The GUI loads the plugin and shows the Peel's box widget for the active
-  # Peel Deform (TestPeelAwayPluginGUI.py; screen captures in $out/gui). Its
-  # settings go to $out/gui/config, not to ~/.config.
-  rm -rf "$out/gui"
-  "${xvfb[@]}" env PEELAWAY_PLUGIN="$plugin" PEELAWAY_GUI_OUTPUT="$out/gui" \
-    XDG_CONFIG_HOME="$out/gui/config" timeout -k 10 120 "$root/usr/bin/paraview" --dr \
-    --data-directory="$tests" --script="$tests/TestPeelAwayPluginGUI.py" \
-    --test-script="$tests/TestPeelAwayPluginGUI.xml" --exit 2>&1 | tee "$out/gui.log"
-  grep -q "TestPeelAwayPluginGUI: passed" "$out/gui.log"
+  # One at a time: the pvbatch and GUI tests each start an Xvfb of their own.
+  ctest --test-dir "$dir/build" --output-on-failure --no-tests=error
 }
 
 case "${1:-}" in

@@ -1,10 +1,13 @@
-# The same module as the VTK build (Filters/vtk.module and its sources).
-get_filename_component(peelaway_root "${CMAKE_CURRENT_SOURCE_DIR}/../../.." ABSOLUTE)
+# The plugin: one module (PeelAwayFilters: PeelAway's Filters sources and
+# the proxies' XML) and its tests (Testing).
 paraview_add_plugin(PeelAway
   VERSION "1.0"
   MODULES PeelAway::Filters
-  MODULE_FILES "${peelaway_root}/Filters/vtk.module"
-  SERVER_MANAGER_XML PeelAway.xml
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/PeelAwayFilters/vtk.module"
   XML_DOCUMENTATION OFF
-  # The module's tests belong to the VTK build, not to the plugin.
+  # The module's own C++ tests belong to the VTK build, not to the plugin.
   MODULE_ARGS TEST_DIRECTORY_NAME NONE)
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

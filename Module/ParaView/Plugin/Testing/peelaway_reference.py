@@ -3,7 +3,7 @@ deformed phantom computed with PeelAway's VTK build (Debian's VTK 9.1),
 written as .vti files for the ParaView tests to compare with.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
-        Module/ParaView/Testing/peelaway_reference.py <folder>
+        Module/ParaView/Plugin/Testing/peelaway_reference.py <folder>
 """
 
 import os

@@ -1,0 +1,70 @@
+# The plugin's tests, run with `ctest --test-dir <this build>`, in order:
+#   PeelAwayPlugin-Reference  the phantom, template and deformed phantom from
+#                             PeelAway's VTK build (Debian's VTK 9.1), as .vti
+#   PeelAwayPlugin-pvpython   the plugin in pvpython equals them
+#   PeelAwayPlugin-MPI        2 ranks of pvbatch equal them piece by piece and
+#                             render the baseline image
+#   PeelAwayPlugin-GUI        the paraview GUI shows the Peel's box widget
+# The reference needs the VTK build's peelaway package: PEELAWAY_PYTHONPATH.
+get_filename_component(peelaway_root "${CMAKE_CURRENT_SOURCE_DIR}/../../../.." ABSOLUTE)
+set(PEELAWAY_PYTHONPATH "${peelaway_root}/build/lib/python3/dist-packages" CACHE PATH
+  "The site-packages folder of PeelAway's VTK build (has the peelaway package)")
+set(PEELAWAY_REFERENCE_PYTHON "/usr/bin/python3" CACHE FILEPATH
+  "Python interpreter that has the VTK build's vtkmodules (Debian: /usr/bin/python3)")
+find_program(PEELAWAY_MPIEXEC NAMES mpiexec)
+find_program(PEELAWAY_XVFB_RUN NAMES xvfb-run)
+foreach (program IN ITEMS pvpython pvbatch paraview)
+  set(peelaway_${program} "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}/${program}")
+  if (NOT EXISTS "${peelaway_${program}}")
+    message(FATAL_ERROR "The plugin's tests need ${peelaway_${program}}.")
+  endif ()
+endforeach ()
+if (NOT PEELAWAY_MPIEXEC OR NOT PEELAWAY_XVFB_RUN)
+  message(FATAL_ERROR "The plugin's tests need mpiexec (openmpi-bin) and xvfb-run (xvfb).")
+endif ()
+
+set(tests "${CMAKE_CURRENT_SOURCE_DIR}")
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+set(plugin "$<TARGET_FILE:PeelAway>")
+set(driver "${CMAKE_CURRENT_SOURCE_DIR}/peelaway_xvfb_test.sh")
+
+add_test(NAME PeelAwayPlugin-Reference
+  COMMAND "${PEELAWAY_REFERENCE_PYTHON}" "${tests}/peelaway_reference.py" "${out}/reference")
+set_tests_properties(PeelAwayPlugin-Reference PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${PEELAWAY_PYTHONPATH}:${tests}"
+  FIXTURES_SETUP PeelAwayPluginReference)
+
+add_test(NAME PeelAwayPlugin-pvpython
+  COMMAND "${peelaway_pvpython}" "${tests}/TestPeelAwayPlugin.py" "${plugin}" "${out}/reference")
+set_tests_properties(PeelAwayPlugin-pvpython PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${tests}"
+  FIXTURES_REQUIRED PeelAwayPluginReference)
+
+# A rank that cannot open the display (seen once in CI: "bad X server
+# connection" from a fresh Xvfb) says nothing about the plugin: that one
+# failure is run again, once, on a new server. Each run has 300 s. The
+# exit status of mpiexec is not the verdict: the last line is. OpenMPI's
+# root variables stand for --allow-run-as-root (CI runs as root).
+add_test(NAME PeelAwayPlugin-MPI
+  COMMAND "${driver}" --log "${out}/mpi.log" --pass "TestPeelAwayPluginMPI: passed"
+    --timeout 300 --retry-on "bad X server connection" --ignore-status --
+    "${PEELAWAY_MPIEXEC}" --oversubscribe -n 2 "${peelaway_pvbatch}"
+    "${tests}/TestPeelAwayPluginMPI.py" "${plugin}" "${out}/reference" "${out}"
+    "${tests}/Data/Baseline/TestPeelAwayPluginMPI.png")
+set_tests_properties(PeelAwayPlugin-MPI PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${tests};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  FIXTURES_REQUIRED PeelAwayPluginReference
+  TIMEOUT 660)
+
+# The GUI loads the plugin and shows the Peel's box widget for the active
+# Peel Deform (TestPeelAwayPluginGUI.py; screen captures in gui/). Its
+# settings go to gui/config, not to ~/.config.
+add_test(NAME PeelAwayPlugin-GUI
+  COMMAND "${driver}" --log "${out}/gui.log" --pass "TestPeelAwayPluginGUI: passed"
+    --clean "${out}/gui" --
+    timeout -k 10 120 "${peelaway_paraview}" --dr --data-directory=${tests}
+    --script=${tests}/TestPeelAwayPluginGUI.py --test-script=${tests}/TestPeelAwayPluginGUI.xml
+    --exit)
+set_tests_properties(PeelAwayPlugin-GUI PROPERTIES
+  ENVIRONMENT "PEELAWAY_PLUGIN=${plugin};PEELAWAY_GUI_OUTPUT=${out}/gui;XDG_CONFIG_HOME=${out}/gui/config"
+  TIMEOUT 300)
