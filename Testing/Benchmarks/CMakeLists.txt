@@ -9,8 +9,8 @@ target_link_libraries(BenchPeelVolumeMapper PRIVATE
 vtk_module_autoinit(TARGETS BenchPeelVolumeMapper
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
-# Image error against frame time for every sampling configuration (issue 6;
-# docs/ACCURACY.md is made from its CSV by Scripts/peel_accuracy_report.py).
+# Image error against frame time for every sampling configuration
+# (docs/ACCURACY.md is made from its CSV by Scripts/peel_accuracy_report.py).
 add_executable(BenchPeelAccuracy BenchPeelAccuracy.cxx)
 target_link_libraries(BenchPeelAccuracy PRIVATE PeelAway::TestingHelpers
   PeelAway::Interaction PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
@@ -18,8 +18,8 @@ target_link_libraries(BenchPeelAccuracy PRIVATE PeelAway::TestingHelpers
 vtk_module_autoinit(TARGETS BenchPeelAccuracy
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
-# Features of interest (issue 5): visibility of automatically revealed
-# features, placement time, and the cost of feature-aligned peels.
+# Features of interest: visibility of automatically revealed features,
+# placement time, and the cost of feature-aligned peels.
 add_executable(BenchPeelFeaturePlacement BenchPeelFeaturePlacement.cxx)
 target_link_libraries(BenchPeelFeaturePlacement PRIVATE PeelAway::TestingHelpers
   PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::IOImage
