@@ -12,7 +12,8 @@ include(CTest)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PEELAWAY_WRAP_PYTHON "Build the peelaway Python package" ON)
-option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples and benchmarks" ON)
+option(PEELAWAY_BUILD_EXAMPLES "Build the C++ examples (Examples/Cxx)" ON)
+option(PEELAWAY_BUILD_BENCHMARKS "Build the benchmark programs (Testing/Benchmarks)" ON)
 option(PEELAWAY_SANITIZE
   "Build PeelAway's own targets (not VTK) with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEELAWAY_FUZZ "Build the libFuzzer targets in Testing/Fuzz (needs clang)" OFF)
@@ -85,7 +86,16 @@ if (PEELAWAY_WRAP_PYTHON)
     --package-path "${CMAKE_BINARY_DIR}/${peelaway_python_destination}")
 endif ()
 
-vtk_module_find_modules(peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+# The three library modules only: Module/ParaView has a module of its own
+# for ParaView's VTK, which this build must not see.
+set(peelaway_module_files "")
+foreach (peelaway_module_dir IN ITEMS Filters Rendering Interaction)
+  list(APPEND peelaway_module_files "${CMAKE_CURRENT_SOURCE_DIR}/${peelaway_module_dir}/vtk.module")
+endforeach ()
+# Header-only helpers that the modules' C++ tests and the benchmarks share.
+if (BUILD_TESTING OR PEELAWAY_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Cxx)
+endif ()
 vtk_module_scan(
   MODULE_FILES        ${peelaway_module_files}
   REQUEST_MODULES     PeelAway::Filters PeelAway::Rendering PeelAway::Interaction
@@ -117,7 +127,7 @@ if (PEELAWAY_WRAP_PYTHON)
     CMAKE_DESTINATION   "${peelaway_cmake_destination}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     BUILD_STATIC        OFF)
-  add_subdirectory(Module)
+  add_subdirectory(Module/Python)
 endif ()
 
 if (BUILD_TESTING)
@@ -125,6 +135,12 @@ if (BUILD_TESTING)
 endif ()
 
 if (PEELAWAY_BUILD_EXAMPLES)
+  # The standalone find_package(PeelAway) project, here on the build tree's
+  # targets (PeelAway-InstallTree builds it on the install tree).
+  add_subdirectory(Examples/Cxx)
+endif ()
+
+if (PEELAWAY_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Benchmarks)
 endif ()
 
