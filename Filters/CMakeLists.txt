@@ -8,7 +8,7 @@ set(classes
 
 vtk_module_add_module(PeelAway::Filters
   CLASSES ${classes}
-  NOWRAP_HEADERS vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
+  NOWRAP_HEADERS vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h vtkPeelSamplingRules.h
   PRIVATE_HEADERS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
-# vtkPeelMath.h is a public, VTK-free header built on GLM.
+# vtkPeelMath.h and vtkPeelSamplingRules.h are public, VTK-free headers built on GLM.
 vtk_module_link(PeelAway::Filters PUBLIC glm::glm)

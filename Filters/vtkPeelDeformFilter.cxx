@@ -11,6 +11,7 @@
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPeelStack.h"
 #include "vtkPiecewiseFunction.h"

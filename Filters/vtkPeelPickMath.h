@@ -5,7 +5,7 @@
  * GLM.
  *
  * The sampling function and the opacity are callbacks, so that a pick uses
- * exactly the rules the renderer uses (vtkPeelMath::SamplePeeled and the
+ * exactly the rules the renderer uses (vtkPeelSamplingRules.h and the
  * transfer functions) and hits what is visible: the opening's floor or the
  * flap, not the material that was peeled away.
  */

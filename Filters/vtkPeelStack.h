@@ -29,7 +29,7 @@
 #include <vector> // For std::vector
 
 #ifndef __VTK_WRAP__
-#include "vtkPeelMath.h" // For vtkPeelMath::PeelStage
+#include "vtkPeelSamplingRules.h" // For vtkPeelMath::PeelStage
 #endif
 
 class vtkPeel;

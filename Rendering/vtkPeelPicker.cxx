@@ -8,7 +8,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
-#include "vtkPeelMath.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPeelPickMath.h"
 #include "vtkPeelStack.h"

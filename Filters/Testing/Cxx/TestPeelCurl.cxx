@@ -20,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPeel.h"
 #include "vtkPeelMath.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPeelTemplateSource.h"
 #include "vtkPointData.h"
 #include "vtkTestErrorObserver.h"

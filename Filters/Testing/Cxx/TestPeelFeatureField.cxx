@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelMath.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 

@@ -11,6 +11,7 @@
 #include "PeelTestCheck.h"
 #include "vtkPeel.h"
 #include "vtkPeelMatrix.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPeelStack.h"
 #include "vtkTestErrorObserver.h"
 
