@@ -81,3 +81,6 @@
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
   }
+#ifdef PEEL_DEBUG_SAMPLES
+  g_fragColor = peelDebugColor(); // test only: see vtkPeelSampling.glsl
+#endif

@@ -6,6 +6,38 @@
 // PEEL_COUNT peels are applied one after the other, as
 // vtkPeelMath::SamplePeeledStack applies them: stage k (the k-th peel
 // added) applies to what stages 0..k-1 show, so the last peel is met first.
+//
+// The CPU twin of these rules is Filters/vtkPeelSamplingRules.h;
+// TestPeelVolumeMapperSamples compares the two sample by sample (the
+// PEEL_DEBUG_SAMPLES block below). GLSL <-> C++ (namespace vtkPeelMath):
+//
+//   peelMaxAbs(u) - 1.0 <= 0.0      <-> InBox(u)
+//   peelRegion(k, u, s)             <-> Classify(u, s), PeelStage::ThesisRegions
+//   peelLocate(k, texPos, u, pos)   <-> LocateStage(stage, p, u, smooth, feature, from)
+//   template texture3D / texelFetch <-> FetchTemplate
+//   peelFeatureDistance(texPos)     <-> the feature callback (vtkPeelImageInterpolator)
+//   peelLocate's PEEL_FEATURE part  <-> FeatureAlignedRegion
+//   moved / empty selects on region <-> SourceForRegion
+//   g_peelSource, g_peelMainSource  <-> SampleSource (0 Direct, 1 Displaced, 2 Empty)
+//   peelSampleVolume's descent      <-> detail::SampleStage (stage k, then k - 1 ...)
+//   peelComputeOpacity's retry      <-> SampleStage's region-3 branch (visible)
+//   peelStockSample, peelOutsideVolume <-> SampleStage at k < 0 (the volume callback)
+//   PEEL_DEBUG_SAMPLES capture      <-> SampleTrace
+//
+// Where they differ by construction: this code is iterative, the C++
+// recursive. GLSL has no recursion, and a fetch behind a branch slows the
+// whole ray loop on SIMD rasterisers (see below), so each iteration of the
+// ray loop makes one template evaluation and one volume fetch and the
+// descent through the stages lives in globals (g_peelPos, g_peelStage,
+// g_peelLayered, g_peelForced); SampleStage recurses. Both try the same
+// things in the same order: the highest stage whose box holds the point, a
+// region-3 flap before what lies below it, the deepest region-3 stage
+// retried first. A region-3 flap shows where its composited opacity is not
+// 0 here, where visible(value) says so there; outside the volume is decided
+// from the ray's interval away from the boxes here, by the volume callback
+// there; this code works in float and texture coordinates, the C++ in
+// double and data space. The analytic mode and the gradient, stretch and
+// boundary-distance functions (speed only) have no C++ twin.
 
 // in_peelTemplate (sampler3D; template mode only: the templates of all
 // peels, stacked along z) and the per-stage arrays are custom uniforms of
@@ -42,6 +74,69 @@ float peelBoundaryDistance(vec3 u, vec3 s)
 {
   return min(abs(peelFlapDistance(u)), abs(peelFlapDistance(s)));
 }
+
+#ifdef PEEL_DEBUG_SAMPLES
+// Test only (TestPeelVolumeMapperSamples defines PEEL_DEBUG_SAMPLES and the
+// custom uniforms in_peelDebugSample and in_peelDebugQuantity on the
+// volume's shader property): the ray's colour becomes one quantity of one
+// template-aware sample, the in_peelDebugSample-th (0: the first) whose
+// point lies in a template box, as exact bytes (alpha 1): quantity 0: 1 +
+// its region at the highest stage whose box holds it, 1 + its source (0
+// direct, 1 displaced, 2 empty), 1 + that stage ((255, 255, 255): no such
+// sample); 1 to 3: its point's texture coordinates x, y, z; 4 to 6: where
+// its descent ended (the point read, or found empty), x, y, z; coordinates
+// as (t + 1) / 3, 24-bit fixed point in RGB (t in [-1, 2]). The C++ twin is
+// vtkPeelMath::SampleTrace.
+int g_peelDebugState = 0; // 0 looking, 1 capturing, 2 done
+int g_peelDebugSeen = 0;  // samples in a box passed so far
+ivec3 g_peelDebugCodes = ivec3(254);
+vec3 g_peelDebugPoint = vec3(0.0);
+vec3 g_peelDebugEnd = vec3(0.0);
+
+vec3 peelDebugFixed(float t)
+{
+  float n = floor(clamp((t + 1.0) / 3.0, 0.0, 1.0) * 16777215.0 + 0.5);
+  float r = floor(n * (1.0 / 65536.0));
+  n -= r * 65536.0;
+  float g = floor(n * (1.0 / 256.0));
+  return vec3(r, g, n - g * 256.0) / 255.0;
+}
+
+// The ray's colour once the loop is done (vtkPeelRayLoop.glsl).
+vec4 peelDebugColor()
+{
+  int q = in_peelDebugQuantity;
+  vec3 rgb = g_peelDebugState == 0 ? vec3(1.0) : vec3(g_peelDebugCodes) / 255.0;
+  vec3 at = q <= 3 ? g_peelDebugPoint : g_peelDebugEnd;
+  int axis = q <= 3 ? q - 1 : q - 4;
+  rgb = (q == 0 || g_peelDebugState == 0) ? rgb : peelDebugFixed(at[axis]);
+  return vec4(rgb, 1.0);
+}
+
+// Called at the end of every evaluation: the sample's first evaluation
+// gives its point, stage and region; its last main evaluation (phase 0, the
+// last step of its descent or retry) its source and end point.
+void peelDebugCapture(bool first, bool mainSample, vec3 texPos, int k, int region, int source,
+  vec3 end)
+{
+  g_peelDebugState = (first && g_peelDebugState == 1) ? 2 : g_peelDebugState;
+  if (first && g_peelDebugState == 0 && k >= 0)
+  {
+    if (g_peelDebugSeen == in_peelDebugSample)
+    {
+      g_peelDebugState = 1;
+      g_peelDebugPoint = texPos;
+      g_peelDebugCodes = ivec3(1 + region, 0, 1 + k);
+    }
+    ++g_peelDebugSeen;
+  }
+  if (mainSample && g_peelDebugState == 1)
+  {
+    g_peelDebugCodes.y = 1 + source;
+    g_peelDebugEnd = end;
+  }
+}
+#endif
 
 #if defined(PEEL_ANALYTIC) || defined(PEEL_SMOOTH_REGIONS)
 // The region of DESIGN.md section 3.2 for a point u in the box of stage k
@@ -282,6 +377,9 @@ vec4 peelSampleVolume(vec3 texPos)
   g_peelStage = k - 1;
   g_peelDisplaced = displaced;
   g_peelMoved = movedStages;
+#endif
+#ifdef PEEL_DEBUG_SAMPLES
+  peelDebugCapture(mainSample && fresh && g_peelNewPoint, mainSample, texPos, k, region, source, next);
 #endif
   g_peelValue = value.r;
   g_peelSource = phase == 7 ? g_peelMainSource : source;

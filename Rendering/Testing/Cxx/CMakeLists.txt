@@ -24,6 +24,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperFeatureBadInput.cxx
   TestPeelVolumeMapperNoFloatTextures.cxx
   TestPeelVolumeMapperRelease.cxx
+  TestPeelVolumeMapperSamples.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUserShader.cxx)
