@@ -201,7 +201,10 @@ struct Coverage
 {
   std::map<int, int> Regions; // region: samples
   std::map<int, int> Stages;  // stage: samples
-  int FeatureDecided = 0;     // samples whose region the feature changed
+  // Samples whose region the feature changed: 100 (the point in the
+  // feature) or 200 (its source in it) + 10 * region without it + region
+  // with it.
+  std::map<int, int> FeatureDecided;
 };
 
 /**
@@ -267,7 +270,12 @@ Coverage CompareScene(peeltest::Scene& scene, const std::string& name,
       }
       ++coverage.Regions[s.Region];
       ++coverage.Stages[s.Stage];
-      coverage.FeatureDecided += rules.Aligned && rules.Evaluate(p, false).Region != cpu.Region;
+      const int unaligned = rules.Aligned ? rules.Evaluate(p, false).Region : cpu.Region;
+      if (unaligned != cpu.Region)
+      {
+        ++coverage
+            .FeatureDecided[(rules.Feature(p) < 0.0 ? 100 : 200) + 10 * unaligned + cpu.Region];
+      }
       ++seen[100 * s.Stage + 10 * s.Region + s.Source];
       // The end point, in voxels (texture coordinates times the size).
       const glm::dvec3 end =
@@ -368,21 +376,43 @@ int TestPeelVolumeMapperSamples(int, char*[])
       "two peels: samples of both stages, regions 0, 2, 3");
   }
 
-  // A feature-aligned peel over the phantom's feature.
+  // A feature-aligned peel over the phantom's feature, at angles and from
+  // views where the feature decides samples in each of its ways: the point
+  // in the feature (vacated or flap-over material there is untouched) and
+  // the source in it (flap material from the feature is empty, and flap
+  // material over untouched material shows what lies below).
   {
     peeltest::Scene scene(peeltest::MakePhantom(size), pixels, pixels);
     EnableDebugOutput(scene);
     peeltest::PlaceOverFeature(scene.Peel, scene.Phantom);
-    scene.Peel->SetAngle(110.0);
     scene.Mapper->SetFeatureMask(scene.Phantom->GetLabelOutput());
     scene.Mapper->SetFeatureLabel(vtkPeelPhantomSource::Feature);
     scene.Mapper->SetAlignmentToFeature();
-    peeltest::LookAt(scene.Renderer, scene.Phantom, 15.0, 60.0);
-    const Coverage c = CompareScene(scene, "feature-aligned", { 0, 12, 16, 20, 28, 32, 36, 40 });
-    std::cout << "feature-aligned: " << c.FeatureDecided
-              << " samples whose region the feature decided\n";
-    Check(holds(c, { 0, 2 }) && c.FeatureDecided >= 20,
-      "feature-aligned: regions 0 and 2, and at least 20 samples the feature decided");
+    const std::array<std::array<double, 3>, 3> views = { { { 60.0, 100.0, 20.0 },
+      { 110.0, 100.0, 20.0 }, { 80.0, -80.0, 60.0 } } }; // angle, azimuth, elevation
+    std::map<int, int> decided;
+    for (const auto& view : views)
+    {
+      scene.Peel->SetAngle(view[0]);
+      peeltest::LookAt(scene.Renderer, scene.Phantom, view[1], view[2]);
+      const std::string name = "feature-aligned, angle " + std::to_string(int(view[0])) +
+        ", view " + std::to_string(int(view[1])) + " " + std::to_string(int(view[2]));
+      const Coverage c = CompareScene(scene, name, { 0, 16, 32, 48 });
+      for (const auto& kv : c.FeatureDecided)
+      {
+        decided[kv.first] += kv.second;
+      }
+    }
+    std::cout << "feature-aligned: samples the feature decided (100: the point in it, 200: its "
+                 "source; + 10 * region without, + region with it):";
+    for (const auto& kv : decided)
+    {
+      std::cout << " " << kv.first << ": " << kv.second;
+    }
+    std::cout << "\n";
+    Check(decided[120] >= 5 && decided[130] >= 5 && decided[212] >= 5 && decided[230] >= 5,
+      "feature-aligned: at least 5 samples of each way the feature decides (2 -> 0 and 3 -> 0 "
+      "at the point, 1 -> 2 and 3 -> 0 at the source)");
   }
 
   // A curling peel.
