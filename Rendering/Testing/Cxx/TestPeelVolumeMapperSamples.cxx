@@ -201,6 +201,7 @@ struct Coverage
 {
   std::map<int, int> Regions; // region: samples
   std::map<int, int> Stages;  // stage: samples
+  std::map<int, int> Kinds;   // 10 * region + source: samples
   // Samples whose region the feature changed: 100 (the point in the
   // feature) or 200 (its source in it) + 10 * region without it + region
   // with it.
@@ -270,6 +271,7 @@ Coverage CompareScene(peeltest::Scene& scene, const std::string& name,
       }
       ++coverage.Regions[s.Region];
       ++coverage.Stages[s.Stage];
+      ++coverage.Kinds[10 * s.Region + s.Source];
       const int unaligned = rules.Aligned ? rules.Evaluate(p, false).Region : cpu.Region;
       if (unaligned != cpu.Region)
       {
@@ -353,7 +355,10 @@ int TestPeelVolumeMapperSamples(int, char*[])
     peeltest::PlaceOnSurface(scene.Peel, scene.Phantom, direction, 0.5);
     scene.Peel->SetAngle(110.0);
     peeltest::LookAt(scene.Renderer, scene.Phantom, 15.0, 30.0);
-    Check(holds(CompareScene(scene, "one peel"), { 0, 2, 3 }), "one peel: regions 0, 2, 3");
+    const Coverage c = CompareScene(scene, "one peel");
+    // Region 3 both ways: the flap shows, or (invisible) what lies below.
+    Check(holds(c, { 0, 2, 3 }) && c.Kinds.count(30) && c.Kinds.count(31),
+      "one peel: regions 0, 2, 3, region 3 direct and displaced");
     scene.Mapper->SmoothRegionsOff();
     Check(holds(CompareScene(scene, "one peel, binary regions"), { 0, 2, 3 }),
       "one peel, binary regions: regions 0, 2, 3");
