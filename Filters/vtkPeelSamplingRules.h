@@ -168,7 +168,7 @@ struct PeelStage
 };
 
 /**
- * The region at stage k of data point p inside its box (u = M^-1 p, in
+ * The region of data point p at one stage, inside its box (u = M^-1 p, in
  * [-1, 1]^3), the shader's peelLocate: A from the template (the nearest grid
  * point, or with smoothRegions the region tests on (u, u + D)), aligned with
  * the feature if one is given; from is where a displaced value comes from,

@@ -16,13 +16,18 @@
 //    is the same at the point moved by Epsilon voxels along each axis (the
 //    shader decides in float, these rules in double: a point within
 //    rounding of a decision boundary may fall either way; those are counted
-//    and must stay few);
+//    and must stay few; feature decisions likewise within FeatureMargin of
+//    the feature's surface);
 //  - the same end point within PositionTolerance voxels.
-// Cases: one peel (smooth and binary regions), two peels, a feature-aligned
-// peel and a curling one; the first and a later sample of each ray.
+// Cases: one peel (smooth and binary regions), two peels, feature-aligned
+// peels (each way the feature decides a region must be met) and a curling
+// peel; the first and later box samples of each ray. Without the user's
+// definition the shader holds no debug code.
+#include "PeelShaderRecorder.h"
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
+#include "vtkCommand.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelSamplingRules.h"
@@ -337,6 +342,21 @@ int TestPeelVolumeMapperSamples(int, char*[])
 {
   const int size = 48, pixels = 96;
   const double direction[3] = { 0.2, -0.6, 1.0 };
+  // The debug output is the test's alone.
+  {
+    peeltest::Scene scene(peeltest::MakePhantom(size), pixels, pixels);
+    peeltest::ShaderRecorder recorder;
+    scene.Mapper->AddObserver(vtkCommand::UpdateShaderEvent, recorder.Command);
+    peeltest::PlaceOnSurface(scene.Peel, scene.Phantom, direction, 0.5);
+    peeltest::LookAt(scene.Renderer, scene.Phantom, 15.0, 30.0);
+    scene.Window->Render();
+    scene.Window->Render();
+    const std::string text = peeltest::ActiveText(recorder.Source);
+    Check(text.find("peelSampleVolume(") != std::string::npos &&
+        text.find("peelDebug") == std::string::npos,
+      "without PEEL_DEBUG_SAMPLES: the peel's shader, no debug code");
+  }
+
   // Whether the samples compared hold each of these regions.
   auto holds = [](const Coverage& c, std::initializer_list<int> regions)
   {
