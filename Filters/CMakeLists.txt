@@ -9,7 +9,7 @@ set(classes
 vtk_module_add_module(PeelAway::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
-    vtkPeelReachMath.h
+    vtkPeelReachMath.h vtkPeelSamplingRules.h
   PRIVATE_HEADERS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
-# vtkPeelMath.h is a public, VTK-free header built on GLM.
+# vtkPeelMath.h and vtkPeelSamplingRules.h are public, VTK-free headers built on GLM.
 vtk_module_link(PeelAway::Filters PUBLIC glm::glm)

@@ -12,6 +12,7 @@
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
+#include "vtkPeelSamplingRules.h"
 #include "vtkPeelStack.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
