@@ -77,9 +77,9 @@ float peelBoundaryDistance(vec3 u, vec3 s)
 
 #ifdef PEEL_DEBUG_SAMPLES
 // Test only (TestPeelVolumeMapperSamples defines PEEL_DEBUG_SAMPLES and the
-// custom uniforms in_peelDebugSample and in_peelDebugQuantity on the
+// custom uniforms in_debugSampleIndex and in_debugSampleQuantity on the
 // volume's shader property): the ray's colour becomes one quantity of one
-// template-aware sample, the in_peelDebugSample-th (0: the first) whose
+// template-aware sample, the in_debugSampleIndex-th (0: the first) whose
 // point lies in a template box, as exact bytes (alpha 1): quantity 0: 1 +
 // its region at the highest stage whose box holds it, 1 + its source (0
 // direct, 1 displaced, 2 empty), 1 + that stage ((255, 255, 255): no such
@@ -105,7 +105,7 @@ vec3 peelDebugFixed(float t)
 // The ray's colour once the loop is done (vtkPeelRayLoop.glsl).
 vec4 peelDebugColor()
 {
-  int q = in_peelDebugQuantity;
+  int q = in_debugSampleQuantity;
   vec3 rgb = g_peelDebugState == 0 ? vec3(1.0) : vec3(g_peelDebugCodes) / 255.0;
   vec3 at = q <= 3 ? g_peelDebugPoint : g_peelDebugEnd;
   int axis = q <= 3 ? q - 1 : q - 4;
@@ -122,7 +122,7 @@ void peelDebugCapture(bool first, bool mainSample, vec3 texPos, int k, int regio
   g_peelDebugState = (first && g_peelDebugState == 1) ? 2 : g_peelDebugState;
   if (first && g_peelDebugState == 0 && k >= 0)
   {
-    if (g_peelDebugSeen == in_peelDebugSample)
+    if (g_peelDebugSeen == in_debugSampleIndex)
     {
       g_peelDebugState = 1;
       g_peelDebugPoint = texPos;

@@ -78,11 +78,11 @@ double Decode(const unsigned char* rgb)
 bool ReadSamples(peeltest::Scene& scene, int index, std::vector<GpuSample>& samples)
 {
   vtkUniforms* uniforms = scene.Volume->GetShaderProperty()->GetFragmentCustomUniforms();
-  uniforms->SetUniformi("in_peelDebugSample", index);
+  uniforms->SetUniformi("in_debugSampleIndex", index);
   std::array<vtkSmartPointer<vtkImageData>, 7> images;
   for (int q = 0; q < 7; ++q)
   {
-    uniforms->SetUniformi("in_peelDebugQuantity", q);
+    uniforms->SetUniformi("in_debugSampleQuantity", q);
     images[q] = peeltest::Grab(scene.Window);
   }
   auto bytes = [&](int q, vtkIdType pixel)
@@ -144,7 +144,7 @@ struct CpuRules
     this->Smooth =
       mapper->GetSmoothRegions() || mapper->GetSamplingMode() == vtkPeelVolumeMapper::Analytic;
     this->Opacity = scene.Volume->GetProperty()->GetScalarOpacity(0);
-    this->Aligned = mapper->GetAlignment() == vtkPeelVolumeMapper::Feature;
+    this->Aligned = mapper->GetAlignment() == vtkPeelFeatureField::Feature;
     if (this->Aligned)
     {
       vtkImageData* f = mapper->GetFeatureField()->GetField();
@@ -317,8 +317,8 @@ void EnableDebugOutput(peeltest::Scene& scene)
   vtkShaderProperty* shader = scene.Volume->GetShaderProperty();
   shader->AddFragmentShaderReplacement(
     "//VTK::System::Dec", true, "//VTK::System::Dec\n#define PEEL_DEBUG_SAMPLES\n", false);
-  shader->GetFragmentCustomUniforms()->SetUniformi("in_peelDebugSample", 0);
-  shader->GetFragmentCustomUniforms()->SetUniformi("in_peelDebugQuantity", 0);
+  shader->GetFragmentCustomUniforms()->SetUniformi("in_debugSampleIndex", 0);
+  shader->GetFragmentCustomUniforms()->SetUniformi("in_debugSampleQuantity", 0);
   // Exact bytes: alpha 1 over black, one sample per pixel.
   scene.Renderer->SetBackground(0.0, 0.0, 0.0);
   scene.Window->SetMultiSamples(0);
