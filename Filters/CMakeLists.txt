@@ -10,6 +10,6 @@ vtk_module_add_module(PeelAway::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
     vtkPeelReachMath.h vtkPeelSamplingRules.h
-  PRIVATE_HEADERS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
+  PRIVATE_HEADERS vtkPeelDeformWorker.h vtkPeelImageInterpolator.h vtkPeelMatrix.h)
 # vtkPeelMath.h and vtkPeelSamplingRules.h are public, VTK-free headers built on GLM.
 vtk_module_link(PeelAway::Filters PUBLIC glm::glm)

@@ -1,4 +1,5 @@
 #include "vtkPeelDeformFilter.h"
+#include "vtkPeelDeformWorker.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -30,57 +32,24 @@ vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 
 namespace
 {
+using vtkPeelDeformWorker::FeatureDistance;
+using vtkPeelDeformWorker::OutputWorker;
+using vtkPeelDeformWorker::VolumeInterpolator;
 using vtkPeelMatrix::ToGlm;
-using VolumeInterpolator = vtkPeelImageInterpolator::Interpolator<std::vector<double>>;
-using vtkPeelImageInterpolator::FeatureDistance;
 
-struct OutputWorker
+/// The requested output extent within the whole extent: a request left from
+/// a failed update (the pipeline keeps it) can be larger than the output.
+void RequestedExtent(vtkInformation* outInfo, int extent[6])
 {
-  const VolumeInterpolator* Volume;
-  vtkPiecewiseFunction* Opacity;
-  std::vector<vtkPeelMath::PeelStage> Stages;
-  double EmptyValue;
-  bool SmoothRegions;
-  glm::dvec3 Origin;
-  glm::dvec3 Spacing;
-  float* Out;
-  int Extent[6];
-  const FeatureDistance* Feature = nullptr;
-
-  void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
+  int whole[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  for (int axis = 0; axis < 3; ++axis)
   {
-    const vtkIdType nx = this->Extent[1] - this->Extent[0] + 1;
-    const vtkIdType ny = this->Extent[3] - this->Extent[2] + 1;
-    auto visible = [this](double v) { return !this->Opacity || this->Opacity->GetValue(v) > 0.0; };
-    const int count = static_cast<int>(this->Stages.size());
-    for (vtkIdType row = rowBegin; row < rowEnd; ++row)
-    {
-      const int j = this->Extent[2] + static_cast<int>(row % ny);
-      const int k = this->Extent[4] + static_cast<int>(row / ny);
-      float* out = this->Out + row * nx;
-      for (int i = this->Extent[0]; i <= this->Extent[1]; ++i, ++out)
-      {
-        const glm::dvec3 p = this->Origin + glm::dvec3(i, j, k) * this->Spacing;
-        double value = this->EmptyValue;
-        if (count > 0 && this->Feature)
-        {
-          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
-            *this->Volume, visible, nullptr, this->SmoothRegions, *this->Feature);
-        }
-        else if (count > 0)
-        {
-          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
-            *this->Volume, visible, nullptr, this->SmoothRegions);
-        }
-        else if (!(*this->Volume)(p, value))
-        {
-          value = this->EmptyValue;
-        }
-        *out = static_cast<float>(value);
-      }
-    }
+    extent[2 * axis] = std::max(extent[2 * axis], whole[2 * axis]);
+    extent[2 * axis + 1] = std::min(extent[2 * axis + 1], whole[2 * axis + 1]);
   }
-};
+}
 }
 
 //------------------------------------------------------------------------------
@@ -222,18 +191,39 @@ int vtkPeelDeformFilter::RequestInformation(
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // A refused input or size leaves no output, not the last one.
+  auto refuse = [outInfo]()
+  {
+    if (vtkImageData* output = vtkImageData::GetData(outInfo))
+    {
+      output->Initialize();
+    }
+    return 0;
+  };
   int extent[6];
   double origin[3], spacing[3];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
-  const int dims[3] = { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
-    extent[5] - extent[4] + 1 };
-  if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0 && (dims[0] == 1 || dims[1] == 1 || dims[2] == 1))
+  // In double: the extent's ends may be as far apart as an int allows.
+  double dims[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    dims[axis] = static_cast<double>(extent[2 * axis + 1]) - extent[2 * axis] + 1.0;
+  }
+  if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0)
+  {
+    // Said here, before an update extent could be asked of an empty input.
+    vtkErrorMacro("The input is empty (extent "
+      << extent[0] << " " << extent[1] << " " << extent[2] << " " << extent[3] << " " << extent[4]
+      << " " << extent[5] << "): it has no point scalars to deform.");
+    return refuse();
+  }
+  if (dims[0] == 1 || dims[1] == 1 || dims[2] == 1)
   {
     vtkErrorMacro("The input is a 2D image (" << dims[0] << "x" << dims[1] << "x" << dims[2]
                                               << "); the peel needs a volume.");
-    return 0;
+    return refuse();
   }
   double inputBounds[6];
   for (int axis = 0; axis < 3; ++axis)
@@ -242,13 +232,13 @@ int vtkPeelDeformFilter::RequestInformation(
     {
       vtkErrorMacro("The input's spacing must be positive and finite; got ("
         << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
-      return 0;
+      return refuse();
     }
     if (!std::isfinite(origin[axis]))
     {
       vtkErrorMacro("The input's origin must be finite; got (" << origin[0] << ", " << origin[1]
                                                                << ", " << origin[2] << ").");
-      return 0;
+      return refuse();
     }
     // The subdivided extent, grown by up to 4096 points a side, must stay an int.
     const double extentLimit = (VTK_INT_MAX - 4096.0) / this->Subdivision;
@@ -258,7 +248,7 @@ int vtkPeelDeformFilter::RequestInformation(
       vtkErrorMacro("The input's extent (" << extent[2 * axis] << ", " << extent[2 * axis + 1]
                                            << ") is too large to subdivide by " << this->Subdivision
                                            << ".");
-      return 0;
+      return refuse();
     }
     inputBounds[2 * axis] = origin[axis] + extent[2 * axis] * spacing[axis];
     inputBounds[2 * axis + 1] = origin[axis] + extent[2 * axis + 1] * spacing[axis];
@@ -305,36 +295,19 @@ int vtkPeelDeformFilter::RequestInformation(
   }
   if (usable)
   {
-    // Grow the extent on the input's lattice to hold the template boxes. A
-    // box far larger than the input (beyond twice its largest size on a
-    // side) is held only as far as the flaps can carry the input's material
-    // into it, which is all that can be non-empty there; and never more
-    // than 4096 points beyond the input.
+    // Grow the extent on the input's lattice to hold the template boxes as
+    // far as the flaps can carry the input's material into them
+    // (vtkPeelStack::GetPeeledBounds): beyond that the output is empty
+    // whatever the box's size, so a larger box never grows the output more
+    // than a smaller one. Never more than 4096 points beyond the input.
     double peeled[6];
     this->Peels->GetPeeledBounds(inputBounds, peeled);
-    int largest = 1;
     for (int axis = 0; axis < 3; ++axis)
     {
-      largest = std::max(largest, extent[2 * axis + 1] - extent[2 * axis] + 1);
-    }
-    const double grow = 2.0 * largest + 16.0;
-    double basePoints = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      basePoints *= extent[2 * axis + 1] - extent[2 * axis] + 1.0;
-    }
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      double lo = std::floor((box[2 * axis] - origin[axis]) / spacing[axis]);
-      double hi = std::ceil((box[2 * axis + 1] - origin[axis]) / spacing[axis]);
-      if (!(lo >= extent[2 * axis] - grow))
-      {
-        lo = std::floor((peeled[2 * axis] - origin[axis]) / spacing[axis]);
-      }
-      if (!(hi <= extent[2 * axis + 1] + grow))
-      {
-        hi = std::ceil((peeled[2 * axis + 1] - origin[axis]) / spacing[axis]);
-      }
+      const double first = std::max(box[2 * axis], peeled[2 * axis]);
+      const double last = std::min(box[2 * axis + 1], peeled[2 * axis + 1]);
+      double lo = std::floor((first - origin[axis]) / spacing[axis]);
+      double hi = std::ceil((last - origin[axis]) / spacing[axis]);
       // Bounds that overflow to infinities give NaN here: no growth.
       lo = std::isnan(lo) ? extent[2 * axis] : lo;
       hi = std::isnan(hi) ? extent[2 * axis + 1] : hi;
@@ -343,18 +316,26 @@ int vtkPeelDeformFilter::RequestInformation(
       extent[2 * axis + 1] = static_cast<int>(std::min(
         std::max(hi, static_cast<double>(extent[2 * axis + 1])), extent[2 * axis + 1] + 4096.0));
     }
-    double points = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      points *= extent[2 * axis + 1] - extent[2 * axis] + 1.0;
-    }
-    if (points > std::max(basePoints, static_cast<double>(this->MaximumNumberOfPoints)))
-    {
-      vtkErrorMacro("The template box would grow the output to "
-        << points << " points, more than MaximumNumberOfPoints (" << this->MaximumNumberOfPoints
-        << "); use a smaller box or raise the limit.");
-      return 0;
-    }
+  }
+  // Subdivision and the boxes together, before anything is allocated. An
+  // output of the input's own points is always allowed: the input holds as
+  // many.
+  double outDims[3], points = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    outDims[axis] = static_cast<double>(extent[2 * axis + 1]) - extent[2 * axis] + 1.0;
+    points *= outDims[axis];
+  }
+  const double inputPoints = dims[0] * dims[1] * dims[2];
+  if (points > std::max(inputPoints, static_cast<double>(this->MaximumNumberOfPoints)))
+  {
+    vtkErrorMacro("The output would have "
+      << outDims[0] << " x " << outDims[1] << " x " << outDims[2] << " = " << points
+      << " points (input " << dims[0] << " x " << dims[1] << " x " << dims[2] << ", Subdivision "
+      << this->Subdivision << (usable ? ", grown to hold the template box" : "")
+      << "), more than MaximumNumberOfPoints (" << this->MaximumNumberOfPoints
+      << "); use a smaller Subdivision or box, or raise the limit.");
+    return refuse();
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
@@ -382,14 +363,15 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
   }
   int whole[6], piece[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), piece);
+  RequestedExtent(outInfo, piece);
   double origin[3], spacing[3];
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
   // The default empty value is the minimum over the whole input, and
   // without a peel there is nothing to bound: the whole input.
   const int count = this->Peels->GetNumberOfPeels();
-  if (count == 0 || std::isnan(this->EmptyValue))
+  const bool empty = whole[1] < whole[0] || whole[3] < whole[2] || whole[5] < whole[4];
+  if (count == 0 || std::isnan(this->EmptyValue) || empty)
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
     return 1;
@@ -434,6 +416,43 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkPeelDeformFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Every allocation of the filter is made below Deform: one that fails
+  // (VTK's arrays throw std::bad_alloc in release builds) is reported here
+  // and leaves an empty output, never an abort.
+  try
+  {
+    return this->Deform(inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    int extent[6];
+    RequestedExtent(outInfo, extent);
+    double points = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      points *= std::max(0.0, static_cast<double>(extent[2 * axis + 1]) - extent[2 * axis] + 1.0);
+    }
+    vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+    const double inputPoints = input ? static_cast<double>(input->GetNumberOfPoints()) : 0.0;
+    vtkErrorMacro("Out of memory: the output of "
+      << points << " points (" << points * sizeof(float) / 1073741824.0
+      << " GiB of float) and the copy of the input's " << inputPoints << " values ("
+      << inputPoints * sizeof(double) / 1073741824.0
+      << " GiB of double) could not be allocated; use a smaller Subdivision or box, or a "
+         "piece of the input.");
+    if (vtkImageData* output = vtkImageData::GetData(outInfo))
+    {
+      output->Initialize();
+    }
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelDeformFilter::Deform(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -507,14 +526,25 @@ int vtkPeelDeformFilter::RequestData(
     std::isnan(this->EmptyValue) ? (range[0] <= range[1] ? range[0] : 0.0) : this->EmptyValue;
 
   int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  RequestedExtent(outInfo, extent);
   output->SetExtent(extent);
   output->SetOrigin(origin);
   output->SetSpacing(
     spacing[0] / this->Subdivision, spacing[1] / this->Subdivision, spacing[2] / this->Subdivision);
   vtkNew<vtkFloatArray> values;
   values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
-  values->SetNumberOfTuples(output->GetNumberOfPoints());
+  // VTK built with VTK_DONT_THROW_BAD_ALLOC returns failure instead of
+  // throwing: the same error.
+  const vtkIdType points = output->GetNumberOfPoints();
+  if (!values->Allocate(points))
+  {
+    throw std::bad_alloc();
+  }
+  values->SetNumberOfTuples(points);
+  if (values->GetNumberOfTuples() != points)
+  {
+    throw std::bad_alloc();
+  }
   output->GetPointData()->SetScalars(values);
 
   OutputWorker worker;

@@ -13,8 +13,9 @@
  *
  * The output lies on the input's lattice (same origin and spacing, or a
  * finer one with Subdivision) with an extent grown to hold the template box, so flap material
- * rotated outside the input's bounds is kept (a box far larger than the input is held only as far
- * as the flap can carry the input's material into it: vtkPeel::GetPeeledBounds). The output scalars
+ * rotated outside the input's bounds is kept. The box is held only as far as the flap can carry
+ * the input's material into it (vtkPeel::GetPeeledBounds), so the output of a larger box is never
+ * larger, however large the box; MaximumNumberOfPoints bounds it. The output scalars
  * are float, named like the input's. The matrix used is the peel's current one (GetTemplateMatrix):
  * the last view-dependent matrix, or the fixed matrix.
  *
@@ -121,10 +122,13 @@ public:
 
   ///@{
   /**
-   * The most points the template box may grow the output to (an output of
-   * the input's points, subdivided, is always allowed). A peel whose box
-   * would grow it further is an error and gives no output. Default 2^28
-   * (1 GiB of float).
+   * The most points the output may have, Subdivision and the template
+   * boxes' growth together (an output of no more points than the input's
+   * own is always allowed). A larger output is refused before anything is
+   * allocated, with an error that names the sizes, and there is no output.
+   * Default 2^28 (1 GiB of float: a 645^3 output); clamped to
+   * [1, VTK_ID_MAX]. An allocation that fails within the limit is an error
+   * too, with an empty output.
    */
   vtkSetClampMacro(MaximumNumberOfPoints, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(MaximumNumberOfPoints, vtkIdType);
@@ -212,6 +216,9 @@ protected:
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;
   void operator=(const vtkPeelDeformFilter&) = delete;
+
+  /// RequestData's work; RequestData reports its allocation failures.
+  int Deform(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
   unsigned long PeelsObserver = 0;
 };

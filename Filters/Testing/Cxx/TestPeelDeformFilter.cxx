@@ -125,19 +125,24 @@ int TestPeelDeformFilter(int, char*[])
   deform->SetEmptyValue(std::nan(""));
 
   // A box that sticks out of the volume grows the output's extent, and the
-  // flap rotated outside the volume is kept.
+  // flap rotated outside the volume is kept. The box (x, z in [14, 22] x
+  // [13, 21]) is held as far as the flap carries the volume into it: the
+  // volume turned about the hinge (x = 18, z = 17) spans x in [15, 35] and
+  // z in [-1, 19], so the box's part beyond x = 20 is kept and its plane
+  // z = 21, which nothing reaches, is left out.
   PlaceFixed(peel, 18.0, 10.0, 17.0, 4.0);
   deform->Update();
   int extent[6];
   deform->GetOutput()->GetExtent(extent);
-  Check(extent[0] == 0 && extent[1] == 22 && extent[5] == 21, "the extent holds the box");
+  Check(extent[0] == 0 && extent[1] == 22 && extent[5] == 20,
+    "the extent holds the box as far as the flap reaches");
   // u' = (-0.5, 0, 0.25) -> p (16, 10, 18), source (0.25, 0, 0.5) -> (19, 10, 19):
   // flap material from inside the volume.
   Check(std::abs(At(deform->GetOutput(), 16, 10, 18) - F(19, 10, 19)) < 1e-4,
     "flap material is read from inside the volume");
-  // u' = (-0.5, 0, 1) -> p (16, 10, 21), outside the input; its source
-  // (1, 0, 0.5) -> (22, 10, 19) is outside too: empty.
-  Check(At(deform->GetOutput(), 16, 10, 21) == 0.0, "outside the volume is empty");
+  // u' = (0.75, 0, -0.75) -> p (21, 10, 14), below the cut and outside the
+  // input: empty.
+  Check(At(deform->GetOutput(), 21, 10, 14) == 0.0, "outside the volume is empty");
 
   // Smooth regions: on a coarse 5^3 template, u' = (0.2, 0, 0.6) is in the
   // flap and its source (0.6, 0, -0.2) is not (vacated, empty), but its

@@ -245,6 +245,15 @@
         <IntRangeDomain name="range" min="1" max="8" />
         <Documentation short_help="Output points per input voxel edge.">Output points per input voxel edge (a finer output).</Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumNumberOfPoints" command="SetMaximumNumberOfPoints"
+        number_of_elements="1" default_values="268435456" panel_visibility="advanced">
+        <Documentation short_help="The most points the output may have.">
+          The most points the output may have, the subdivision and the peel's
+          box together (an output of no more points than the input's is always
+          allowed); a larger one is refused with an error before anything is
+          allocated. Default 2^28 (1 GiB of float).
+        </Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="SmoothRegions" command="SetSmoothRegions" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool" />
