@@ -327,12 +327,17 @@ int vtkPeelDeformFilter::RequestInformation(
     points *= outDims[axis];
   }
   const double inputPoints = dims[0] * dims[1] * dims[2];
+  double subdivided = 1.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    subdivided *= (dims[axis] - 1.0) * this->Subdivision + 1.0;
+  }
   if (points > std::max(inputPoints, static_cast<double>(this->MaximumNumberOfPoints)))
   {
     vtkErrorMacro("The output would have "
       << outDims[0] << " x " << outDims[1] << " x " << outDims[2] << " = " << points
       << " points (input " << dims[0] << " x " << dims[1] << " x " << dims[2] << ", Subdivision "
-      << this->Subdivision << (usable ? ", grown to hold the template box" : "")
+      << this->Subdivision << (points > subdivided ? ", grown to hold the template box" : "")
       << "), more than MaximumNumberOfPoints (" << this->MaximumNumberOfPoints
       << "); use a smaller Subdivision or box, or raise the limit.");
     return refuse();
