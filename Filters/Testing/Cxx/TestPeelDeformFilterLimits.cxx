@@ -100,7 +100,7 @@ std::string All(const std::vector<std::string>& messages)
 void PointLimit(CaptureWindow* window)
 {
   // The size: a 384^3 input at Subdivision 8 would be 3065^3 =
-  // 2.9e10 points (108 GiB of float). Refused from the pipeline information
+  // 2.9e10 points (107 GiB of float). Refused from the pipeline information
   // alone (the input here has no scalars, so nothing of it is read) with
   // the sizes named, before any allocation.
   vtkNew<vtkImageData> large;
@@ -139,7 +139,7 @@ void PointLimit(CaptureWindow* window)
   // The input's own points are always allowed, whatever the limit; growth
   // beyond them is not.
   filter->SetSubdivision(1);
-  filter->SetMaximumNumberOfPoints(1);
+  filter->SetMaximumNumberOfPoints(0);
   Check(filter->GetMaximumNumberOfPoints() == 1, "the limit is clamped to [1, VTK_ID_MAX]");
   messages = Run(window, filter);
   Check(messages.empty() && filter->GetOutput()->GetNumberOfPoints() == 21 * 21 * 21,
