@@ -264,8 +264,11 @@ void FailedAllocation(CaptureWindow* window)
   // Within the limit (raised to the largest) but beyond any address space:
   // a 2 x 2 x 2^21 input at Subdivision 8 in a curling box that grows the
   // output by 4096 points a side is 8201 x 8201 x 16785409 = 1.1e15 points
-  // (4 PiB of float). The allocation fails at once on every system
-  // (overcommitted or not); the filter says so and gives an empty output.
+  // (4 PiB of float), more than a process can map (128 TiB on x86-64), so
+  // the allocation fails at once whatever the overcommit policy. VTK's
+  // release builds throw std::bad_alloc there (the filter's catch), builds
+  // with VTK_DONT_THROW_BAD_ALLOC return failure (the filter's check); the
+  // filter says so and gives an empty output.
   auto input = Volume(2, 2, 1 << 21);
   vtkNew<vtkPeel> peel;
   peel->SetTemplateTypeToCurl();
