@@ -298,8 +298,8 @@ int vtkPeelDeformFilter::RequestInformation(
     // Grow the extent on the input's lattice to hold the template boxes as
     // far as the flaps can carry the input's material into them
     // (vtkPeelStack::GetPeeledBounds): beyond that the output is empty
-    // whatever the box's size, so a larger box never grows the output more
-    // than a smaller one. Never more than 4096 points beyond the input.
+    // whatever the box's size, so the output grows with the box only up to
+    // that reach. Never more than 4096 points beyond the input.
     double peeled[6];
     this->Peels->GetPeeledBounds(inputBounds, peeled);
     for (int axis = 0; axis < 3; ++axis)

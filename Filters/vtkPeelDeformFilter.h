@@ -14,8 +14,8 @@
  * The output lies on the input's lattice (same origin and spacing, or a
  * finer one with Subdivision) with an extent grown to hold the template box, so flap material
  * rotated outside the input's bounds is kept. The box is held only as far as the flap can carry
- * the input's material into it (vtkPeel::GetPeeledBounds), so the output of a larger box is never
- * larger, however large the box; MaximumNumberOfPoints bounds it. The output scalars
+ * the input's material into it (vtkPeel::GetPeeledBounds), so the output grows with the box only
+ * up to that reach, however large the box; MaximumNumberOfPoints bounds it. The output scalars
  * are float, named like the input's. The matrix used is the peel's current one (GetTemplateMatrix):
  * the last view-dependent matrix, or the fixed matrix.
  *

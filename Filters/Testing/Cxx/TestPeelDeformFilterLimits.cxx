@@ -1,8 +1,9 @@
 // vtkPeelDeformFilter's limits: MaximumNumberOfPoints bounds Subdivision
 // and the template box's growth together and is checked before anything is
-// allocated (an error that names the sizes, no output); the output of a
-// larger box is never larger (a rigid flap carries the input only so far),
-// so a box is refused or accepted monotonically in its size; an allocation
+// allocated (an error that names the sizes, no output); the output grows
+// with the box only as far as a rigid flap carries the input, and no
+// further however large the box, so a box is refused or accepted
+// monotonically in its size; an allocation
 // that fails within the limit is an error and an empty output, not an
 // abort; an empty input gets the filter's own message first, before any
 // pipeline error.
@@ -164,8 +165,9 @@ std::string Box(double factor)
 void BoxSize(CaptureWindow* window)
 {
   // A rigid flap carries the input's material only as far as its motion
-  // takes the input: the output of a larger box is never larger, and a box
-  // is refused or accepted monotonically in its size. The limit lies between
+  // takes the input: the output grows with the box up to that reach and no
+  // further, so a box is refused or accepted monotonically in its size
+  // (however large: 1e300). The limit lies between
   // the output that the flap can fill and the box of 2.6 times the input.
   auto input = Volume(21, 21, 21);
   vtkNew<vtkPeelDeformFilter> filter;
