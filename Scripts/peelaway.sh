@@ -81,14 +81,50 @@ sanitizer_env=(
   LSAN_OPTIONS="suppressions=$here/Testing/Sanitizers/lsan.supp:print_suppressions=0"
 )
 
-# The tests that need no OpenGL (PeelAway::Filters), under ASan + UBSan.
+# PeelAway's C++ tests under ASan + UBSan in $BUILD_DIR-asan: the Filters
+# tests, then the GL tests (run_sanitizer_gl_tests).
 run_sanitizer_tests() {
   local dir="$build_dir-asan"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_SANITIZE=ON \
     -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DPEELAWAY_BUILD_BENCHMARKS=OFF
-  cmake --build "$dir" -j "$jobs" --target PeelAwayFiltersCxxTests
+  cmake --build "$dir" -j "$jobs" \
+    --target PeelAwayFiltersCxxTests PeelAwayRenderingCxxTests PeelAwayInteractionCxxTests
   env "${sanitizer_env[@]}" ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
     -L '^PeelAwayFilters$' --no-tests=error
+  run_sanitizer_gl_tests "$dir"
+}
+
+# The GL tests that the ASan run leaves out, each with the reason:
+# - label PeelAwayLarge (TestPeelVolumeMapperExtremeLarge: a 512^3 volume
+#   and template, about 3 GiB): the main suite runs it; under ASan it adds
+#   time and memory and checks no code that the 48^3 extreme cases do not.
+sanitizer_gl_exclude_labels='^PeelAwayLarge$'
+
+# The Rendering and Interaction C++ tests under ASan + UBSan, under Xvfb
+# with Mesa's llvmpipe (neither VTK nor Mesa is instrumented; the test
+# executables link -fsanitize=address, so libasan comes first).
+# Leak detection stays on. Mesa's DRI driver (swrast_dri.so, llvmpipe) is
+# dlopen'd by libGL and dlclose'd when the display closes, before LSan looks:
+# what it still holds then (two 56-byte blocks per context, allocated by
+# code unloaded with it) is referenced only from the unloaded driver's data,
+# so LSan reports it as leaked, from a frame with no module that no
+# suppression can name.
+# Preloading the driver keeps it mapped to the end: LSan then finds those
+# blocks reachable and reports nothing, with no suppression. LD_PRELOAD is
+# given to ctest (and so to the tests), not to xvfb-run and the X server;
+# libasan is preloaded first because ASan must be the first DSO.
+run_sanitizer_gl_tests() {
+  local dir="$1"
+  local asan driver
+  asan="$(ldd "$dir/bin/PeelAwayRenderingCxxTests" | awk '$1 ~ /^libasan\.so/ { print $3 }')"
+  driver="/usr/lib/$(gcc -dumpmachine)/dri/swrast_dri.so"
+  if [ ! -f "$asan" ] || [ ! -f "$driver" ]; then
+    echo "== sanitizer GL tests: libasan ($asan) or Mesa's driver ($driver) not found" >&2
+    return 1
+  fi
+  "${xvfb[@]}" env "${sanitizer_env[@]}" LD_PRELOAD="$asan $driver" \
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
+    -L '^PeelAway(Rendering|Interaction)$' -LE "$sanitizer_gl_exclude_labels" --no-tests=error
 }
 
 # libFuzzer (Testing/Fuzz): PeelFuzz on the Filters for FUZZ_SECONDS, then
