@@ -17,10 +17,10 @@
 # Environment: BUILD_DIR (default build), JOBS (default 2), FUZZ_SECONDS
 # (default 60).
 #
-# After the suite, `test` builds the Filters library and its C++ tests with
+# After the suite, `test` builds the libraries and their C++ tests with
 # AddressSanitizer + UndefinedBehaviorSanitizer (gcc, PEELAWAY_SANITIZE) in
-# $BUILD_DIR-asan and runs them, then builds the libFuzzer target (clang,
-# PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
+# $BUILD_DIR-asan and runs them (the GL tests under Xvfb), then builds the
+# libFuzzer target (clang, PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
 # of Testing/Fuzz/corpus, and the math target for half as long. Any
 # sanitizer report fails the script. Last it builds the ParaView plugin
 # against Debian's ParaView 5.11, unpacked (not installed) into
