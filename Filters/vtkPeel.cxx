@@ -20,6 +20,17 @@ bool AllFinite(double x, double y, double z)
 {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
 }
+
+// Finite and within the range the shader's float matrices can hold.
+bool InRange(double v)
+{
+  return std::abs(v) <= vtkPeel::GetMaximumCoordinate();
+}
+
+bool AllInRange(double x, double y, double z)
+{
+  return InRange(x) && InRange(y) && InRange(z);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -132,9 +143,10 @@ double vtkPeel::GetCurlFraction()
 //------------------------------------------------------------------------------
 void vtkPeel::SetSurfacePoint(double x, double y, double z)
 {
-  if (!AllFinite(x, y, z))
+  if (!AllInRange(x, y, z))
   {
-    vtkErrorMacro("The surface point must be finite; got (" << x << ", " << y << ", " << z << ").");
+    vtkErrorMacro("The surface point must be finite and within +-"
+      << GetMaximumCoordinate() << "; got (" << x << ", " << y << ", " << z << ").");
     return;
   }
   if (x != this->SurfacePoint[0] || y != this->SurfacePoint[1] || z != this->SurfacePoint[2])
@@ -149,14 +161,29 @@ void vtkPeel::SetSurfacePoint(double x, double y, double z)
 //------------------------------------------------------------------------------
 void vtkPeel::SetNormal(double x, double y, double z)
 {
-  const double length = std::sqrt(x * x + y * y + z * z);
+  double n[3] = { x, y, z };
+  double length = std::sqrt(x * x + y * y + z * z);
+  if (AllFinite(x, y, z) && !(length > 0.0 && std::isfinite(length)))
+  {
+    // Finite but so small or so large that the squares under- or
+    // overflow: the direction is still defined, scaled by its largest entry.
+    const double scale = std::max({ std::abs(x), std::abs(y), std::abs(z) });
+    for (double& v : n)
+    {
+      v = scale > 0.0 ? v / scale : v;
+    }
+    length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
   if (!AllFinite(x, y, z) || !(length > 0.0) || !std::isfinite(length))
   {
     vtkErrorMacro(
       "The normal must be finite and non-zero; got (" << x << ", " << y << ", " << z << ").");
     return;
   }
-  const double n[3] = { x / length, y / length, z / length };
+  for (double& v : n)
+  {
+    v /= length;
+  }
   if (!std::equal(n, n + 3, this->Normal))
   {
     std::copy(n, n + 3, this->Normal);
@@ -167,10 +194,10 @@ void vtkPeel::SetNormal(double x, double y, double z)
 //------------------------------------------------------------------------------
 void vtkPeel::SetHalfExtents(double sx, double sy, double sz)
 {
-  if (!AllFinite(sx, sy, sz) || !(sx > 0.0) || !(sy > 0.0) || !(sz > 0.0))
+  if (!AllInRange(sx, sy, sz) || !(sx > 0.0) || !(sy > 0.0) || !(sz > 0.0))
   {
-    vtkErrorMacro(
-      "Half extents must be positive and finite; got (" << sx << ", " << sy << ", " << sz << ").");
+    vtkErrorMacro("Half extents must be positive and at most "
+      << GetMaximumCoordinate() << "; got (" << sx << ", " << sy << ", " << sz << ").");
     return;
   }
   if (sx != this->HalfExtents[0] || sy != this->HalfExtents[1] || sz != this->HalfExtents[2])
@@ -185,9 +212,10 @@ void vtkPeel::SetHalfExtents(double sx, double sy, double sz)
 //------------------------------------------------------------------------------
 void vtkPeel::SetDepth(double depth)
 {
-  if (!std::isfinite(depth))
+  if (!InRange(depth))
   {
-    vtkErrorMacro("The depth must be finite; got " << depth << ".");
+    vtkErrorMacro("The depth must be finite and within +-" << GetMaximumCoordinate() << "; got "
+                                                           << depth << ".");
     return;
   }
   if (depth != this->Depth)
@@ -228,6 +256,15 @@ void vtkPeel::SetTemplateMatrix(vtkMatrix4x4* matrix)
   {
     vtkErrorMacro("The template matrix must be finite and invertible; it was rejected.");
     return;
+  }
+  for (int i = 0; i < 12; ++i)
+  {
+    if (!InRange(matrix->GetElement(i / 4, i % 4)))
+    {
+      vtkErrorMacro("The template matrix's entries must be within +-" << GetMaximumCoordinate()
+                                                                      << "; it was rejected.");
+      return;
+    }
   }
   this->FixedMatrix->DeepCopy(matrix);
   if (this->OrientationMode == Fixed)
@@ -387,14 +424,43 @@ void vtkPeel::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
   this->GetTemplateBounds(box);
   if (!this->IsRigid())
   {
-    // A curling flap moves material within the box (its sources lie in the
-    // box): the box bounds it.
+    // The curl carries the volume's flap material no farther from the hinge
+    // than it lies (vtkPeelMath::CurlCarryBounds), inside the box: a box far
+    // larger than the volume adds only what the curl can reach.
+    const glm::dmat4 inverse = glm::inverse(m);
+    glm::dvec3 lo(VTK_DOUBLE_MAX), hi(-VTK_DOUBLE_MAX);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec4 p(volumeBounds[(corner & 1) ? 1 : 0], volumeBounds[(corner & 2) ? 3 : 2],
+        volumeBounds[(corner & 4) ? 5 : 4], 1.0);
+      const glm::dvec3 u(inverse * p);
+      lo = glm::min(lo, u);
+      hi = glm::max(hi, u);
+    }
+    glm::dvec3 carriedLo, carriedHi;
+    if (!vtkPeelMath::CurlCarryBounds(lo, hi, carriedLo, carriedHi))
+    {
+      return;
+    }
+    double carried[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec4 u((corner & 1) ? carriedHi.x : carriedLo.x,
+        (corner & 2) ? carriedHi.y : carriedLo.y, (corner & 4) ? carriedHi.z : carriedLo.z, 1.0);
+      const glm::dvec4 q = m * u;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        carried[2 * axis] = std::min(carried[2 * axis], q[axis]);
+        carried[2 * axis + 1] = std::max(carried[2 * axis + 1], q[axis]);
+      }
+    }
     for (int axis = 0; axis < 3; ++axis)
     {
-      if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
+      if (std::isfinite(carried[2 * axis]) && std::isfinite(carried[2 * axis + 1]))
       {
-        bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
-        bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
+        bounds[2 * axis] = std::min(bounds[2 * axis], carried[2 * axis]);
+        bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], carried[2 * axis + 1]);
       }
     }
     return;
@@ -463,6 +529,20 @@ void vtkPeel::GetViewIndependentPeeledBounds(const double volumeBounds[6], doubl
         r2 += v * v;
       }
       reach = std::max(reach, std::sqrt(r2));
+    }
+    // A box whose sphere cannot reach the volume holds none of it.
+    double gap2 = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double below = volumeBounds[2 * axis] - c[axis];
+      const double above = c[axis] - volumeBounds[2 * axis + 1];
+      const double g = std::max({ below, above, 0.0 });
+      gap2 += g * g;
+    }
+    if (!(std::sqrt(gap2) <= radius))
+    {
+      std::copy(volumeBounds, volumeBounds + 6, bounds);
+      return;
     }
     const double stretch = std::max({ s[0], s[1], s[2] }) / std::min({ s[0], s[1], s[2] });
     radius = std::min(radius, stretch * reach);

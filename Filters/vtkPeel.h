@@ -91,10 +91,18 @@ public:
   bool IsRigid() { return this->GetTemplateType() == 0; }
   ///@}
 
+  /**
+   * The largest magnitude of a coordinate, half extent, depth or template
+   * matrix entry a peel accepts (1e30): beyond it the shader's float
+   * matrices cannot hold the peel on any volume.
+   */
+  static double GetMaximumCoordinate() { return 1e30; }
+
   ///@{
   /**
-   * The clicked surface point p0 in data space. Default (0, 0, 0). Non-finite
-   * values are rejected with an error.
+   * The clicked surface point p0 in data space. Default (0, 0, 0). Values
+   * that are not finite or beyond GetMaximumCoordinate() are rejected with
+   * an error.
    */
   void SetSurfacePoint(double x, double y, double z);
   void SetSurfacePoint(const double p[3]) { this->SetSurfacePoint(p[0], p[1], p[2]); }
@@ -104,7 +112,9 @@ public:
   ///@{
   /**
    * Outward surface normal at p0 (data space); normalised when set. Default
-   * (0, 0, 1). A zero or non-finite normal is rejected with an error.
+   * (0, 0, 1). A zero or non-finite normal is rejected with an error;
+   * finite normals of any length are accepted (scaled before they are
+   * normalised).
    */
   void SetNormal(double x, double y, double z);
   void SetNormal(const double n[3]) { this->SetNormal(n[0], n[1], n[2]); }
@@ -114,8 +124,9 @@ public:
   ///@{
   /**
    * Half extents (sx, sy, sz) of the template box in data units. Default
-   * (10, 10, 10). Each must be positive and finite; others are rejected with
-   * an error.
+   * (10, 10, 10). Each must be positive and at most GetMaximumCoordinate();
+   * others are rejected with an error. (Extents too small for a volume's
+   * voxels are refused when it renders, once.)
    */
   void SetHalfExtents(double sx, double sy, double sz);
   void SetHalfExtents(const double s[3]) { this->SetHalfExtents(s[0], s[1], s[2]); }
@@ -125,7 +136,7 @@ public:
   ///@{
   /**
    * Depth of the cut plane below the surface point, data units. Default 5.
-   * Must be finite.
+   * Must be finite and within +-GetMaximumCoordinate().
    */
   void SetDepth(double depth);
   vtkGetMacro(Depth, double);
@@ -211,7 +222,8 @@ public:
    * The axis-aligned bounds (data space) of everything the peel can show of
    * a volume with the given bounds under the current matrix: the volume's
    * bounds united with the part of the template box that the flap can carry
-   * the volume's material into (a curling flap: the template box). However
+   * the volume's material into (a curling flap: the part of the box no
+   * farther from the hinge than the volume's flap material). However
    * large the template box, nothing outside these bounds is drawn, so
    * renderers and vtkPeelDeformFilter need look no further. Without a usable
    * matrix: the volume's bounds.

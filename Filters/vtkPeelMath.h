@@ -413,6 +413,33 @@ inline glm::dmat4 FlapMotion(const glm::dmat4& templateToData, const PeelAngle<d
 }
 
 /**
+ * Where a curling flap can carry the material of a region given by its
+ * template-space bounds [lo, hi]: inside the box, no farther from the hinge
+ * (the template y axis) than the region's flap points lie, over the
+ * region's extent along y. The curl never moves a point away from the
+ * hinge: |(x', z')|^2 = (1 + e^(-2kz) - 2 e^(-kz) cos kx) / k^2 <=
+ * ((1 - e^(-kz)) / k)^2 + e^(-kz) x^2 <= x^2 + z^2, and the rigid turn
+ * keeps the distance. Returns false (nothing carried) when the region
+ * holds no flap point.
+ */
+inline bool CurlCarryBounds(
+  const glm::dvec3& lo, const glm::dvec3& hi, glm::dvec3& carriedLo, glm::dvec3& carriedHi)
+{
+  // The flap F: 0 < x <= 1, 0 < z <= 1, |y| <= 1.
+  const glm::dvec3 flapLo = glm::max(lo, glm::dvec3(0.0, -1.0, 0.0));
+  const glm::dvec3 flapHi = glm::min(hi, glm::dvec3(1.0));
+  if (!(flapLo.x <= flapHi.x && flapLo.y <= flapHi.y && flapLo.z <= flapHi.z))
+  {
+    return false;
+  }
+  // The farthest flap point from the hinge has the largest x and z.
+  const double r = std::min(std::sqrt(flapHi.x * flapHi.x + flapHi.z * flapHi.z), 1.0);
+  carriedLo = glm::dvec3(-r, flapLo.y, -r);
+  carriedHi = glm::dvec3(r, flapHi.y, r);
+  return true;
+}
+
+/**
  * A point-centred template grid of n points per axis spanning [-1, 1]:
  * continuous grid index of template point u (0 at -1, n-1 at +1).
  */

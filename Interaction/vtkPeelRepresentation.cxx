@@ -478,6 +478,18 @@ void vtkPeelRepresentation::EndWidgetInteraction(double[2])
 //------------------------------------------------------------------------------
 void vtkPeelRepresentation::PlaceWidget(double bounds[6])
 {
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!(std::isfinite(bounds[2 * axis]) && std::isfinite(bounds[2 * axis + 1]) &&
+          bounds[2 * axis] <= bounds[2 * axis + 1]))
+    {
+      vtkErrorMacro("PlaceWidget needs finite bounds (xmin, xmax, ymin, ymax, zmin, zmax) with "
+                    "each minimum at most its maximum; got ("
+        << bounds[0] << ", " << bounds[1] << ", " << bounds[2] << ", " << bounds[3] << ", "
+        << bounds[4] << ", " << bounds[5] << "). The peel is left as it was.");
+      return;
+    }
+  }
   double b[6], center[3];
   this->AdjustBounds(bounds, b, center);
   const double size[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };

@@ -321,22 +321,19 @@ bool vtkPeelFeaturePlacement::Update()
   vtkRenderer* renderer = this->Renderer;
   if (!this->Peel || !renderer || !renderer->GetActiveCamera())
   {
-    vtkErrorMacro("Cannot place the peel: it needs a peel and a renderer with a camera.");
-    return false;
+    return this->Refuse(true, "it needs a peel and a renderer with a camera");
   }
   const std::string problem = this->Feature->Check(nullptr);
   if (!problem.empty() || !this->UpdateFeatureGeometry())
   {
-    vtkErrorMacro("Cannot place the peel: " << problem << ".");
-    return false;
+    return this->Refuse(true, problem);
   }
   vtkImageData* field = this->Feature->GetField();
   vtkImageData* surfaceImage = this->SurfaceImage ? this->SurfaceImage : this->GetFeatureMask();
   vtkDataArray* surfaceScalars = surfaceImage->GetPointData()->GetScalars();
   if (!surfaceScalars || surfaceScalars->GetNumberOfTuples() != surfaceImage->GetNumberOfPoints())
   {
-    vtkErrorMacro("Cannot place the peel: the surface image has no usable point scalars.");
-    return false;
+    return this->Refuse(true, "the surface image has no usable point scalars");
   }
   double threshold = 0.5; // a label image: any non-zero label
   if (this->SurfaceImage)
@@ -406,9 +403,8 @@ bool vtkPeelFeaturePlacement::Update()
   hi = glm::min(hi, glm::dvec2(1.0));
   if (!(lo.x < hi.x && lo.y < hi.y))
   {
-    vtkWarningMacro("The feature (label " << this->GetFeatureLabel()
-                                          << ") is not in view; the peel is left as it was.");
-    return false;
+    return this->Refuse(
+      false, "the feature (label " + std::to_string(this->GetFeatureLabel()) + ") is not in view");
   }
   const int* size = renderer->GetSize();
   const int nx = std::max(
@@ -489,9 +485,8 @@ bool vtkPeelFeaturePlacement::Update()
   this->NumberOfFeatureHits = static_cast<vtkIdType>(hits.size());
   if (hits.empty())
   {
-    vtkWarningMacro("No ray met the feature (label " << this->GetFeatureLabel()
-                                                     << "); the peel is left as it was.");
-    return false;
+    return this->Refuse(
+      false, "no ray met the feature (label " + std::to_string(this->GetFeatureLabel()) + ")");
   }
 
   // The frame: toward the eye, the camera's right, in data space.
@@ -531,8 +526,7 @@ bool vtkPeelFeaturePlacement::Update()
   }
   if (!placed.Valid)
   {
-    vtkErrorMacro("Cannot place the peel: no usable box for this view.");
-    return false;
+    return this->Refuse(true, "no usable box for this view");
   }
   const double depth = std::max(placed.SurfaceHeight, 0.0);
   const glm::dvec3 surfacePoint = placed.Hinge + depth * placed.Z;
@@ -543,7 +537,28 @@ bool vtkPeelFeaturePlacement::Update()
   this->Peel->SetNormal(placed.Z.x, placed.Z.y, placed.Z.z);
   this->LastPlacementTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->LastProblem.clear();
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelFeaturePlacement::Refuse(bool error, const std::string& problem)
+{
+  // Said once until it changes or a placement succeeds: with AutoUpdate
+  // the same problem would come back on every frame the camera moves.
+  if (problem != this->LastProblem)
+  {
+    if (error)
+    {
+      vtkErrorMacro("Cannot place the peel: " << problem << ".");
+    }
+    else
+    {
+      vtkWarningMacro("The peel is left as it was: " << problem << ".");
+    }
+    this->LastProblem = problem;
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

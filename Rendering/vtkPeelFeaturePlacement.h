@@ -42,6 +42,8 @@
 #include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>
 #include "vtkWeakPointer.h"      // For vtkWeakPointer
 
+#include <string> // For std::string
+
 class vtkImageData;
 class vtkPeel;
 class vtkProp3D;
@@ -205,6 +207,11 @@ protected:
 private:
   vtkPeelFeaturePlacement(const vtkPeelFeaturePlacement&) = delete;
   void operator=(const vtkPeelFeaturePlacement&) = delete;
+
+  /// Reports why Update placed nothing, once until the problem changes or
+  /// a placement succeeds; returns false.
+  bool Refuse(bool error, const std::string& problem);
+  std::string LastProblem;
 
   static void OnRenderStart(vtkObject*, unsigned long, void* self, void*);
 

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 
 namespace
@@ -207,5 +208,69 @@ int TestPeel(int, char*[])
   boxed->AddObserver(vtkCommand::ErrorEvent, boxErrors);
   boxed->SetBoxScale(0.0, 1.0, 1.0);
   Check(boxErrors->GetError(), "box: a zero scale is rejected with an error");
+
+  // Values no volume can render (beyond the shader's float range) are
+  // refused when set, with one error each; finite normals of any length
+  // are accepted.
+  {
+    vtkNew<vtkPeel> limits;
+    vtkNew<vtkTest::ErrorObserver> limitErrors;
+    limits->AddObserver(vtkCommand::ErrorEvent, limitErrors);
+    const double huge[] = { 1.7e308, -1e300, 1e31, std::numeric_limits<double>::max() };
+    int refused = 0;
+    for (double v : huge)
+    {
+      limitErrors->Clear();
+      limits->SetDepth(v);
+      refused += limitErrors->GetError() && limits->GetDepth() == 5.0;
+      limitErrors->Clear();
+      limits->SetHalfExtents(10.0, std::abs(v), 10.0);
+      refused += limitErrors->GetError() && limits->GetHalfExtents()[1] == 10.0;
+      limitErrors->Clear();
+      limits->SetSurfacePoint(v, 0.0, 0.0);
+      refused += limitErrors->GetError() && limits->GetSurfacePoint()[0] == 0.0;
+    }
+    Check(refused == 12, "depths, half extents and points beyond 1e30 are refused when set");
+    limitErrors->Clear();
+    limits->SetDepth(1e30);
+    limits->SetHalfExtents(1e30, 1e-300, 5e-324);
+    limits->SetSurfacePoint(-1e30, 0.0, 1e30);
+    Check(!limitErrors->GetError() && limits->GetDepth() == 1e30 &&
+        limits->GetHalfExtents()[2] == 5e-324,
+      "values up to 1e30 are accepted (the volume decides at render time)");
+    vtkNew<vtkMatrix4x4> far;
+    far->SetElement(0, 3, 1e31);
+    limits->SetTemplateMatrix(far);
+    Check(limitErrors->CheckErrorMessage("within +-1e+30") == 0, "a matrix beyond 1e30 is refused");
+    limitErrors->Clear();
+    limits->SetNormal(1e-300, 0.0, 0.0);
+    const double* n = limits->GetNormal();
+    Check(!limitErrors->GetError() && n[0] == 1.0 && n[1] == 0.0 && n[2] == 0.0,
+      "a tiny finite normal: its direction");
+    limits->SetNormal(1e300, 1e300, 0.0);
+    Check(!limitErrors->GetError() && std::abs(n[0] - std::sqrt(0.5)) < 1e-15 &&
+        std::abs(n[1] - std::sqrt(0.5)) < 1e-15 && n[2] == 0.0,
+      "a huge finite normal: its direction");
+    limits->SetNormal(5e-324, 0.0, 5e-324);
+    Check(!limitErrors->GetError() && std::abs(n[0] - std::sqrt(0.5)) < 1e-15,
+      "a denormal normal: its direction");
+  }
+
+  // The view-independent bounds (a renderer's clipping range) of a box far
+  // from the volume, or with a cut 1e30 below it, hold the volume alone.
+  {
+    vtkNew<vtkPeel> away;
+    away->SetSurfacePoint(5.0, 5.0, 10.0);
+    away->SetHalfExtents(3.0, 3.0, 3.0);
+    away->SetDepth(1e30);
+    const double volume[6] = { 0.0, 10.0, 0.0, 10.0, 0.0, 10.0 };
+    double grown[6];
+    away->GetViewIndependentPeeledBounds(volume, grown);
+    Check(std::equal(volume, volume + 6, grown), "a box 1e30 below the surface adds nothing");
+    away->SetDepth(2.0);
+    away->GetViewIndependentPeeledBounds(volume, grown);
+    Check(grown[4] < 0.0 || grown[5] > 10.0 || grown[0] < 0.0 || grown[1] > 10.0,
+      "a box on the volume's surface grows the bounds");
+  }
   return peeltest::Result();
 }

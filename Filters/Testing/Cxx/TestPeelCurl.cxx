@@ -13,7 +13,12 @@
 //    positions against the exact inverse: the template's inversion error
 //    (median and 99th percentile printed; the 99th percentile must stay
 //    below half a texel), and the share of points whose smooth region
-//    differs from the exact one.
+//    differs from the exact one;
+//  - the curl carries no flap point farther from the hinge than it lies
+//    (random points, angles and fractions), so CurlCarryBounds holds every
+//    curled point of a region, and vtkPeel::GetPeeledBounds of a curling
+//    peel with a box far larger than the volume grows the volume's bounds by
+//    what the curl reaches, not by the box.
 #include "PeelTestCheck.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -194,6 +199,63 @@ int TestPeelCurl(int, char*[])
               << 100.0 * differing / counted << "% of " << counted << " points\n";
     Check(p99 < 0.5 * texel, "the template's inversion error is below half a texel");
     Check(differing < 0.01 * counted, "smooth regions from the template are right at 99%");
+  }
+  {
+    // The curl never carries a point away from the hinge.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worst = -1.0;
+    for (int trial = 0; trial < 20000; ++trial)
+    {
+      const vtkPeelMath::CurlParameters curl =
+        vtkPeelMath::MakeCurl(180.0 * unit(random), unit(random));
+      const glm::dvec3 s(unit(random), 2.0 * unit(random) - 1.0, unit(random));
+      const glm::dvec3 c = vtkPeelMath::CurlFlap(s, curl);
+      worst = std::max(worst, std::hypot(c.x, c.z) - std::hypot(s.x, s.z));
+    }
+    std::cout << "curl: largest growth of the distance from the hinge " << worst << "\n";
+    Check(worst < 1e-12, "the curl carries no point away from the hinge");
+    // A region's curled flap points lie in its carry bounds.
+    const glm::dvec3 lo(-0.3, -0.5, 0.1), hi(0.4, 0.2, 0.6);
+    glm::dvec3 carriedLo, carriedHi;
+    Check(vtkPeelMath::CurlCarryBounds(lo, hi, carriedLo, carriedHi), "a region with flap points");
+    int outside = 0;
+    for (int trial = 0; trial < 5000; ++trial)
+    {
+      const glm::dvec3 s(0.4 * unit(random), -0.5 + 0.7 * unit(random), 0.1 + 0.5 * unit(random));
+      const glm::dvec3 c = vtkPeelMath::CurlFlap(s, vtkPeelMath::MakeCurl(150.0, 0.7));
+      outside += glm::any(glm::lessThan(c, carriedLo - 1e-12)) ||
+        glm::any(glm::greaterThan(c, carriedHi + 1e-12));
+    }
+    Check(outside == 0, "every curled flap point of the region lies in its carry bounds");
+    Check(!vtkPeelMath::CurlCarryBounds(
+            glm::dvec3(-0.9, -1, -0.9), glm::dvec3(-0.1, 1, 0.5), carriedLo, carriedHi),
+      "a region without flap points carries nothing");
+
+    // A box 40 times the volume's size: the curl adds what it reaches.
+    vtkNew<vtkPeel> big;
+    big->SetTemplateTypeToCurl();
+    big->SetAngle(120.0);
+    big->SetSurfacePoint(10.0, 10.0, 20.0);
+    big->SetNormal(0.0, 0.0, 1.0);
+    big->SetHalfExtents(800.0, 800.0, 800.0);
+    big->SetDepth(5.0);
+    const double view[3] = { 0.0, -0.6, 0.8 };
+    big->UpdateTemplateMatrix(view);
+    const double volume[6] = { 0.0, 20.0, 0.0, 20.0, 0.0, 20.0 };
+    double peeled[6], box[6];
+    big->GetPeeledBounds(volume, peeled);
+    big->GetTemplateBounds(box);
+    double grown = 0.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      grown = std::max({ grown, volume[2 * axis] - peeled[2 * axis],
+        peeled[2 * axis + 1] - volume[2 * axis + 1] });
+    }
+    std::cout << "curl, box 40x the volume: the bounds grow by " << grown << " (box half extent "
+              << 0.5 * (box[1] - box[0]) << ")\n";
+    Check(grown > 0.0 && grown < 60.0,
+      "a large curling box grows the bounds by what the curl reaches, not by the box");
   }
   return peeltest::Result();
 }

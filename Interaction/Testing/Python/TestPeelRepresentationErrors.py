@@ -101,6 +101,19 @@ def main():
     check(peel.GetSurfacePoint() == placed, "and changes nothing")
     check(errors.count == 2, "no further errors")
 
+    # Bounds that are inverted or not finite: refused, the peel and the
+    # camera as they were (such a box once left the camera NaN).
+    kept = (peel.GetSurfacePoint(), peel.GetHalfExtents(), peel.GetDepth())
+    for bad in ((10, 0, 10, 0, 10, 0), (0, 1, 0, float("nan"), 0, 1), (0, float("inf"), 0, 1, 0, 1)):
+        rep.PlaceWidget(bad)
+        check((peel.GetSurfacePoint(), peel.GetHalfExtents(), peel.GetDepth()) == kept,
+              "PlaceWidget%s leaves the peel as it was" % (bad,))
+    check(errors.count == 5, "each bad box is an error (%d)" % (errors.count - 2))
+    renderer.ResetCamera()
+    camera = renderer.GetActiveCamera()
+    check(all(v == v and abs(v) < 1e300 for v in camera.GetPosition() + camera.GetClippingRange()),
+          "the camera is finite after a reset")
+
     print("checks failed:", len(failures))
     return 1 if failures else 0
 

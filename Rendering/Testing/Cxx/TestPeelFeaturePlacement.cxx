@@ -167,5 +167,29 @@ int TestPeelFeaturePlacement(int, char*[])
   Check(std::equal(kept, kept + 3, peel->GetSurfacePoint()) &&
       std::equal(kept + 3, kept + 6, peel->GetHalfExtents()),
     "a failed placement leaves the peel as it was");
+  // Said once: with AutoUpdate on, every frame of a camera that moves about
+  // looking away asks again; the warning comes once until the problem
+  // changes or a placement succeeds.
+  errors->Clear();
+  placement->AutoUpdateOn();
+  int warnings = 0;
+  for (int frame = 0; frame < 10; ++frame)
+  {
+    camera->Azimuth(3.0);
+    window->Render();
+    warnings += errors->GetWarning() ? 1 : 0;
+    errors->Clear();
+  }
+  Check(
+    warnings == 0, "a feature out of view while the camera moves: not said again on every frame");
+  placement->SetFeatureLabel(42);
+  camera->Azimuth(3.0);
+  window->Render();
+  Check(errors->GetError(), "another problem is said");
+  errors->Clear();
+  camera->Azimuth(3.0);
+  window->Render();
+  Check(!errors->GetError(), "and said once");
+  placement->AutoUpdateOff();
   return peeltest::Result();
 }

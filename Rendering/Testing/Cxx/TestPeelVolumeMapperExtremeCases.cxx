@@ -233,9 +233,26 @@ void HalfExtents(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
   }
   rig.Renderer->GetActiveCamera()->SetClippingRange(clipping);
 
-  // Positive, finite half extents whose frame is not usable (its scale
-  // underflows or overflows): a clear error, the stock image.
-  for (double extent : { 1e-300, 1e300 })
+  // Half extents no volume can render (beyond vtkPeel's 1e30): refused
+  // when set, once, and the peel keeps the extents it had.
+  for (double extent : { 1e300, 1e31 })
+  {
+    std::ostringstream name;
+    name << "half extents " << extent;
+    rig.Peel->SetHalfExtents(10.0, 10.0, 10.0);
+    rig.Errors->Clear();
+    rig.Peel->SetHalfExtents(extent, extent, extent);
+    Check(
+      rig.Errors->CheckErrorMessage("at most 1e+30") == 0 && rig.Peel->GetHalfExtents()[0] == 10.0,
+      name.str() + ": refused when set, the extents kept");
+    rig.RenderPeelChecked(name.str());
+    Check(!rig.Errors->GetError(), name.str() + ": no error at render time");
+  }
+
+  // Positive half extents too small for this volume's float frame (its
+  // scale underflows, or the texture-to-template matrix passes 1e30): a
+  // clear error at render time, once, the stock image.
+  for (double extent : { 1e-300, 1e-29 })
   {
     std::ostringstream name;
     name << "half extents " << extent;
@@ -305,8 +322,33 @@ void FixedMatrix(peeltest::Rig& rig, vtkPeelPhantomSource* phantom)
     Check(d.Valid && d.Max == 0, std::string(bad.Name) + ": the previous fixed peel renders");
   }
 
-  // Usable in double precision but beyond the GPU's float range.
-  for (double scale : { 1e-37, 1e37 })
+  // Entries beyond vtkPeel's 1e30, which no volume can render: refused
+  // when set, the previous matrix kept.
+  {
+    vtkNew<vtkMatrix4x4> m;
+    m->DeepCopy(valid);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        m->SetElement(r, c, valid->GetElement(r, c) * 1e37);
+      }
+    }
+    rig.Peel->SetTemplateMatrix(valid);
+    rig.RenderPeel();
+    rig.Errors->Clear();
+    rig.Peel->SetTemplateMatrix(m);
+    Check(rig.Errors->CheckErrorMessage("within +-1e+30") == 0,
+      "fixed matrix scaled by 1e37: refused when set");
+    auto image = rig.RenderPeelChecked("fixed matrix scaled by 1e37");
+    Check(!rig.Errors->GetError(), "fixed matrix scaled by 1e37: no error at render time");
+    const auto d = Compare(image, before);
+    Check(d.Valid && d.Max == 0, "fixed matrix scaled by 1e37: the previous fixed peel renders");
+  }
+
+  // Usable in double precision and within 1e30, but beyond the GPU's float
+  // range for this volume (the inverse's entries pass 1e30).
+  for (double scale : { 1e-37 })
   {
     vtkNew<vtkMatrix4x4> m;
     m->DeepCopy(valid);

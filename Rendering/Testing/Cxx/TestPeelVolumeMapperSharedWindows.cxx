@@ -52,8 +52,10 @@ void Configure(vtkPeelVolumeMapper* mapper, vtkPeelPhantomSource* phantom, int v
   }
 }
 
-vtkSmartPointer<vtkImageData> Alone(
-  vtkPeelPhantomSource* phantom, vtkPeelStack* peels, View& view, int variant)
+// Drawn in one window for all references (each window is an X
+// connection: the test keeps their number small).
+vtkSmartPointer<vtkImageData> Alone(vtkPeelPhantomSource* phantom, vtkPeelStack* peels, View& view,
+  int variant, vtkRenderWindow* window, vtkRenderer* renderer)
 {
   vtkNew<vtkPeelVolumeMapper> mapper;
   peeltest::ConfigureMapper(mapper, phantom);
@@ -63,13 +65,14 @@ vtkSmartPointer<vtkImageData> Alone(
     mapper->AddPeel(peels->GetPeel(i));
   }
   auto volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderWindow> window;
   int* size = view.Window->GetSize();
-  peeltest::ConfigureWindow(window, renderer, size[0], size[1]);
+  window->SetSize(size[0], size[1]);
+  renderer->RemoveAllViewProps();
   renderer->AddVolume(volume);
   renderer->SetActiveCamera(view.Renderer->GetActiveCamera());
-  return peeltest::Grab(window);
+  auto image = peeltest::Grab(window);
+  renderer->RemoveAllViewProps();
+  return image;
 }
 
 void CheckSame(vtkImageData* expected, vtkImageData* image, const std::string& what)
@@ -96,6 +99,10 @@ int TestPeelVolumeMapperSharedWindows(int, char*[])
   peeltest::PlaceOnSurface(second, phantom, side, 0.3);
   second->SetAngle(90.0);
 
+  vtkNew<vtkRenderer> referenceRenderer;
+  vtkNew<vtkRenderWindow> reference;
+  peeltest::ConfigureWindow(reference, referenceRenderer, 96, 96);
+
   // 0: the default peel; 1: a separate transfer function and feature
   // alignment; 2: the analytic mode with two peels.
   for (int variant = 0; variant < 3; ++variant)
@@ -117,8 +124,8 @@ int TestPeelVolumeMapperSharedWindows(int, char*[])
       auto first = peeltest::MakeVolume(shared);
       auto other = peeltest::MakeVolume(shared);
       View a(first, phantom, -40.0), b(other, phantom, 50.0, 120);
-      auto expectedA = Alone(phantom, peels, a, variant);
-      auto expectedB = Alone(phantom, peels, b, variant);
+      auto expectedA = Alone(phantom, peels, a, variant, reference, referenceRenderer);
+      auto expectedB = Alone(phantom, peels, b, variant, reference, referenceRenderer);
       const vtkIdType uploads = shared->GetNumberOfTemplateUploads();
       for (int frame = 0; frame < 3; ++frame)
       {
@@ -131,8 +138,8 @@ int TestPeelVolumeMapperSharedWindows(int, char*[])
         v + "two volumes: the template uploaded once per window (" +
           std::to_string(shared->GetNumberOfTemplateUploads() - uploads) + ")");
       peel->SetAngle(80.0);
-      expectedA = Alone(phantom, peels, a, variant);
-      expectedB = Alone(phantom, peels, b, variant);
+      expectedA = Alone(phantom, peels, a, variant, reference, referenceRenderer);
+      expectedB = Alone(phantom, peels, b, variant, reference, referenceRenderer);
       const vtkIdType before = shared->GetNumberOfTemplateUploads();
       CheckSame(expectedA, peeltest::Grab(a.Window), v + "two volumes, new angle, window A");
       CheckSame(expectedB, peeltest::Grab(b.Window), v + "two volumes, new angle, window B");
@@ -148,8 +155,8 @@ int TestPeelVolumeMapperSharedWindows(int, char*[])
       peel->SetAngle(130.0);
       auto volume = peeltest::MakeVolume(shared);
       View a(volume, phantom, 20.0), b(volume, phantom, 140.0, 120);
-      auto expectedA = Alone(phantom, peels, a, variant);
-      auto expectedB = Alone(phantom, peels, b, variant);
+      auto expectedA = Alone(phantom, peels, a, variant, reference, referenceRenderer);
+      auto expectedB = Alone(phantom, peels, b, variant, reference, referenceRenderer);
       for (int frame = 0; frame < 3; ++frame)
       {
         const std::string n = std::to_string(frame);
