@@ -1,15 +1,7 @@
-set(classes
-  vtkPeel
-  vtkPeelDeformFilter
-  vtkPeelPhantomSource
-  vtkPeelStack
-  vtkPeelFeatureField
-  vtkPeelTemplateSource)
+include("${CMAKE_CURRENT_SOURCE_DIR}/PeelAwayFiltersFiles.cmake")
 
 vtk_module_add_module(PeelAway::Filters
-  CLASSES ${classes}
-  NOWRAP_HEADERS vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
-    vtkPeelReachMath.h vtkPeelSamplingRules.h
-  PRIVATE_HEADERS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
-# vtkPeelMath.h and vtkPeelSamplingRules.h are public, VTK-free headers built on GLM.
+  CLASSES ${peelaway_filters_classes}
+  NOWRAP_HEADERS ${peelaway_filters_nowrap_headers}
+  PRIVATE_HEADERS ${peelaway_filters_private_headers})
 vtk_module_link(PeelAway::Filters PUBLIC glm::glm)

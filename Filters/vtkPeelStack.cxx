@@ -146,20 +146,8 @@ vtkMTimeType vtkPeelStack::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
-{
-  double below[6];
-  std::copy(volumeBounds, volumeBounds + 6, below);
-  std::copy(volumeBounds, volumeBounds + 6, bounds);
-  for (const auto& peel : this->Peels)
-  {
-    peel->GetPeeledBounds(below, bounds);
-    std::copy(bounds, bounds + 6, below);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelStack::GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6])
+void vtkPeelStack::GrowBounds(const double volumeBounds[6], double bounds[6],
+  void (vtkPeel::*grow)(const double[6], double[6]))
 {
   // Each peel shows what the peels below it show: grow in their order.
   double below[6];
@@ -167,9 +155,21 @@ void vtkPeelStack::GetViewIndependentPeeledBounds(const double volumeBounds[6], 
   std::copy(volumeBounds, volumeBounds + 6, bounds);
   for (const auto& peel : this->Peels)
   {
-    peel->GetViewIndependentPeeledBounds(below, bounds);
+    (peel.Get()->*grow)(below, bounds);
     std::copy(bounds, bounds + 6, below);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  this->GrowBounds(volumeBounds, bounds, &vtkPeel::GetPeeledBounds);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetViewIndependentPeeledBounds(const double volumeBounds[6], double bounds[6])
+{
+  this->GrowBounds(volumeBounds, bounds, &vtkPeel::GetViewIndependentPeeledBounds);
 }
 
 //------------------------------------------------------------------------------

@@ -152,6 +152,10 @@ private:
   /// Records and announces a change of membership.
   void MembershipChanged();
 
+  /// Applies one of vtkPeel's bounds functions peel by peel, in order.
+  void GrowBounds(const double volumeBounds[6], double bounds[6],
+    void (vtkPeel::*grow)(const double[6], double[6]));
+
   std::vector<vtkSmartPointer<vtkPeel>> Peels;
   vtkTimeStamp MembershipTime;
 };

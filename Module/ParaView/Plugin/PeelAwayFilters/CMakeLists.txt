@@ -1,29 +1,23 @@
 # The sources of PeelAway's Filters module, compiled again for ParaView's
-# VTK (9.2): the same classes and headers as Filters/CMakeLists.txt, so
+# VTK (9.2): the same classes and headers (Filters/PeelAwayFiltersFiles.cmake), so
 # that the plugin's filters are the VTK build's. LIBRARY_NAME stays
 # PeelAwayFilters because the sources include PeelAwayFiltersModule.h.
 get_filename_component(peelaway_filters_dir
   "${CMAKE_CURRENT_SOURCE_DIR}/../../../../Filters" ABSOLUTE)
 
-set(classes
-  vtkPeel
-  vtkPeelDeformFilter
-  vtkPeelPhantomSource
-  vtkPeelStack
-  vtkPeelFeatureField
-  vtkPeelTemplateSource)
+include("${peelaway_filters_dir}/PeelAwayFiltersFiles.cmake")
 set(sources)
 set(headers)
-foreach (class IN LISTS classes)
+foreach (class IN LISTS peelaway_filters_classes)
   list(APPEND sources "${peelaway_filters_dir}/${class}.cxx")
   list(APPEND headers "${peelaway_filters_dir}/${class}.h")
 endforeach ()
 set(nowrap_headers)
-foreach (header IN ITEMS vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h)
+foreach (header IN LISTS peelaway_filters_nowrap_headers)
   list(APPEND nowrap_headers "${peelaway_filters_dir}/${header}")
 endforeach ()
 set(private_headers)
-foreach (header IN ITEMS vtkPeelImageInterpolator.h vtkPeelMatrix.h)
+foreach (header IN LISTS peelaway_filters_private_headers)
   list(APPEND private_headers "${peelaway_filters_dir}/${header}")
 endforeach ()
 
