@@ -131,6 +131,7 @@ endif ()
 if (PEELAWAY_FUZZ)
   add_subdirectory(Testing/Fuzz)
 endif ()
+add_subdirectory(Testing/ApiFuzz)
 
 include(CMakePackageConfigHelpers)
 string(REPLACE ";" " " PEELAWAY_VTK_RUNTIME_COMPONENTS "${peelaway_vtk_runtime_components}")

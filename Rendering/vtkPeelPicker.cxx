@@ -6,6 +6,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelCameraOrientation.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
@@ -13,6 +14,7 @@
 #include "vtkPeelPickMath.h"
 #include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
+#include "vtkCellData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
@@ -53,6 +55,47 @@ bool ClipToBox(
   }
   return t1 <= t2;
 }
+
+bool IsFinite(const double p[3])
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+// Why VTK's volume picker cannot sample the image (it reads scalars past
+// their end, or divides by the spacing), or an empty string.
+std::string UnusableImage(vtkImageData* data)
+{
+  int dims[3];
+  data->GetDimensions(dims);
+  if (data->GetNumberOfPoints() < 1 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    return "the volume's image is empty";
+  }
+  vtkDataArray* scalars = data->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    return data->GetCellData()->GetScalars()
+      ? "the volume's image has cell scalars, not point scalars"
+      : "the volume's image has no point scalars";
+  }
+  if (scalars->GetNumberOfComponents() < 1 ||
+    scalars->GetNumberOfTuples() < data->GetNumberOfPoints())
+  {
+    return "the volume's image has fewer scalar values (" +
+      std::to_string(scalars->GetNumberOfTuples()) + ") than points (" +
+      std::to_string(data->GetNumberOfPoints()) + ")";
+  }
+  const double* spacing = data->GetSpacing();
+  const double* origin = data->GetOrigin();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!std::isfinite(spacing[axis]) || spacing[axis] == 0.0 || !std::isfinite(origin[axis]))
+    {
+      return "the volume's image has a zero or non-finite spacing or origin";
+    }
+  }
+  return std::string();
+}
 }
 
 //------------------------------------------------------------------------------
@@ -64,6 +107,17 @@ vtkPeelPicker::vtkPeelPicker()
 
 //------------------------------------------------------------------------------
 vtkPeelPicker::~vtkPeelPicker() = default;
+
+//------------------------------------------------------------------------------
+void vtkPeelPicker::ReportProblem(const std::string& problem)
+{
+  // Said once until it changes: a widget picks on every click and move.
+  if (problem != this->LastProblem)
+  {
+    this->LastProblem = problem;
+    vtkErrorMacro("No pick: " << problem << ".");
+  }
+}
 
 //------------------------------------------------------------------------------
 void vtkPeelPicker::ResetPickInfo()
@@ -78,7 +132,33 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
 {
   auto* peelMapper = vtkPeelVolumeMapper::SafeDownCast(mapper);
   auto* data = vtkImageData::SafeDownCast(mapper->GetDataSetInput());
+  // VTK's picker crashes (vtkCellPicker::ComputeVolumeOpacity) on the images
+  // and rays it cannot sample, so they are decided here, for every mapper.
+  if (!IsFinite(p1) || !IsFinite(p2) || !std::isfinite(t1) || !std::isfinite(t2))
+  {
+    this->ReportProblem("the pick ray is not finite (check the camera and the prop's matrix)");
+    return VTK_DOUBLE_MAX;
+  }
+  if (data)
+  {
+    const std::string problem = UnusableImage(data);
+    if (!problem.empty())
+    {
+      this->ReportProblem(problem);
+      return VTK_DOUBLE_MAX;
+    }
+  }
+  this->LastProblem.clear();
   vtkDataArray* scalars = data ? data->GetPointData()->GetScalars() : nullptr;
+  // A peel shared with another mapper holds the matrix of whichever window
+  // rendered last; the pick is for this renderer's view.
+  if (peelMapper && peelMapper->GetPeelEnabled() && this->Renderer)
+  {
+    for (int i = 0; i < peelMapper->GetNumberOfPeels(); ++i)
+    {
+      vtkPeelCameraOrientation::OrientPeel(peelMapper->GetPeel(i), this->Renderer, prop);
+    }
+  }
   // The peels as the mapper draws them (those without a usable matrix or
   // template are left out there too).
   const std::vector<vtkPeelMath::PeelStage> stages =

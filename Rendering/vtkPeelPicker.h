@@ -20,6 +20,13 @@
  * Other props, and peel mappers without an active peel, are picked as
  * vtkVolumePicker picks them.
  *
+ * Images VTK's picker cannot sample (empty, no point scalars, fewer values
+ * than points, a zero or non-finite spacing) and non-finite rays give no
+ * pick and one error, repeated only when the problem changes. Before it
+ * samples a peeled volume the picker orients the mapper's peels for the
+ * renderer it picks in, as that renderer's mapper does when it draws, so a
+ * peel shared by several windows picks what this window shows.
+ *
  * @sa
  * vtkVolumePicker vtkPeelVolumeMapper vtkPeelRepresentation
  */
@@ -29,6 +36,8 @@
 
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkVolumePicker.h"
+
+#include <string> // For LastProblem
 
 class PEELAWAYRENDERING_EXPORT vtkPeelPicker : public vtkVolumePicker
 {
@@ -64,6 +73,9 @@ protected:
   bool PeelPicked;
 
 private:
+  void ReportProblem(const std::string& problem);
+  std::string LastProblem;
+
   vtkPeelPicker(const vtkPeelPicker&) = delete;
   void operator=(const vtkPeelPicker&) = delete;
 };

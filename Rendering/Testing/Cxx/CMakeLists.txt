@@ -14,6 +14,8 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeelFeaturePlacement.cxx
+  TestPeelPickerBadInput.cxx
+  TestPeelPickerSharedPeel.cxx
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperBadInput.cxx

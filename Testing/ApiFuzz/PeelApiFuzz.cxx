@@ -1,0 +1,417 @@
+// PeelApiFuzz: a seeded API-sequence fuzzer for PeelAway (docs/RELIABILITY.md).
+//
+//   PeelApiFuzz --seconds 120 --seed 7 [--steps 80] [--out DIR]   random run
+//   PeelApiFuzz --replay FILE...                                  replay sequences
+//   PeelApiFuzz --corpus DIR                                      replay DIR/*.txt but known-*
+//   PeelApiFuzz --shrink FILE --out MIN                           shorten a failing sequence
+//
+// Every sequence runs in a child process, so that a crash is caught and
+// reported with its seed and sequence; the checks after every render are in
+// World::Render (PeelApiFuzzWorld.h).
+#include "PeelApiFuzzWorld.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <dirent.h>
+#include <fstream>
+#include <regex>
+
+namespace
+{
+using namespace peelfuzz;
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::vector<std::string> ReadLines(const std::string& path)
+{
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line[0] != '#')
+      lines.push_back(line);
+  }
+  return lines;
+}
+
+void WriteLines(const std::string& path, const std::string& header, const std::vector<std::string>& lines)
+{
+  std::ofstream out(path);
+  out << header;
+  for (const std::string& l : lines)
+    out << l << "\n";
+}
+
+void Say(int fd, const std::string& text)
+{
+  const std::string line = text + "\n";
+  if (write(fd, line.data(), line.size()) < 0)
+  {
+    _exit(4);
+  }
+}
+
+// Runs sequences in this (child) process; writes progress lines to fd.
+struct Runner
+{
+  vtkNew<CaptureWindow> Capture;
+  Figures Counts;
+  explicit Runner(bool echo)
+  {
+    this->Capture->Echo = echo;
+    vtkOutputWindow::SetInstance(this->Capture);
+  }
+  // Throws Failure.
+  void Run(const std::vector<std::string>& lines)
+  {
+    World world(this->Capture, this->Counts);
+    for (const std::string& line : lines)
+      world.Execute(line);
+    world.CheckInputs();
+  }
+};
+
+// What a finished child was: "" for success, else the outcome text.
+std::string Outcome(int status, const std::string& reported)
+{
+  if (WIFSIGNALED(status))
+    return WTERMSIG(status) == SIGALRM ? "hang (over 60 s)"
+                                       : "crash: signal " + std::to_string(WTERMSIG(status));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    return "";
+  return reported.empty() ? "exit " + std::to_string(WEXITSTATUS(status)) : reported;
+}
+
+// The outcome without object addresses, to compare two failures.
+std::string Signature(const std::string& outcome)
+{
+  return std::regex_replace(outcome, std::regex("0x[0-9a-fA-F]+"), "0x");
+}
+
+// Runs one sequence in a child; the outcome ("" when it passes).
+std::string RunChild(const std::vector<std::string>& lines, bool echo)
+{
+  int fds[2];
+  if (pipe(fds) != 0)
+    return "no pipe";
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(fds[0]);
+    alarm(60);
+    Runner runner(echo);
+    try
+    {
+      runner.Run(lines);
+    }
+    catch (const Failure& f)
+    {
+      Say(fds[1], "F " + f.What);
+      _exit(3);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string reported, chunk(4096, '\0');
+  ssize_t n;
+  while ((n = read(fds[0], &chunk[0], chunk.size())) > 0)
+    reported.append(chunk, 0, n);
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (reported.size() > 2 && reported.compare(0, 2, "F ") == 0)
+    reported = reported.substr(2, reported.find('\n') - 2);
+  return Outcome(status, reported);
+}
+
+// Delta debugging: removes chunks of lines while the outcome stays the same.
+std::vector<std::string> Shrink(
+  std::vector<std::string> lines, const std::string& outcome, double seconds)
+{
+  const std::string want = Signature(outcome);
+  const Clock::time_point start = Clock::now();
+  size_t n = 2;
+  while (lines.size() >= 2 && Since(start) < seconds)
+  {
+    const size_t chunk = (lines.size() + n - 1) / n;
+    bool reduced = false;
+    for (size_t begin = 0; begin < lines.size() && Since(start) < seconds; begin += chunk)
+    {
+      std::vector<std::string> rest(lines.begin(), lines.begin() + begin);
+      rest.insert(rest.end(), lines.begin() + std::min(lines.size(), begin + chunk), lines.end());
+      if (Signature(RunChild(rest, false)) == want)
+      {
+        lines = rest;
+        n = std::max<size_t>(n - 1, 2);
+        reduced = true;
+        break;
+      }
+    }
+    if (!reduced)
+    {
+      if (n >= lines.size())
+        break;
+      n = std::min(2 * n, lines.size());
+    }
+  }
+  return lines;
+}
+
+int Replay(const std::vector<std::string>& files, bool echo)
+{
+  int failed = 0;
+  for (const std::string& file : files)
+  {
+    const std::vector<std::string> lines = ReadLines(file);
+    const Clock::time_point start = Clock::now();
+    const std::string outcome = RunChild(lines, echo);
+    std::cout << (outcome.empty() ? "PASS " : "FAIL ") << file << " (" << lines.size()
+              << " steps, " << Since(start) << " s)" << (outcome.empty() ? "" : ": " + outcome)
+              << std::endl;
+    failed += outcome.empty() ? 0 : 1;
+  }
+  std::cout << files.size() - failed << " of " << files.size() << " sequences pass" << std::endl;
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+
+struct Options
+{
+  double Seconds = 0.0, ShrinkSeconds = 60.0;
+  uint64_t Seed = 1;
+  int Steps = 80;
+  std::string Out = ".", ShrinkFile;
+  std::vector<std::string> Replay;
+  std::string Corpus;
+  bool Echo = false;
+};
+
+uint64_t SequenceSeed(uint64_t seed, long long index)
+{
+  return seed * 1000003ull + static_cast<uint64_t>(index);
+}
+
+// The random run: a child runs sequences back to back (its resident memory
+// is measured across them) until the time is up or a sequence fails; the
+// parent saves and shortens a failing sequence and starts a new child.
+int RandomRun(const Options& o)
+{
+  const Clock::time_point start = Clock::now();
+  long long next = 0, sequences = 0, steps = 0, renders = 0, skipped = 0, messages = 0;
+  int failures = 0;
+  std::string memory;
+  while (Since(start) < o.Seconds)
+  {
+    int fds[2];
+    if (pipe(fds) != 0)
+      return EXIT_FAILURE;
+    const double left = o.Seconds - Since(start);
+    const pid_t pid = fork();
+    if (pid == 0)
+    {
+      close(fds[0]);
+      Runner runner(o.Echo);
+      const Clock::time_point childStart = Clock::now();
+      double warmBytes = 0.0;
+      long long warmRenders = -1;
+      for (long long i = next; Since(childStart) < left; ++i)
+      {
+        Say(fds[1], "S " + std::to_string(i));
+        alarm(60);
+        try
+        {
+          runner.Run(Sequence(SequenceSeed(o.Seed, i), o.Steps));
+        }
+        catch (const Failure& f)
+        {
+          Say(fds[1], "F " + f.What);
+          _exit(3);
+        }
+        Say(fds[1],
+          "D " + std::to_string(runner.Counts.Steps) + " " + std::to_string(runner.Counts.Renders) +
+            " " + std::to_string(runner.Counts.Skipped) + " " +
+            std::to_string(runner.Counts.Messages));
+        // Memory from the 500th render on (caches and shaders are built).
+        if (warmRenders < 0 && runner.Counts.Renders >= 500)
+        {
+          warmRenders = runner.Counts.Renders;
+          warmBytes = ResidentBytes();
+        }
+      }
+      alarm(0);
+      if (warmRenders >= 0)
+      {
+        const double n = static_cast<double>(runner.Counts.Renders - warmRenders);
+        const double growth = ResidentBytes() - warmBytes;
+        Say(fds[1],
+          "M " + std::to_string(n) + " " + std::to_string(warmBytes) + " " +
+            std::to_string(growth));
+        // Under 8 MiB per 5,000 renders (8 MiB allowed for shorter runs).
+        if (n >= 1000 && growth > 8.0 * 1048576.0 * std::max(1.0, n / 5000.0))
+        {
+          Say(fds[1], "F memory grew " + std::to_string(growth / 1048576.0) + " MiB in " +
+              std::to_string(n) + " renders");
+          _exit(3);
+        }
+      }
+      _exit(0);
+    }
+    close(fds[1]);
+    FILE* in = fdopen(fds[0], "r");
+    char buffer[8192];
+    long long current = next, s0 = 0, r0 = 0, k0 = 0, m0 = 0;
+    std::string reported;
+    while (std::fgets(buffer, sizeof(buffer), in))
+    {
+      std::string line(buffer);
+      line.erase(line.find_last_not_of('\n') + 1);
+      if (line.compare(0, 2, "S ") == 0)
+        current = std::stoll(line.substr(2));
+      else if (line.compare(0, 2, "D ") == 0)
+      {
+        ++sequences;
+        std::sscanf(line.c_str() + 2, "%lld %lld %lld %lld", &s0, &r0, &k0, &m0);
+      }
+      else if (line.compare(0, 2, "M ") == 0)
+        memory = line.substr(2);
+      else if (line.compare(0, 2, "F ") == 0)
+        reported = line.substr(2);
+    }
+    std::fclose(in);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    steps += s0;
+    renders += r0;
+    skipped += k0;
+    messages += m0;
+    const std::string outcome = Outcome(status, reported);
+    if (outcome.empty())
+      break;
+    ++failures;
+    if (outcome.compare(0, 11, "memory grew") == 0)
+    {
+      std::cout << "FAIL seed " << o.Seed << ": " << outcome << std::endl;
+      break;
+    }
+    const std::vector<std::string> lines = Sequence(SequenceSeed(o.Seed, current), o.Steps);
+    const std::string name = o.Out + "/fail-" + std::to_string(o.Seed) + "-" +
+      std::to_string(current);
+    const std::string header = "# PeelApiFuzz --seed " + std::to_string(o.Seed) + ", sequence " +
+      std::to_string(current) + ": " + outcome + "\n";
+    WriteLines(name + ".txt", header, lines);
+    std::cout << "FAIL seed " << o.Seed << " sequence " << current << ": " << outcome
+              << "\n  saved " << name << ".txt" << std::endl;
+    const std::string alone = RunChild(lines, false);
+    if (Signature(alone) == Signature(outcome))
+    {
+      const std::vector<std::string> shortest = Shrink(lines, outcome, o.ShrinkSeconds);
+      WriteLines(name + "-min.txt", header, shortest);
+      std::cout << "  shortened to " << shortest.size() << " steps: " << name << "-min.txt"
+                << std::endl;
+    }
+    else
+    {
+      std::cout << "  alone it gives \"" << alone << "\" (it needs the sequences before it)"
+                << std::endl;
+    }
+    next = current + 1;
+  }
+  std::cout << "seed " << o.Seed << ": " << sequences << " sequences, " << steps << " steps ("
+            << skipped << " skipped), " << renders << " renders, " << messages << " messages, "
+            << Since(start) << " s, " << failures << " failures" << std::endl;
+  if (!memory.empty())
+  {
+    double n = 0, warm = 0, growth = 0;
+    std::sscanf(memory.c_str(), "%lf %lf %lf", &n, &warm, &growth);
+    std::cout << "resident memory: " << warm / 1048576.0 << " MiB after warm-up, "
+              << growth / 1048576.0 << " MiB growth over the next " << n << " renders"
+              << std::endl;
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--seconds")
+      o.Seconds = std::stod(value());
+    else if (a == "--seed")
+      o.Seed = std::stoull(value());
+    else if (a == "--steps")
+      o.Steps = std::stoi(value());
+    else if (a == "--out")
+      o.Out = value();
+    else if (a == "--shrink")
+      o.ShrinkFile = value();
+    else if (a == "--shrink-seconds")
+      o.ShrinkSeconds = std::stod(value());
+    else if (a == "--corpus")
+      o.Corpus = value();
+    else if (a == "--verbose")
+      o.Echo = true;
+    else if (a == "--replay")
+      while (i + 1 < argc && argv[i + 1][0] != '-')
+        o.Replay.push_back(argv[++i]);
+    else
+    {
+      std::cerr << "usage: see docs/RELIABILITY.md (unknown argument " << a << ")\n";
+      return EXIT_FAILURE;
+    }
+  }
+  if (!o.Corpus.empty())
+  {
+    // Every sequence but the known-*.txt ones: those fail until their fix
+    // lands; renaming one without the prefix puts it in the test.
+    if (DIR* dir = opendir(o.Corpus.c_str()))
+    {
+      while (dirent* e = readdir(dir))
+      {
+        const std::string name = e->d_name;
+        if (name.size() > 4 && name.compare(name.size() - 4, 4, ".txt") == 0 &&
+          name.compare(0, 6, "known-") != 0)
+          o.Replay.push_back(o.Corpus + "/" + name);
+      }
+      closedir(dir);
+    }
+    std::sort(o.Replay.begin(), o.Replay.end());
+    if (o.Replay.empty())
+    {
+      std::cerr << "no sequences in " << o.Corpus << "\n";
+      return EXIT_FAILURE;
+    }
+  }
+  if (!o.Replay.empty())
+    return Replay(o.Replay, o.Echo);
+  if (!o.ShrinkFile.empty())
+  {
+    const std::vector<std::string> lines = ReadLines(o.ShrinkFile);
+    const std::string outcome = RunChild(lines, false);
+    if (outcome.empty())
+    {
+      std::cout << o.ShrinkFile << " passes: nothing to shorten" << std::endl;
+      return EXIT_FAILURE;
+    }
+    const std::vector<std::string> shortest = Shrink(lines, outcome, o.ShrinkSeconds);
+    WriteLines(o.Out, "# " + outcome + "\n", shortest);
+    std::cout << lines.size() << " -> " << shortest.size() << " steps (" << outcome << "): "
+              << o.Out << std::endl;
+    return EXIT_SUCCESS;
+  }
+  if (o.Seconds > 0)
+    return RandomRun(o);
+  std::cerr << "nothing to do: give --seconds, --replay, --corpus or --shrink\n";
+  return EXIT_FAILURE;
+}
