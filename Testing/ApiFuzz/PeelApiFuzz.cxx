@@ -10,6 +10,11 @@
 // World::Render (PeelApiFuzzWorld.h).
 #include "PeelApiFuzzWorld.h"
 
+#include "vtkLogger.h"
+
+#include <cxxabi.h>
+#include <execinfo.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +24,7 @@
 #include <dirent.h>
 #include <fstream>
 #include <regex>
+#include <set>
 
 namespace
 {
@@ -60,32 +66,101 @@ void Say(int fd, const std::string& text)
   }
 }
 
+// The pipe a child reports on, for the crash handler.
+int ReportFd = -1;
+
+// A function name from a backtrace_symbols line, demangled, without its
+// arguments.
+std::string FrameName(const char* symbol)
+{
+  std::string s = symbol;
+  const size_t open = s.find('('), plus = s.find('+', open);
+  if (open == std::string::npos || plus == std::string::npos || plus == open + 1)
+    return "?";
+  std::string name = s.substr(open + 1, plus - open - 1);
+  int status = 0;
+  if (char* d = abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status))
+  {
+    name = d;
+    std::free(d);
+  }
+  return name.substr(0, name.find('('));
+}
+
+// Reports the crashing frames (the crash's signature) and dies of the signal.
+void CrashHandler(int sig)
+{
+  void* frames[16];
+  const int n = backtrace(frames, 16);
+  std::string where;
+  if (char** symbols = backtrace_symbols(frames, n))
+  {
+    // Frame 0 is this handler, 1 the signal trampoline.
+    for (int i = 2, kept = 0; i < n && kept < 3; ++i)
+    {
+      const std::string name = FrameName(symbols[i]);
+      if (name == "?" || name.find("raise") != std::string::npos || name == "abort" ||
+        name == "gsignal" || name.find("terminate") != std::string::npos ||
+        name.find("__cxa") != std::string::npos)
+        continue;
+      where += (kept++ ? " < " : "") + name;
+    }
+  }
+  const std::string line = "C crash: signal " + std::to_string(sig) + " in " + where + "\n";
+  if (ReportFd >= 0 && write(ReportFd, line.data(), line.size()) < 0)
+  {
+    // Nothing more can be said.
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
 // Runs sequences in this (child) process; writes progress lines to fd.
 struct Runner
 {
   vtkNew<CaptureWindow> Capture;
   Figures Counts;
-  explicit Runner(bool echo)
+  vtkSmartPointer<vtkRenderWindow> Pool[WindowSlots];
+  bool ReuseWindows = false;
+  Runner(bool echo, int fd)
   {
     this->Capture->Echo = echo;
     vtkOutputWindow::SetInstance(this->Capture);
+    // The messages are checked, not shown (--verbose shows them).
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    ReportFd = fd;
+    for (int sig : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+      signal(sig, CrashHandler);
   }
   // Throws Failure.
   void Run(const std::vector<std::string>& lines)
   {
-    World world(this->Capture, this->Counts);
+    // Fresh windows for every sequence, so that a sequence replays alone as
+    // it ran here (--reuse-windows keeps them: faster, but a failure may
+    // then need the sequences before it).
+    if (!this->ReuseWindows)
+      for (auto& w : this->Pool)
+        w = nullptr;
+    World world(this->Capture, this->Counts, this->Pool);
     for (const std::string& line : lines)
       world.Execute(line);
     world.CheckInputs();
+  }
+  void Report(int fd)
+  {
+    Say(fd,
+      "D " + std::to_string(this->Counts.Steps) + " " + std::to_string(this->Counts.Renders) +
+        " " + std::to_string(this->Counts.Skipped) + " " + std::to_string(this->Counts.Messages));
   }
 };
 
 // What a finished child was: "" for success, else the outcome text.
 std::string Outcome(int status, const std::string& reported)
 {
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    return "hang (over 60 s)";
   if (WIFSIGNALED(status))
-    return WTERMSIG(status) == SIGALRM ? "hang (over 60 s)"
-                                       : "crash: signal " + std::to_string(WTERMSIG(status));
+    return reported.empty() ? "crash: signal " + std::to_string(WTERMSIG(status)) : reported;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
     return "";
   return reported.empty() ? "exit " + std::to_string(WEXITSTATUS(status)) : reported;
@@ -98,7 +173,7 @@ std::string Signature(const std::string& outcome)
 }
 
 // Runs one sequence in a child; the outcome ("" when it passes).
-std::string RunChild(const std::vector<std::string>& lines, bool echo)
+std::string RunChild(const std::vector<std::string>& lines, bool echo, bool reuse = false)
 {
   int fds[2];
   if (pipe(fds) != 0)
@@ -107,8 +182,9 @@ std::string RunChild(const std::vector<std::string>& lines, bool echo)
   if (pid == 0)
   {
     close(fds[0]);
-    alarm(60);
-    Runner runner(echo);
+    alarm(60 + static_cast<unsigned>(lines.size() / 5));
+    Runner runner(echo, fds[1]);
+    runner.ReuseWindows = reuse;
     try
     {
       runner.Run(lines);
@@ -128,14 +204,14 @@ std::string RunChild(const std::vector<std::string>& lines, bool echo)
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (reported.size() > 2 && reported.compare(0, 2, "F ") == 0)
+  if (reported.size() > 2 && (reported.compare(0, 2, "F ") == 0 || reported.compare(0, 2, "C ") == 0))
     reported = reported.substr(2, reported.find('\n') - 2);
   return Outcome(status, reported);
 }
 
 // Delta debugging: removes chunks of lines while the outcome stays the same.
-std::vector<std::string> Shrink(
-  std::vector<std::string> lines, const std::string& outcome, double seconds)
+std::vector<std::string> Shrink(std::vector<std::string> lines, const std::string& outcome,
+  double seconds, bool reuse = false)
 {
   const std::string want = Signature(outcome);
   const Clock::time_point start = Clock::now();
@@ -148,7 +224,7 @@ std::vector<std::string> Shrink(
     {
       std::vector<std::string> rest(lines.begin(), lines.begin() + begin);
       rest.insert(rest.end(), lines.begin() + std::min(lines.size(), begin + chunk), lines.end());
-      if (Signature(RunChild(rest, false)) == want)
+      if (Signature(RunChild(rest, false, reuse)) == want)
       {
         lines = rest;
         n = std::max<size_t>(n - 1, 2);
@@ -191,8 +267,41 @@ struct Options
   std::string Out = ".", ShrinkFile;
   std::vector<std::string> Replay;
   std::string Corpus;
-  bool Echo = false;
+  std::vector<std::pair<std::string, std::string>> Known; // expectation, file
+  bool Echo = false, ReuseWindows = false;
 };
+
+// The "# expect: TEXT" lines of the known-*.txt files of a folder: failures
+// whose signature holds TEXT are known (their fix is pending).
+std::vector<std::pair<std::string, std::string>> ReadKnown(const std::string& folder)
+{
+  std::vector<std::pair<std::string, std::string>> known;
+  if (DIR* dir = opendir(folder.c_str()))
+  {
+    while (dirent* e = readdir(dir))
+    {
+      const std::string name = e->d_name;
+      if (name.compare(0, 6, "known-") != 0)
+        continue;
+      std::ifstream in(folder + "/" + name);
+      std::string line;
+      while (std::getline(in, line))
+        if (line.compare(0, 10, "# expect: ") == 0)
+          known.emplace_back(line.substr(10), name);
+    }
+    closedir(dir);
+  }
+  return known;
+}
+
+std::string KnownAs(
+  const std::vector<std::pair<std::string, std::string>>& known, const std::string& signature)
+{
+  for (const auto& k : known)
+    if (signature.find(k.first) != std::string::npos)
+      return k.second;
+  return std::string();
+}
 
 uint64_t SequenceSeed(uint64_t seed, long long index)
 {
@@ -206,19 +315,23 @@ int RandomRun(const Options& o)
 {
   const Clock::time_point start = Clock::now();
   long long next = 0, sequences = 0, steps = 0, renders = 0, skipped = 0, messages = 0;
-  int failures = 0;
+  int failures = 0, knownFailures = 0;
+  std::set<std::string> seen;
   std::string memory;
+  mkdir(o.Out.c_str(), 0755);
   while (Since(start) < o.Seconds)
   {
     int fds[2];
     if (pipe(fds) != 0)
       return EXIT_FAILURE;
     const double left = o.Seconds - Since(start);
+    const long long first = next;
     const pid_t pid = fork();
     if (pid == 0)
     {
       close(fds[0]);
-      Runner runner(o.Echo);
+      Runner runner(o.Echo, fds[1]);
+      runner.ReuseWindows = o.ReuseWindows;
       const Clock::time_point childStart = Clock::now();
       double warmBytes = 0.0;
       long long warmRenders = -1;
@@ -232,13 +345,11 @@ int RandomRun(const Options& o)
         }
         catch (const Failure& f)
         {
+          runner.Report(fds[1]);
           Say(fds[1], "F " + f.What);
           _exit(3);
         }
-        Say(fds[1],
-          "D " + std::to_string(runner.Counts.Steps) + " " + std::to_string(runner.Counts.Renders) +
-            " " + std::to_string(runner.Counts.Skipped) + " " +
-            std::to_string(runner.Counts.Messages));
+        runner.Report(fds[1]);
         // Memory from the 500th render on (caches and shaders are built).
         if (warmRenders < 0 && runner.Counts.Renders >= 500)
         {
@@ -277,12 +388,12 @@ int RandomRun(const Options& o)
         current = std::stoll(line.substr(2));
       else if (line.compare(0, 2, "D ") == 0)
       {
-        ++sequences;
+        sequences += reported.empty() ? 1 : 0;
         std::sscanf(line.c_str() + 2, "%lld %lld %lld %lld", &s0, &r0, &k0, &m0);
       }
       else if (line.compare(0, 2, "M ") == 0)
         memory = line.substr(2);
-      else if (line.compare(0, 2, "F ") == 0)
+      else if (line.compare(0, 2, "F ") == 0 || line.compare(0, 2, "C ") == 0)
         reported = line.substr(2);
     }
     std::fclose(in);
@@ -295,12 +406,29 @@ int RandomRun(const Options& o)
     const std::string outcome = Outcome(status, reported);
     if (outcome.empty())
       break;
-    ++failures;
     if (outcome.compare(0, 11, "memory grew") == 0)
     {
       std::cout << "FAIL seed " << o.Seed << ": " << outcome << std::endl;
       break;
     }
+    next = current + 1;
+    const std::string signature = Signature(outcome);
+    const std::string known = KnownAs(o.Known, signature);
+    if (!known.empty())
+    {
+      ++knownFailures;
+      std::cout << "known: seed " << o.Seed << " sequence " << current << ": " << outcome
+                << " (" << known << ")" << std::endl;
+      continue;
+    }
+    if (!seen.insert(signature).second)
+    {
+      ++failures;
+      std::cout << "FAIL seed " << o.Seed << " sequence " << current << ": " << outcome
+                << " (as before)" << std::endl;
+      continue;
+    }
+    ++failures;
     const std::vector<std::string> lines = Sequence(SequenceSeed(o.Seed, current), o.Steps);
     const std::string name = o.Out + "/fail-" + std::to_string(o.Seed) + "-" +
       std::to_string(current);
@@ -309,24 +437,40 @@ int RandomRun(const Options& o)
     WriteLines(name + ".txt", header, lines);
     std::cout << "FAIL seed " << o.Seed << " sequence " << current << ": " << outcome
               << "\n  saved " << name << ".txt" << std::endl;
-    const std::string alone = RunChild(lines, false);
-    if (Signature(alone) == Signature(outcome))
+    std::vector<std::string> failing = lines;
+    std::string again = RunChild(lines, false);
+    if (Signature(again) != signature && o.ReuseWindows)
     {
-      const std::vector<std::string> shortest = Shrink(lines, outcome, o.ShrinkSeconds);
+      // With the windows reused the sequences before it count: replay them
+      // all in one process (a "win N new" step reuses the window there too).
+      failing.clear();
+      for (long long i = first; i <= current; ++i)
+      {
+        const std::vector<std::string> part = Sequence(SequenceSeed(o.Seed, i), o.Steps);
+        failing.insert(failing.end(), part.begin(), part.end());
+      }
+      again = RunChild(failing, false, true);
+      std::cout << "  alone it passes; sequences " << first << " to " << current
+                << (Signature(again) == signature ? " fail together" : " do not fail together")
+                << std::endl;
+    }
+    if (Signature(again) == signature)
+    {
+      const std::vector<std::string> shortest =
+        Shrink(failing, outcome, o.ShrinkSeconds, o.ReuseWindows);
       WriteLines(name + "-min.txt", header, shortest);
       std::cout << "  shortened to " << shortest.size() << " steps: " << name << "-min.txt"
                 << std::endl;
     }
     else
     {
-      std::cout << "  alone it gives \"" << alone << "\" (it needs the sequences before it)"
-                << std::endl;
+      std::cout << "  replayed it gives \"" << again << "\"" << std::endl;
     }
-    next = current + 1;
   }
   std::cout << "seed " << o.Seed << ": " << sequences << " sequences, " << steps << " steps ("
             << skipped << " skipped), " << renders << " renders, " << messages << " messages, "
-            << Since(start) << " s, " << failures << " failures" << std::endl;
+            << Since(start) << " s, " << failures << " failures, " << knownFailures << " known"
+            << std::endl;
   if (!memory.empty())
   {
     double n = 0, warm = 0, growth = 0;
@@ -360,6 +504,10 @@ int main(int argc, char* argv[])
       o.ShrinkSeconds = std::stod(value());
     else if (a == "--corpus")
       o.Corpus = value();
+    else if (a == "--known")
+      o.Known = ReadKnown(value());
+    else if (a == "--reuse-windows")
+      o.ReuseWindows = true;
     else if (a == "--verbose")
       o.Echo = true;
     else if (a == "--replay")

@@ -15,6 +15,42 @@ constexpr int PeelSlots = 10; // more than a stack's limit of 8
 constexpr int VolumeSlots = 2;
 constexpr int WindowSlots = 2;
 
+/// The slots the lines so far fill, so that most steps name live objects
+/// (the executor still skips any that do not).
+struct Known
+{
+  bool Peels[PeelSlots] = {}, Volumes[VolumeSlots] = {}, Windows[WindowSlots] = {},
+                              Widgets[WindowSlots] = {};
+  void Note(const std::string& line)
+  {
+    const Tokens t(line);
+    auto in = [](int i, int n) { return i >= 0 && i < n; };
+    if (t.S(2) != "new")
+      return;
+    if (t.S(0) == "peel" && in(t.I(1), PeelSlots))
+      this->Peels[t.I(1)] = true;
+    else if (t.S(0) == "vol" && in(t.I(1), VolumeSlots))
+      this->Volumes[t.I(1)] = true;
+    else if (t.S(0) == "win" && in(t.I(1), WindowSlots))
+      this->Windows[t.I(1)] = true;
+    else if (t.S(0) == "rep" && in(t.I(1), WindowSlots))
+      this->Widgets[t.I(1)] = true;
+  }
+};
+
+/// A slot: nine times in ten one that is filled, where there is one.
+template <size_t N>
+int Slot(Draw& d, const bool (&filled)[N])
+{
+  std::vector<int> live;
+  for (size_t i = 0; i < N; ++i)
+    if (filled[i])
+      live.push_back(static_cast<int>(i));
+  if (live.empty() || d.Chance(0.1))
+    return d.Int(0, static_cast<int>(N) - 1);
+  return live[d.Int(0, static_cast<int>(live.size()) - 1)];
+}
+
 inline std::string ImageStep(Draw& d, int slot)
 {
   static const char* types[] = { "uchar", "char", "short", "ushort", "int", "uint", "float",
@@ -159,11 +195,11 @@ inline std::string WindowStep(Draw& d, int w)
   }
 }
 
-inline std::string WidgetStep(Draw& d, int w)
+inline std::string WidgetStep(Draw& d, int w, bool exists)
 {
   const std::string ws = I(w);
   const std::string x = I(d.Int(-5, 105)), y = I(d.Int(-5, 105));
-  switch (d.Int(0, 11))
+  switch (exists ? d.Int(0, 11) : 0)
   {
     case 0:
       return Line({ "rep", ws, "new", I(d.Int(0, VolumeSlots - 1)) });
@@ -202,9 +238,9 @@ inline std::string MaskStep(Draw& d)
 }
 
 /// One random step.
-inline std::string Step(Draw& d)
+inline std::string Step(Draw& d, const Known& k)
 {
-  const int w = d.Int(0, WindowSlots - 1);
+  const int w = Slot(d, k.Windows);
   const int kind = d.Int(0, 99);
   if (kind < 22)
   {
@@ -212,11 +248,11 @@ inline std::string Step(Draw& d)
   }
   if (kind < 36)
   {
-    return PeelStep(d, d.Int(0, PeelSlots - 1));
+    return PeelStep(d, Slot(d, k.Peels));
   }
   if (kind < 52)
   {
-    return VolumeStep(d, d.Int(0, VolumeSlots - 1));
+    return VolumeStep(d, Slot(d, k.Volumes));
   }
   if (kind < 62)
   {
@@ -236,7 +272,7 @@ inline std::string Step(Draw& d)
   }
   if (kind < 92)
   {
-    return WidgetStep(d, w);
+    return WidgetStep(d, w, k.Widgets[w] || d.Chance(0.3));
   }
   if (kind < 96)
   {
@@ -263,9 +299,16 @@ inline std::vector<std::string> Sequence(uint64_t seed, int count)
     lines.insert(lines.end(), { "vol 1 new", "vol 1 input 0", "vol 1 AddPeel 0", "win 1 new",
                                 d.Chance(0.5) ? "win 1 add 1" : "win 1 add 0", "win 1 reset" });
   }
+  Known known;
+  for (const std::string& line : lines)
+    known.Note(line);
   for (int i = 0; i < count; ++i)
   {
-    lines.push_back(Step(d));
+    lines.push_back(Step(d, known));
+    known.Note(lines.back());
+    // A new volume gets an input, as it does in an application.
+    if (lines.back().compare(0, 4, "vol ") == 0 && lines.back().find(" new") != std::string::npos)
+      lines.push_back(lines.back().substr(0, 6) + "input " + I(d.Int(0, 2)));
   }
   return lines;
 }

@@ -180,6 +180,10 @@ public:
     {
       message.pop_back();
     }
+    for (char& c : message)
+    {
+      c = c == '\n' ? ' ' : c;
+    }
     this->Messages.push_back(message);
     ++this->Total;
     if (this->Echo)
@@ -207,7 +211,7 @@ inline std::string CheckPixels(vtkRenderWindow* window)
   {
     if (!std::isfinite(rgba->GetValue(i)))
     {
-      return "a non-finite pixel value at " + std::to_string(i / 4);
+      return "a non-finite pixel value";
     }
   }
   return std::string();

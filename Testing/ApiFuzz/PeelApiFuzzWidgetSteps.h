@@ -104,8 +104,12 @@ inline bool World::DeformStep(const Tokens& t)
   deform->SetInputData(image);
   deform->SetPeel(peel);
   deform->SetSubdivision(t.I(3));
-  // Small outputs keep a run fast.
-  deform->SetMaximumNumberOfPoints(1 << 17);
+  // Small outputs keep a run fast; a tenth token sets the limit (0: the
+  // filter's default).
+  if (t.Size() < 10)
+    deform->SetMaximumNumberOfPoints(1 << 17);
+  else if (t.D(9) >= 1)
+    deform->SetMaximumNumberOfPoints(static_cast<vtkIdType>(std::min(t.D(9), 1e18)));
   deform->SetViewVector(t.D(4), t.D(5), t.D(6));
   deform->SetAlignment(t.I(7));
   deform->SetFeatureMask(this->Image(t.I(8)));

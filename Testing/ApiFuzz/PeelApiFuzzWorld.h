@@ -21,6 +21,8 @@
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPeelWidget.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPropCollection.h"
+#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -57,9 +59,12 @@ struct Figures
 class World
 {
 public:
-  explicit World(CaptureWindow* capture, Figures& figures)
+  /// pool: windows kept across the sequences of one process (a new GL
+  /// context per sequence would cost more than its steps).
+  World(CaptureWindow* capture, Figures& figures, vtkSmartPointer<vtkRenderWindow>* pool)
     : Capture(capture)
     , Counts(figures)
+    , Pool(pool)
   {
   }
 
@@ -189,7 +194,8 @@ private:
     const int slot = t.I(1);
     if (slot < 0 || slot >= ImageSlots)
       return false;
-    auto clampSize = [](int n) { return std::max(0, std::min(n, 24)); };
+    // The generator draws up to 20 points an axis; replayed files go higher.
+    auto clampSize = [](int n) { return std::max(0, std::min(n, 400)); };
     this->Keep(slot, MakeImage(t.S(2), clampSize(t.I(3)), clampSize(t.I(4)), clampSize(t.I(5)),
                        t.D(6), t.S(7)));
     return true;
@@ -396,7 +402,16 @@ private:
     {
       WindowSlot& slot = this->Windows[w];
       slot = WindowSlot();
-      slot.Window = vtkSmartPointer<vtkRenderWindow>::New();
+      if (!this->Pool[w])
+      {
+        this->Pool[w] = vtkSmartPointer<vtkRenderWindow>::New();
+      }
+      slot.Window = this->Pool[w];
+      // Removing a renderer releases its props' graphics resources.
+      while (vtkRenderer* old = slot.Window->GetRenderers()->GetFirstRenderer())
+      {
+        slot.Window->RemoveRenderer(old);
+      }
       slot.Renderer = vtkSmartPointer<vtkRenderer>::New();
       slot.Window->SetOffScreenRendering(1);
       slot.Window->SetSize(64, 64);
@@ -420,6 +435,16 @@ private:
     else if (op == "size")
       slot->Window->SetSize(std::max(1, std::min(t.I(3), 256)), std::max(1, std::min(t.I(4), 256)));
     else if (op == "release")
+    {
+      // The props' resources, as a renderer releases them: the window's
+      // own ReleaseGraphicsResources leaves stock VTK 9.1 warning on every
+      // later frame (docs/RELIABILITY.md); "releasewindow" does that.
+      vtkPropCollection* props = slot->Renderer->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* prop = props->GetNextProp())
+        prop->ReleaseGraphicsResources(slot->Window);
+    }
+    else if (op == "releasewindow")
       slot->Window->ReleaseGraphicsResources(slot->Window);
     else if (op == "finalize")
       slot->Window->Finalize();
@@ -452,6 +477,7 @@ private:
 
   CaptureWindow* Capture;
   Figures& Counts;
+  vtkSmartPointer<vtkRenderWindow>* Pool;
   vtkSmartPointer<vtkImageData> Images[ImageSlots];
   vtkSmartPointer<vtkPeel> Peels[PeelSlots];
   VolumeSlot Volumes[VolumeSlots];
