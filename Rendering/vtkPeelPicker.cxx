@@ -17,6 +17,8 @@
 #include "vtkCellData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -117,6 +119,45 @@ void vtkPeelPicker::ReportProblem(const std::string& problem)
     this->LastProblem = problem;
     vtkErrorMacro("No pick: " << problem << ".");
   }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelPicker::Pick3DInternal(vtkRenderer* ren, double p1World[4], double p2World[4])
+{
+  bool finite = true;
+  for (int i = 0; i < 4; ++i)
+  {
+    finite = finite && std::isfinite(p1World[i]) && std::isfinite(p2World[i]);
+  }
+  if (!finite)
+  {
+    this->ReportProblem("the pick ray is not finite (check the camera)");
+    return 0;
+  }
+  // VTK's picker crashes on a prop whose matrix is not finite.
+  vtkPropCollection* props =
+    this->PickFromList ? this->GetPickList() : (ren ? ren->GetViewProps() : nullptr);
+  vtkCollectionSimpleIterator it;
+  if (props)
+  {
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      auto* prop3D = vtkProp3D::SafeDownCast(prop);
+      if (!prop3D || !prop3D->GetPickable() || !prop3D->GetVisibility())
+      {
+        continue;
+      }
+      const double* m = prop3D->GetMatrix()->GetData();
+      if (!std::all_of(m, m + 16, [](double v) { return std::isfinite(v); }))
+      {
+        this->ReportProblem(std::string("a pickable ") + prop3D->GetClassName() +
+          "'s matrix is not finite (check its position, scale, orientation and user matrix)");
+        return 0;
+      }
+    }
+  }
+  return this->Superclass::Pick3DInternal(ren, p1World, p2World);
 }
 
 //------------------------------------------------------------------------------

@@ -21,8 +21,9 @@
  * vtkVolumePicker picks them.
  *
  * Images VTK's picker cannot sample (empty, no point scalars, fewer values
- * than points, a zero or non-finite spacing) and non-finite rays give no
- * pick and one error, repeated only when the problem changes. Before it
+ * than points, a zero or non-finite spacing), non-finite rays and pickable
+ * props with a non-finite matrix (VTK's picker crashes on all of them) give
+ * no pick and one error, repeated only when the problem changes. Before it
  * samples a peeled volume the picker orients the mapper's peels for the
  * renderer it picks in, as that renderer's mapper does when it draws, so a
  * peel shared by several windows picks what this window shows.
@@ -66,6 +67,7 @@ protected:
   ~vtkPeelPicker() override;
 
   void ResetPickInfo() override;
+  int Pick3DInternal(vtkRenderer* ren, double p1World[4], double p2World[4]) override;
   double IntersectVolumeWithLine(const double p1[3], const double p2[3], double t1, double t2,
     vtkProp3D* prop, vtkAbstractVolumeMapper* mapper) override;
 

@@ -191,9 +191,20 @@ run_plugin() {
   grep -q "TestPeelAwayPluginGUI: passed" "$out/gui.log"
 }
 
+# The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md): random
+# sequences for API_FUZZ_SECONDS (default 120) from API_FUZZ_SEED (default:
+# the time, printed), failures saved and shortened in $BUILD_DIR/api-fuzz.
+# Failures the corpus lists as known (known-*.txt) are reported only.
+run_api_fuzz() {
+  local seed="${API_FUZZ_SEED:-$(date +%s)}"
+  echo "== PeelApiFuzz --seed $seed"
+  "${xvfb[@]}" "$build_dir/bin/PeelApiFuzz" --seconds "${API_FUZZ_SECONDS:-120}" \
+    --seed "$seed" --known Testing/ApiFuzz/corpus --out "$build_dir/api-fuzz"
+}
+
 case "${1:-}" in
   demo) install_packages; build; demo ;;
-  test) install_packages; build; run_tests; run_sanitizer_tests; run_fuzzer; run_plugin ;;
+  test) install_packages; build; run_tests; run_api_fuzz; run_sanitizer_tests; run_fuzzer; run_plugin ;;
   plugin) install_packages; build; run_plugin ;;
   build) install_packages; build ;;
   sanitize) install_packages; run_sanitizer_tests; run_fuzzer ;;

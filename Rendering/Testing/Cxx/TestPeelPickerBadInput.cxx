@@ -4,7 +4,8 @@
 // the stock mapper, and a non-finite pick ray. Each pick must return no
 // prop, without crashing (VTK's picker segfaults in
 // vtkCellPicker::ComputeVolumeOpacity on them), with one error per problem
-// however often it is picked; a good image picks again afterwards.
+// however often it is picked; a good image picks again afterwards. A NaN
+// in the prop's matrix (VTK's picker segfaults on it too) gives no pick.
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
@@ -173,6 +174,19 @@ void NonFiniteRay()
       "a non-finite ray meets nothing");
   }
   Check(ErrorCount == 1, "one error for two non-finite rays, got " + std::to_string(ErrorCount));
+
+  // A NaN in the volume's matrix (VTK's picker segfaults on it).
+  volume->SetScale(nan, 1.0, 1.0);
+  ErrorCount = 0;
+  for (int i = 0; i < 2; ++i)
+  {
+    picker->Pick(64, 64, 0.0, renderer);
+    Check(picker->GetProp3D() == nullptr, "no pick on a prop with a NaN matrix");
+  }
+  Check(ErrorCount == 1, "one error for two picks on a NaN matrix, got " + std::to_string(ErrorCount));
+  volume->SetScale(1.0, 1.0, 1.0);
+  picker->Pick(64, 64, 0.0, renderer);
+  Check(picker->GetProp3D() == volume, "a finite matrix picks again");
 }
 }
 
