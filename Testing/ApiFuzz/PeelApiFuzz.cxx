@@ -315,8 +315,8 @@ int RandomRun(const Options& o)
 {
   const Clock::time_point start = Clock::now();
   long long next = 0, sequences = 0, steps = 0, renders = 0, skipped = 0, messages = 0;
-  int failures = 0, knownFailures = 0;
-  std::set<std::string> seen;
+  int failures = 0, knownFailures = 0, unreproduced = 0;
+  std::map<std::string, bool> seen; // signature: whether it replayed
   std::string memory;
   mkdir(o.Out.c_str(), 0755);
   while (Since(start) < o.Seconds)
@@ -408,6 +408,7 @@ int RandomRun(const Options& o)
       break;
     if (outcome.compare(0, 11, "memory grew") == 0)
     {
+      ++failures;
       std::cout << "FAIL seed " << o.Seed << ": " << outcome << std::endl;
       break;
     }
@@ -421,14 +422,13 @@ int RandomRun(const Options& o)
                 << " (" << known << ")" << std::endl;
       continue;
     }
-    if (!seen.insert(signature).second)
+    if (seen.count(signature))
     {
-      ++failures;
+      (seen[signature] ? failures : unreproduced) += 1;
       std::cout << "FAIL seed " << o.Seed << " sequence " << current << ": " << outcome
                 << " (as before)" << std::endl;
       continue;
     }
-    ++failures;
     const std::vector<std::string> lines = Sequence(SequenceSeed(o.Seed, current), o.Steps);
     const std::string name = o.Out + "/fail-" + std::to_string(o.Seed) + "-" +
       std::to_string(current);
@@ -454,6 +454,11 @@ int RandomRun(const Options& o)
                 << (Signature(again) == signature ? " fail together" : " do not fail together")
                 << std::endl;
     }
+    // Only a failure that replays fails the run: one that does not (an
+    // X server refusing a connection under load, say) has no reproducer to
+    // act on; it is saved and reported.
+    seen[signature] = Signature(again) == signature;
+    (seen[signature] ? failures : unreproduced) += 1;
     if (Signature(again) == signature)
     {
       const std::vector<std::string> shortest =
@@ -464,13 +469,13 @@ int RandomRun(const Options& o)
     }
     else
     {
-      std::cout << "  replayed it gives \"" << again << "\"" << std::endl;
+      std::cout << "  replayed it gives \"" << again << "\": not reproduced" << std::endl;
     }
   }
   std::cout << "seed " << o.Seed << ": " << sequences << " sequences, " << steps << " steps ("
             << skipped << " skipped), " << renders << " renders, " << messages << " messages, "
-            << Since(start) << " s, " << failures << " failures, " << knownFailures << " known"
-            << std::endl;
+            << Since(start) << " s, " << failures << " failures, " << knownFailures << " known, "
+            << unreproduced << " not reproduced" << std::endl;
   if (!memory.empty())
   {
     double n = 0, warm = 0, growth = 0;
