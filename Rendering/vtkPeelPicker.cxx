@@ -1,5 +1,6 @@
 #include "vtkPeelPicker.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -14,7 +15,6 @@
 #include "vtkPeelPickMath.h"
 #include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
-#include "vtkCellData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPropCollection.h"

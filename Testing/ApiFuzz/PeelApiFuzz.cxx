@@ -49,7 +49,8 @@ std::vector<std::string> ReadLines(const std::string& path)
   return lines;
 }
 
-void WriteLines(const std::string& path, const std::string& header, const std::vector<std::string>& lines)
+void WriteLines(
+  const std::string& path, const std::string& header, const std::vector<std::string>& lines)
 {
   std::ofstream out(path);
   out << header;
@@ -149,8 +150,8 @@ struct Runner
   void Report(int fd)
   {
     Say(fd,
-      "D " + std::to_string(this->Counts.Steps) + " " + std::to_string(this->Counts.Renders) +
-        " " + std::to_string(this->Counts.Skipped) + " " + std::to_string(this->Counts.Messages));
+      "D " + std::to_string(this->Counts.Steps) + " " + std::to_string(this->Counts.Renders) + " " +
+        std::to_string(this->Counts.Skipped) + " " + std::to_string(this->Counts.Messages));
   }
 };
 
@@ -204,14 +205,15 @@ std::string RunChild(const std::vector<std::string>& lines, bool echo, bool reus
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (reported.size() > 2 && (reported.compare(0, 2, "F ") == 0 || reported.compare(0, 2, "C ") == 0))
+  if (reported.size() > 2 &&
+    (reported.compare(0, 2, "F ") == 0 || reported.compare(0, 2, "C ") == 0))
     reported = reported.substr(2, reported.find('\n') - 2);
   return Outcome(status, reported);
 }
 
 // Delta debugging: removes chunks of lines while the outcome stays the same.
-std::vector<std::string> Shrink(std::vector<std::string> lines, const std::string& outcome,
-  double seconds, bool reuse = false)
+std::vector<std::string> Shrink(
+  std::vector<std::string> lines, const std::string& outcome, double seconds, bool reuse = false)
 {
   const std::string want = Signature(outcome);
   const Clock::time_point start = Clock::now();
@@ -250,9 +252,8 @@ int Replay(const std::vector<std::string>& files, bool echo)
     const std::vector<std::string> lines = ReadLines(file);
     const Clock::time_point start = Clock::now();
     const std::string outcome = RunChild(lines, echo);
-    std::cout << (outcome.empty() ? "PASS " : "FAIL ") << file << " (" << lines.size()
-              << " steps, " << Since(start) << " s)" << (outcome.empty() ? "" : ": " + outcome)
-              << std::endl;
+    std::cout << (outcome.empty() ? "PASS " : "FAIL ") << file << " (" << lines.size() << " steps, "
+              << Since(start) << " s)" << (outcome.empty() ? "" : ": " + outcome) << std::endl;
     failed += outcome.empty() ? 0 : 1;
   }
   std::cout << files.size() - failed << " of " << files.size() << " sequences pass" << std::endl;
@@ -368,8 +369,9 @@ int RandomRun(const Options& o)
         // Under 8 MiB per 5,000 renders (8 MiB allowed for shorter runs).
         if (n >= 1000 && growth > 8.0 * 1048576.0 * std::max(1.0, n / 5000.0))
         {
-          Say(fds[1], "F memory grew " + std::to_string(growth / 1048576.0) + " MiB in " +
-              std::to_string(n) + " renders");
+          Say(fds[1],
+            "F memory grew " + std::to_string(growth / 1048576.0) + " MiB in " + std::to_string(n) +
+              " renders");
           _exit(3);
         }
       }
@@ -418,8 +420,8 @@ int RandomRun(const Options& o)
     if (!known.empty())
     {
       ++knownFailures;
-      std::cout << "known: seed " << o.Seed << " sequence " << current << ": " << outcome
-                << " (" << known << ")" << std::endl;
+      std::cout << "known: seed " << o.Seed << " sequence " << current << ": " << outcome << " ("
+                << known << ")" << std::endl;
       continue;
     }
     if (seen.count(signature))
@@ -430,8 +432,8 @@ int RandomRun(const Options& o)
       continue;
     }
     const std::vector<std::string> lines = Sequence(SequenceSeed(o.Seed, current), o.Steps);
-    const std::string name = o.Out + "/fail-" + std::to_string(o.Seed) + "-" +
-      std::to_string(current);
+    const std::string name =
+      o.Out + "/fail-" + std::to_string(o.Seed) + "-" + std::to_string(current);
     const std::string header = "# PeelApiFuzz --seed " + std::to_string(o.Seed) + ", sequence " +
       std::to_string(current) + ": " + outcome + "\n";
     WriteLines(name + ".txt", header, lines);
@@ -481,8 +483,7 @@ int RandomRun(const Options& o)
     double n = 0, warm = 0, growth = 0;
     std::sscanf(memory.c_str(), "%lf %lf %lf", &n, &warm, &growth);
     std::cout << "resident memory: " << warm / 1048576.0 << " MiB after warm-up, "
-              << growth / 1048576.0 << " MiB growth over the next " << n << " renders"
-              << std::endl;
+              << growth / 1048576.0 << " MiB growth over the next " << n << " renders" << std::endl;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
@@ -559,8 +560,8 @@ int main(int argc, char* argv[])
     }
     const std::vector<std::string> shortest = Shrink(lines, outcome, o.ShrinkSeconds);
     WriteLines(o.Out, "# " + outcome + "\n", shortest);
-    std::cout << lines.size() << " -> " << shortest.size() << " steps (" << outcome << "): "
-              << o.Out << std::endl;
+    std::cout << lines.size() << " -> " << shortest.size() << " steps (" << outcome
+              << "): " << o.Out << std::endl;
     return EXIT_SUCCESS;
   }
   if (o.Seconds > 0)

@@ -20,7 +20,7 @@ constexpr int WindowSlots = 2;
 struct Known
 {
   bool Peels[PeelSlots] = {}, Volumes[VolumeSlots] = {}, Windows[WindowSlots] = {},
-                              Widgets[WindowSlots] = {};
+       Widgets[WindowSlots] = {};
   void Note(const std::string& line)
   {
     const Tokens t(line);
@@ -84,8 +84,8 @@ inline std::string PeelStep(Draw& d, int p)
       return Line({ "peel", I(p), "SetSurfacePoint", D(Value(d, -5, 25)), D(Value(d, -5, 25)),
         D(Value(d, -5, 25)) });
     case 7:
-      return Line({ "peel", I(p), "SetNormal", D(Value(d, -1, 1)), D(Value(d, -1, 1)),
-        D(Value(d, -1, 1)) });
+      return Line(
+        { "peel", I(p), "SetNormal", D(Value(d, -1, 1)), D(Value(d, -1, 1)), D(Value(d, -1, 1)) });
     case 8:
       return Line({ "peel", I(p), "SetHalfExtents", D(Value(d, 0, 12)), D(Value(d, 0, 12)),
         D(Value(d, 0, 12)) });
@@ -99,11 +99,11 @@ inline std::string PeelStep(Draw& d, int p)
       return Line({ "peel", I(p), "SetBoxPosition", D(Value(d, -20, 20)), D(Value(d, -20, 20)),
         D(Value(d, -20, 20)) });
     case 13:
-      return Line({ "peel", I(p), "SetBoxRotation", D(Value(d, -180, 180)),
-        D(Value(d, -180, 180)), D(Value(d, -180, 180)) });
+      return Line({ "peel", I(p), "SetBoxRotation", D(Value(d, -180, 180)), D(Value(d, -180, 180)),
+        D(Value(d, -180, 180)) });
     case 14:
-      return Line({ "peel", I(p), "SetBoxScale", D(Value(d, 0, 3)), D(Value(d, 0, 3)),
-        D(Value(d, 0, 3)) });
+      return Line(
+        { "peel", I(p), "SetBoxScale", D(Value(d, 0, 3)), D(Value(d, 0, 3)), D(Value(d, 0, 3)) });
     default:
       return Line({ "peel", I(p), "place", I(d.Int(0, 5)) });
   }
@@ -125,8 +125,8 @@ inline std::string VolumeStep(Draw& d, int v)
     case 5:
       return Line({ "vol", vs, "RemovePeel", I(d.Int(0, PeelSlots - 1)) });
     case 6:
-      return Line({ "vol", vs, d.Chance(0.5) ? "RemoveAllPeels" : "SetPeel",
-        I(d.Int(0, PeelSlots - 1)) });
+      return Line(
+        { "vol", vs, d.Chance(0.5) ? "RemoveAllPeels" : "SetPeel", I(d.Int(0, PeelSlots - 1)) });
     case 7:
       return Line({ "vol", vs, "SetPeelEnabled", I(d.Int(0, 1)) });
     case 8:
@@ -276,9 +276,9 @@ inline std::string Step(Draw& d, const Known& k)
   }
   if (kind < 96)
   {
-    return Line({ "deform", I(d.Int(0, 2)), I(d.Int(0, PeelSlots - 1)), I(d.Int(0, 9)),
-      D(Value(d, -1, 1)), D(Value(d, -1, 1)), D(Value(d, -1, 1)), I(d.Int(0, 1)),
-      I(d.Int(-1, ImageSlots - 1)) });
+    return Line(
+      { "deform", I(d.Int(0, 2)), I(d.Int(0, PeelSlots - 1)), I(d.Int(0, 9)), D(Value(d, -1, 1)),
+        D(Value(d, -1, 1)), D(Value(d, -1, 1)), I(d.Int(0, 1)), I(d.Int(-1, ImageSlots - 1)) });
   }
   return Line({ "place", I(w), I(d.Int(0, VolumeSlots - 1)), I(d.Int(0, PeelSlots - 1)),
     I(d.Int(-1, ImageSlots - 1)), I(d.Chance(0.8) ? 1 : d.Int(-2, 300)), I(d.Int(0, 1)),
@@ -296,8 +296,9 @@ inline std::vector<std::string> Sequence(uint64_t seed, int count)
   if (d.Chance(0.5))
   {
     // A second window, sharing the peel or the volume.
-    lines.insert(lines.end(), { "vol 1 new", "vol 1 input 0", "vol 1 AddPeel 0", "win 1 new",
-                                d.Chance(0.5) ? "win 1 add 1" : "win 1 add 0", "win 1 reset" });
+    lines.insert(lines.end(),
+      { "vol 1 new", "vol 1 input 0", "vol 1 AddPeel 0", "win 1 new",
+        d.Chance(0.5) ? "win 1 add 1" : "win 1 add 0", "win 1 reset" });
   }
   Known known;
   for (const std::string& line : lines)

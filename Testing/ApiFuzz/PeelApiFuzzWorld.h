@@ -22,8 +22,8 @@
 #include "vtkPeelWidget.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPropCollection.h"
-#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -196,8 +196,8 @@ private:
       return false;
     // The generator draws up to 20 points an axis; replayed files go higher.
     auto clampSize = [](int n) { return std::max(0, std::min(n, 400)); };
-    this->Keep(slot, MakeImage(t.S(2), clampSize(t.I(3)), clampSize(t.I(4)), clampSize(t.I(5)),
-                       t.D(6), t.S(7)));
+    this->Keep(slot,
+      MakeImage(t.S(2), clampSize(t.I(3)), clampSize(t.I(4)), clampSize(t.I(5)), t.D(6), t.S(7)));
     return true;
   }
 

@@ -48,8 +48,8 @@ vtkSmartPointer<vtkImageData> MakeImage(const std::string& defect)
   vtkNew<vtkFloatArray> values;
   values->SetName("values");
   const vtkIdType count = defect == "cell scalars" ? image->GetNumberOfCells()
-    : defect == "too few values"                  ? 17
-                                                  : image->GetNumberOfPoints();
+    : defect == "too few values"                   ? 17
+                                                   : image->GetNumberOfPoints();
   values->SetNumberOfTuples(count);
   for (vtkIdType i = 0; i < count; ++i)
   {
@@ -70,7 +70,10 @@ vtkSmartPointer<vtkImageData> MakeImage(const std::string& defect)
 void Case(const std::string& defect, int mapperKind)
 {
   const std::string what = defect + " (" +
-    (mapperKind == 0 ? "peeled" : mapperKind == 1 ? "no peel" : "stock mapper") + ")";
+    (mapperKind == 0      ? "peeled"
+        : mapperKind == 1 ? "no peel"
+                          : "stock mapper") +
+    ")";
   vtkSmartPointer<vtkImageData> image = MakeImage(defect);
   vtkNew<vtkPeel> peel;
   peel->SetSurfacePoint(4.5, 4.5, 9.0);
@@ -122,8 +125,7 @@ void Case(const std::string& defect, int mapperKind)
   if (defect != "empty" && defect != "zero spacing")
   {
     // An empty or flat image has no box for the ray to meet.
-    Check(ErrorCount == 1,
-      what + ": one error for three picks, got " + std::to_string(ErrorCount));
+    Check(ErrorCount == 1, what + ": one error for three picks, got " + std::to_string(ErrorCount));
   }
 
   // The same picker on a good image picks again (a pick needs no render).
@@ -183,7 +185,8 @@ void NonFiniteRay()
     picker->Pick(64, 64, 0.0, renderer);
     Check(picker->GetProp3D() == nullptr, "no pick on a prop with a NaN matrix");
   }
-  Check(ErrorCount == 1, "one error for two picks on a NaN matrix, got " + std::to_string(ErrorCount));
+  Check(
+    ErrorCount == 1, "one error for two picks on a NaN matrix, got " + std::to_string(ErrorCount));
   volume->SetScale(1.0, 1.0, 1.0);
   picker->Pick(64, 64, 0.0, renderer);
   Check(picker->GetProp3D() == volume, "a finite matrix picks again");
