@@ -346,6 +346,14 @@ int RandomRun(const Options& o)
         }
         catch (const Failure& f)
         {
+          // A known check failure ends its sequence only, so that the
+          // memory is measured over the whole run.
+          const std::string known = KnownAs(o.Known, Signature(f.What));
+          if (!known.empty())
+          {
+            Say(fds[1], "K " + std::to_string(i) + " " + known + " " + f.What);
+            continue;
+          }
           runner.Report(fds[1]);
           Say(fds[1], "F " + f.What);
           _exit(3);
@@ -392,6 +400,11 @@ int RandomRun(const Options& o)
       {
         sequences += reported.empty() ? 1 : 0;
         std::sscanf(line.c_str() + 2, "%lld %lld %lld %lld", &s0, &r0, &k0, &m0);
+      }
+      else if (line.compare(0, 2, "K ") == 0)
+      {
+        ++knownFailures;
+        std::cout << "known: seed " << o.Seed << " sequence " << line.substr(2) << std::endl;
       }
       else if (line.compare(0, 2, "M ") == 0)
         memory = line.substr(2);
