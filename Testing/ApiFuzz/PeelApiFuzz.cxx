@@ -4,6 +4,7 @@
 //   PeelApiFuzz --replay FILE...                                  replay sequences
 //   PeelApiFuzz --corpus DIR                                      replay DIR/*.txt but known-*
 //   PeelApiFuzz --shrink FILE --out MIN                           shorten a failing sequence
+//   PeelApiFuzz --seed 7 --generate 12                            print sequence 12 of seed 7
 //
 // Every sequence runs in a child process, so that a crash is caught and
 // reported with its seed and sequence; the checks after every render are in
@@ -67,6 +68,9 @@ void Say(int fd, const std::string& text)
   }
 }
 
+// A sequence running longer is a hang (--timeout).
+unsigned HangSeconds = 60;
+
 // The pipe a child reports on, for the crash handler.
 int ReportFd = -1;
 
@@ -88,7 +92,8 @@ std::string FrameName(const char* symbol)
   return name.substr(0, name.find('('));
 }
 
-// Reports the crashing frames (the crash's signature) and dies of the signal.
+// Reports the crashing frames (the crash's signature) and dies of the
+// signal; for the alarm, where the sequence hangs.
 void CrashHandler(int sig)
 {
   void* frames[16];
@@ -107,7 +112,9 @@ void CrashHandler(int sig)
       where += (kept++ ? " < " : "") + name;
     }
   }
-  const std::string line = "C crash: signal " + std::to_string(sig) + " in " + where + "\n";
+  const std::string line =
+    (sig == SIGALRM ? "C hang in " : "C crash: signal " + std::to_string(sig) + " in ") + where +
+    "\n";
   if (ReportFd >= 0 && write(ReportFd, line.data(), line.size()) < 0)
   {
     // Nothing more can be said.
@@ -130,7 +137,7 @@ struct Runner
     // The messages are checked, not shown (--verbose shows them).
     vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     ReportFd = fd;
-    for (int sig : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+    for (int sig : { SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM })
       signal(sig, CrashHandler);
   }
   // Throws Failure.
@@ -158,8 +165,8 @@ struct Runner
 // What a finished child was: "" for success, else the outcome text.
 std::string Outcome(int status, const std::string& reported)
 {
-  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
-    return "hang (over 60 s)";
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM && reported.empty())
+    return "hang";
   if (WIFSIGNALED(status))
     return reported.empty() ? "crash: signal " + std::to_string(WTERMSIG(status)) : reported;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
@@ -183,7 +190,7 @@ std::string RunChild(const std::vector<std::string>& lines, bool echo, bool reus
   if (pid == 0)
   {
     close(fds[0]);
-    alarm(60 + static_cast<unsigned>(lines.size() / 5));
+    alarm(HangSeconds + static_cast<unsigned>(lines.size() / 5));
     Runner runner(echo, fds[1]);
     runner.ReuseWindows = reuse;
     try
@@ -270,6 +277,7 @@ struct Options
   std::string Corpus;
   std::vector<std::pair<std::string, std::string>> Known; // expectation, file
   bool Echo = false, ReuseWindows = false;
+  long long Generate = -1;
 };
 
 // The "# expect: TEXT" lines of the known-*.txt files of a folder: failures
@@ -339,7 +347,7 @@ int RandomRun(const Options& o)
       for (long long i = next; Since(childStart) < left; ++i)
       {
         Say(fds[1], "S " + std::to_string(i));
-        alarm(60);
+        alarm(HangSeconds);
         try
         {
           runner.Run(Sequence(SequenceSeed(o.Seed, i), o.Steps));
@@ -523,6 +531,10 @@ int main(int argc, char* argv[])
       o.ShrinkSeconds = std::stod(value());
     else if (a == "--corpus")
       o.Corpus = value();
+    else if (a == "--timeout")
+      HangSeconds = static_cast<unsigned>(std::max(1, std::stoi(value())));
+    else if (a == "--generate")
+      o.Generate = std::stoll(value());
     else if (a == "--known")
       o.Known = ReadKnown(value());
     else if (a == "--reuse-windows")
@@ -562,6 +574,13 @@ int main(int argc, char* argv[])
   }
   if (!o.Replay.empty())
     return Replay(o.Replay, o.Echo);
+  if (o.Generate >= 0)
+  {
+    // Sequence N of the seed, as a random run draws it.
+    for (const std::string& line : Sequence(SequenceSeed(o.Seed, o.Generate), o.Steps))
+      std::cout << line << "\n";
+    return EXIT_SUCCESS;
+  }
   if (!o.ShrinkFile.empty())
   {
     const std::vector<std::string> lines = ReadLines(o.ShrinkFile);
