@@ -9,6 +9,7 @@
 // Every sequence runs in a child process, so that a crash is caught and
 // reported with its seed and sequence; the checks after every render are in
 // World::Render (PeelApiFuzzWorld.h).
+#include "PeelApiFuzzKnown.h"
 #include "PeelApiFuzzWorld.h"
 
 #include "vtkLogger.h"
@@ -174,12 +175,6 @@ std::string Outcome(int status, const std::string& reported)
   return reported.empty() ? "exit " + std::to_string(WEXITSTATUS(status)) : reported;
 }
 
-// The outcome without object addresses, to compare two failures.
-std::string Signature(const std::string& outcome)
-{
-  return std::regex_replace(outcome, std::regex("0x[0-9a-fA-F]+"), "0x");
-}
-
 // Runs one sequence in a child; the outcome ("" when it passes).
 std::string RunChild(const std::vector<std::string>& lines, bool echo, bool reuse = false)
 {
@@ -279,38 +274,6 @@ struct Options
   bool Echo = false, ReuseWindows = false;
   long long Generate = -1;
 };
-
-// The "# expect: TEXT" lines of the known-*.txt files of a folder: failures
-// whose signature holds TEXT are known (their fix is pending).
-std::vector<std::pair<std::string, std::string>> ReadKnown(const std::string& folder)
-{
-  std::vector<std::pair<std::string, std::string>> known;
-  if (DIR* dir = opendir(folder.c_str()))
-  {
-    while (dirent* e = readdir(dir))
-    {
-      const std::string name = e->d_name;
-      if (name.compare(0, 6, "known-") != 0)
-        continue;
-      std::ifstream in(folder + "/" + name);
-      std::string line;
-      while (std::getline(in, line))
-        if (line.compare(0, 10, "# expect: ") == 0)
-          known.emplace_back(line.substr(10), name);
-    }
-    closedir(dir);
-  }
-  return known;
-}
-
-std::string KnownAs(
-  const std::vector<std::pair<std::string, std::string>>& known, const std::string& signature)
-{
-  for (const auto& k : known)
-    if (signature.find(k.first) != std::string::npos)
-      return k.second;
-  return std::string();
-}
 
 uint64_t SequenceSeed(uint64_t seed, long long index)
 {
