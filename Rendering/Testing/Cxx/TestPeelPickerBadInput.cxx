@@ -67,7 +67,8 @@ vtkSmartPointer<vtkImageData> MakeImage(const std::string& defect)
 }
 
 // mapperKind: 0 the peel mapper peeling, 1 without a peel, 2 the stock mapper.
-void Case(const std::string& defect, int mapperKind)
+// One window serves all cases.
+void Case(const std::string& defect, int mapperKind, vtkRenderer* renderer, vtkRenderWindow* window)
 {
   const std::string what = defect + " (" +
     (mapperKind == 0      ? "peeled"
@@ -100,10 +101,8 @@ void Case(const std::string& defect, int mapperKind)
   mapper->AddObserver(vtkCommand::ErrorEvent, ignore);
   mapper->AddObserver(vtkCommand::WarningEvent, ignore);
   vtkSmartPointer<vtkVolume> volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
+  renderer->RemoveAllViewProps();
   renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  peeltest::ConfigureWindow(window, renderer, 128, 128);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(4.5, 4.5, 4.5);
   camera->SetPosition(4.5, 4.5, 40.0);
@@ -136,7 +135,7 @@ void Case(const std::string& defect, int mapperKind)
   Check(ErrorCount == 0, what + ": no error on the good image");
 }
 
-void NonFiniteRay()
+void NonFiniteRay(vtkRenderer* renderer, vtkRenderWindow* window)
 {
   vtkNew<vtkPeelVolumeMapper> mapper;
   mapper->SetInputData(MakeImage("none"));
@@ -147,10 +146,8 @@ void NonFiniteRay()
   peel->SetDepth(3.0);
   mapper->SetPeel(peel);
   vtkSmartPointer<vtkVolume> volume = peeltest::MakeVolume(mapper);
-  vtkNew<vtkRenderer> renderer;
+  renderer->RemoveAllViewProps();
   renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  peeltest::ConfigureWindow(window, renderer, 128, 128);
   renderer->GetActiveCamera()->SetFocalPoint(4.5, 4.5, 4.5);
   renderer->GetActiveCamera()->SetPosition(4.5, 4.5, 40.0);
   window->Render();
@@ -195,14 +192,18 @@ void NonFiniteRay()
 
 int TestPeelPickerBadInput(int, char*[])
 {
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  peeltest::ConfigureWindow(window, renderer, 128, 128);
   for (const char* defect :
     { "no scalars", "cell scalars", "too few values", "empty", "zero spacing" })
   {
     for (int mapperKind = 0; mapperKind < 3; ++mapperKind)
     {
-      Case(defect, mapperKind);
+      Case(defect, mapperKind, renderer, window);
     }
   }
-  NonFiniteRay();
+  NonFiniteRay(renderer, window);
+  renderer->RemoveAllViewProps();
   return peeltest::Result();
 }
