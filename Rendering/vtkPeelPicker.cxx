@@ -1,11 +1,13 @@
 #include "vtkPeelPicker.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
+#include "vtkPeelCameraOrientation.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMatrix.h"
@@ -15,6 +17,8 @@
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -53,6 +57,47 @@ bool ClipToBox(
   }
   return t1 <= t2;
 }
+
+bool IsFinite(const double p[3])
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+// Why VTK's volume picker cannot sample the image (it reads scalars past
+// their end, or divides by the spacing), or an empty string.
+std::string UnusableImage(vtkImageData* data)
+{
+  int dims[3];
+  data->GetDimensions(dims);
+  if (data->GetNumberOfPoints() < 1 || dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
+  {
+    return "the volume's image is empty";
+  }
+  vtkDataArray* scalars = data->GetPointData()->GetScalars();
+  if (!scalars)
+  {
+    return data->GetCellData()->GetScalars()
+      ? "the volume's image has cell scalars, not point scalars"
+      : "the volume's image has no point scalars";
+  }
+  if (scalars->GetNumberOfComponents() < 1 ||
+    scalars->GetNumberOfTuples() < data->GetNumberOfPoints())
+  {
+    return "the volume's image has fewer scalar values (" +
+      std::to_string(scalars->GetNumberOfTuples()) + ") than points (" +
+      std::to_string(data->GetNumberOfPoints()) + ")";
+  }
+  const double* spacing = data->GetSpacing();
+  const double* origin = data->GetOrigin();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!std::isfinite(spacing[axis]) || spacing[axis] == 0.0 || !std::isfinite(origin[axis]))
+    {
+      return "the volume's image has a zero or non-finite spacing or origin";
+    }
+  }
+  return std::string();
+}
 }
 
 //------------------------------------------------------------------------------
@@ -64,6 +109,56 @@ vtkPeelPicker::vtkPeelPicker()
 
 //------------------------------------------------------------------------------
 vtkPeelPicker::~vtkPeelPicker() = default;
+
+//------------------------------------------------------------------------------
+void vtkPeelPicker::ReportProblem(const std::string& problem)
+{
+  // Said once until it changes: a widget picks on every click and move.
+  if (problem != this->LastProblem)
+  {
+    this->LastProblem = problem;
+    vtkErrorMacro("No pick: " << problem << ".");
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelPicker::Pick3DInternal(vtkRenderer* ren, double p1World[4], double p2World[4])
+{
+  bool finite = true;
+  for (int i = 0; i < 4; ++i)
+  {
+    finite = finite && std::isfinite(p1World[i]) && std::isfinite(p2World[i]);
+  }
+  if (!finite)
+  {
+    this->ReportProblem("the pick ray is not finite (check the camera)");
+    return 0;
+  }
+  // VTK's picker crashes on a prop whose matrix is not finite.
+  vtkPropCollection* props =
+    this->PickFromList ? this->GetPickList() : (ren ? ren->GetViewProps() : nullptr);
+  vtkCollectionSimpleIterator it;
+  if (props)
+  {
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      auto* prop3D = vtkProp3D::SafeDownCast(prop);
+      if (!prop3D || !prop3D->GetPickable() || !prop3D->GetVisibility())
+      {
+        continue;
+      }
+      const double* m = prop3D->GetMatrix()->GetData();
+      if (!std::all_of(m, m + 16, [](double v) { return std::isfinite(v); }))
+      {
+        this->ReportProblem(std::string("a pickable ") + prop3D->GetClassName() +
+          "'s matrix is not finite (check its position, scale, orientation and user matrix)");
+        return 0;
+      }
+    }
+  }
+  return this->Superclass::Pick3DInternal(ren, p1World, p2World);
+}
 
 //------------------------------------------------------------------------------
 void vtkPeelPicker::ResetPickInfo()
@@ -78,7 +173,33 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
 {
   auto* peelMapper = vtkPeelVolumeMapper::SafeDownCast(mapper);
   auto* data = vtkImageData::SafeDownCast(mapper->GetDataSetInput());
+  // VTK's picker crashes (vtkCellPicker::ComputeVolumeOpacity) on the images
+  // and rays it cannot sample, so they are decided here, for every mapper.
+  if (!IsFinite(p1) || !IsFinite(p2) || !std::isfinite(t1) || !std::isfinite(t2))
+  {
+    this->ReportProblem("the pick ray is not finite (check the camera and the prop's matrix)");
+    return VTK_DOUBLE_MAX;
+  }
+  if (data)
+  {
+    const std::string problem = UnusableImage(data);
+    if (!problem.empty())
+    {
+      this->ReportProblem(problem);
+      return VTK_DOUBLE_MAX;
+    }
+  }
+  this->LastProblem.clear();
   vtkDataArray* scalars = data ? data->GetPointData()->GetScalars() : nullptr;
+  // A peel shared with another mapper holds the matrix of whichever window
+  // rendered last; the pick is for this renderer's view.
+  if (peelMapper && peelMapper->GetPeelEnabled() && this->Renderer)
+  {
+    for (int i = 0; i < peelMapper->GetNumberOfPeels(); ++i)
+    {
+      vtkPeelCameraOrientation::OrientPeel(peelMapper->GetPeel(i), this->Renderer, prop);
+    }
+  }
   // The peels as the mapper draws them (those without a usable matrix or
   // template are left out there too).
   const std::vector<vtkPeelMath::PeelStage> stages =
