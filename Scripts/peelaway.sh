@@ -166,8 +166,13 @@ run_plugin() {
 # sequences for API_FUZZ_SECONDS (default 120) from API_FUZZ_SEED (default:
 # the time, printed), failures saved and shortened in $BUILD_DIR/api-fuzz.
 # Failures the corpus lists as known (known-*.txt) are reported only.
+# The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md) for
+# API_FUZZ_SECONDS (default 120). Its seed is fixed by default, so that the
+# test command is a reproducible gate (the corpus replay in ctest holds the
+# sequences that once failed); API_FUZZ_SEED=time draws a new one.
 run_api_fuzz() {
-  local seed="${API_FUZZ_SEED:-$(date +%s)}"
+  local seed="${API_FUZZ_SEED:-1797599402}"
+  [ "$seed" != time ] || seed="$(date +%s)"
   echo "== PeelApiFuzz --seed $seed"
   "${xvfb[@]}" "$build_dir/bin/PeelApiFuzz" --seconds "${API_FUZZ_SECONDS:-120}" \
     --seed "$seed" --known Testing/ApiFuzz/corpus --out "$build_dir/api-fuzz"
