@@ -70,7 +70,17 @@ demo() {
 }
 
 run_tests() {
-  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" && return 0
+  # A test that could not open the display (VTK's "bad X server connection"
+  # from Xvfb, seen now and then on loaded machines) says nothing about
+  # PeelAway: when every failure is one of those, they run once more, on a
+  # new Xvfb; any other failure, or a second display failure, fails the run.
+  local rerun
+  rerun="$("$python" Scripts/display_failures.py "$build_dir")"
+  [ -n "$rerun" ] || return 1
+  echo "== could not open the display, running again: $(echo "$rerun" | tr '\n' ' ')"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure \
+    -R "^($(echo "$rerun" | sed 's/[][\.*^$+?(){}|]/\\&/g' | paste -sd '|'))\$"
 }
 
 # Reports are fatal and come with a stack; only the suppressions in
