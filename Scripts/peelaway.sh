@@ -33,7 +33,9 @@ cd "$here"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-2}"
 python=/usr/bin/python3
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: Xvfb otherwise resets when its last client leaves, and a window
+# opened during the reset fails with "bad X server connection".
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 
 packages=(
   build-essential cmake git pkg-config

@@ -33,7 +33,9 @@ if [ -z "$log" ] || [ -z "$pass" ] || [ $# -eq 0 ]; then
   exit 2
 fi
 
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: Xvfb otherwise resets when its last client leaves, and a window
+# opened during the reset fails with "bad X server connection".
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 [ -z "$seconds" ] || xvfb=(timeout "$seconds" "${xvfb[@]}")
 [ -z "$clean" ] || rm -rf "$clean"
 mkdir -p "$(dirname "$log")"
