@@ -33,7 +33,9 @@ cd "$here"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-2}"
 python=/usr/bin/python3
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: Xvfb otherwise resets when its last client leaves, and a window
+# opened during the reset fails with "bad X server connection".
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 
 packages=(
   build-essential cmake git pkg-config
@@ -70,7 +72,17 @@ demo() {
 }
 
 run_tests() {
-  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" && return 0
+  # A test that could not open the display (VTK's "bad X server connection"
+  # from Xvfb, seen now and then on loaded machines) says nothing about
+  # PeelAway: when every failure is one of those, they run once more, on a
+  # new Xvfb; any other failure, or a second display failure, fails the run.
+  local rerun
+  rerun="$("$python" Scripts/display_failures.py "$build_dir")"
+  [ -n "$rerun" ] || return 1
+  echo "== could not open the display, running again: $(echo "$rerun" | tr '\n' ' ')"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure \
+    -R "^($(echo "$rerun" | sed 's/[][\.*^$+?(){}|]/\\&/g' | paste -sd '|'))\$"
 }
 
 # Reports are fatal and come with a stack; only the suppressions in
