@@ -125,10 +125,8 @@ sanitizer_gl_exclude_labels='^PeelAwayLarge$'
 # blocks reachable and reports nothing, with no suppression. LD_PRELOAD is
 # given to ctest (and so to the tests), not to xvfb-run and the X server;
 # libasan is preloaded first because ASan must be the first DSO.
-# Xvfb runs with -noreset: by default it resets when its last client
-# disconnects, and a test that closes one window and opens the next
-# (TestPeelVolumeMapperBadInput, ...SharedWindows) then fails to connect now
-# and then ("bad X server connection"), most often with the driver preloaded.
+# Xvfb's -noreset (in xvfb) matters most here: with the driver preloaded a
+# test's next window often met the server's reset.
 run_sanitizer_gl_tests() {
   local dir="$1"
   local asan driver
@@ -138,8 +136,7 @@ run_sanitizer_gl_tests() {
     echo "== sanitizer GL tests: libasan ($asan) or Mesa's driver ($driver) not found" >&2
     return 1
   fi
-  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
-    env "${sanitizer_env[@]}" LD_PRELOAD="$asan $driver" \
+  "${xvfb[@]}" env "${sanitizer_env[@]}" LD_PRELOAD="$asan $driver" \
     ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
     -L '^PeelAway(Rendering|Interaction)$' -LE "$sanitizer_gl_exclude_labels" --no-tests=error
 }
