@@ -5,6 +5,7 @@
 
 #include "vtkCamera.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeel.h"
@@ -99,6 +100,22 @@ inline void PlaceOverFeature(vtkPeel* peel, vtkPeelPhantomSource* phantom)
   peel->SetNormal(normal);
   peel->SetHalfExtents(depth, 0.6 * depth, depth);
   peel->SetDepth(depth);
+}
+
+/// Places peel b on the floor of peel a's opening: at the centre of the cut
+/// under the flap (template point (0.5, 0, 0) of a), with a's normal, a box
+/// of 0.45 of a's and a cut 0.35 of a's z half extent below that floor.
+inline void PlaceOnFloor(vtkPeel* b, vtkPeel* a)
+{
+  vtkMatrix4x4* m = a->GetTemplateMatrix();
+  const double u[4] = { 0.5, 0.0, 0.0, 1.0 };
+  double p[4];
+  m->MultiplyPoint(u, p);
+  const double* h = a->GetHalfExtents();
+  b->SetSurfacePoint(p[0], p[1], p[2]);
+  b->SetNormal(m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2));
+  b->SetHalfExtents(0.45 * h[0], 0.45 * h[1], 0.45 * h[2]);
+  b->SetDepth(0.35 * h[2]);
 }
 
 /// A volume with the phantom preset on the given mapper.

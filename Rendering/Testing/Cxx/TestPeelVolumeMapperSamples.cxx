@@ -46,6 +46,7 @@
 namespace
 {
 using peeltest::Check;
+using peeltest::PlaceOnFloor;
 
 // Decisions within this distance (voxels) of a boundary are not compared.
 const double Epsilon = 0.02;
@@ -324,18 +325,6 @@ void EnableDebugOutput(peeltest::Scene& scene)
   scene.Window->SetMultiSamples(0);
 }
 
-void PlaceOnFloor(vtkPeel* b, vtkPeel* a)
-{
-  vtkMatrix4x4* m = a->GetTemplateMatrix();
-  const double u[4] = { 0.5, 0.0, 0.0, 1.0 };
-  double p[4];
-  m->MultiplyPoint(u, p);
-  const double* h = a->GetHalfExtents();
-  b->SetSurfacePoint(p[0], p[1], p[2]);
-  b->SetNormal(m->GetElement(0, 2), m->GetElement(1, 2), m->GetElement(2, 2));
-  b->SetHalfExtents(0.45 * h[0], 0.45 * h[1], 0.45 * h[2]);
-  b->SetDepth(0.35 * h[2]);
-}
 }
 
 int TestPeelVolumeMapperSamples(int, char*[])
