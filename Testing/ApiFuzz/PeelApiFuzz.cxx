@@ -155,6 +155,16 @@ struct Runner
       world.Execute(line);
     world.CheckInputs();
   }
+  // The heap in use between sequences: fresh-window runs close the last
+  // sequence's windows first (the next sequence would), so that only what
+  // outlives a sequence counts; reused windows keep theirs and their caches.
+  double MemoryInUse()
+  {
+    if (!this->ReuseWindows)
+      for (auto& w : this->Pool)
+        w = nullptr;
+    return HeapBytesInUse();
+  }
   void Report(int fd)
   {
     Say(fd,
@@ -280,7 +290,7 @@ uint64_t SequenceSeed(uint64_t seed, long long index)
   return seed * 1000003ull + static_cast<uint64_t>(index);
 }
 
-// The random run: a child runs sequences back to back (its resident memory
+// The random run: a child runs sequences back to back (its heap in use
 // is measured across them) until the time is up or a sequence fails; the
 // parent saves and shortens a failing sequence and starts a new child.
 int RandomRun(const Options& o)
@@ -330,23 +340,26 @@ int RandomRun(const Options& o)
           _exit(3);
         }
         runner.Report(fds[1]);
-        // Memory from the 500th render on (caches and shaders are built).
+        // Memory from the 500th render on (caches and shaders are built),
+        // read between sequences with no window open.
         if (warmRenders < 0 && runner.Counts.Renders >= 500)
         {
           warmRenders = runner.Counts.Renders;
-          warmBytes = ResidentBytes();
+          warmBytes = runner.MemoryInUse();
         }
       }
       alarm(0);
       if (warmRenders >= 0)
       {
         const double n = static_cast<double>(runner.Counts.Renders - warmRenders);
-        const double growth = ResidentBytes() - warmBytes;
+        const double growth = runner.MemoryInUse() - warmBytes;
         Say(fds[1],
           "M " + std::to_string(n) + " " + std::to_string(warmBytes) + " " +
             std::to_string(growth));
-        // Under 8 MiB per 5,000 renders (8 MiB allowed for shorter runs).
-        if (n >= 1000 && growth > 8.0 * 1048576.0 * std::max(1.0, n / 5000.0))
+        // Under 3 MiB per 5,000 renders (3 MiB allowed for shorter runs):
+        // the X server connection keeps about 2 KiB of every GL context
+        // VTK opens, stock mapper or not.
+        if (n >= 1000 && growth > 3.0 * 1048576.0 * std::max(1.0, n / 5000.0))
         {
           Say(fds[1],
             "F memory grew " + std::to_string(growth / 1048576.0) + " MiB in " + std::to_string(n) +
@@ -466,7 +479,7 @@ int RandomRun(const Options& o)
   {
     double n = 0, warm = 0, growth = 0;
     std::sscanf(memory.c_str(), "%lf %lf %lf", &n, &warm, &growth);
-    std::cout << "resident memory: " << warm / 1048576.0 << " MiB after warm-up, "
+    std::cout << "heap in use: " << warm / 1048576.0 << " MiB after warm-up, "
               << growth / 1048576.0 << " MiB growth over the next " << n << " renders" << std::endl;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;

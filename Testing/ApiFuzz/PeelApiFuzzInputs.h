@@ -19,6 +19,7 @@
 #include "vtkType.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -217,19 +218,14 @@ inline std::string CheckPixels(vtkRenderWindow* window)
   return std::string();
 }
 
-/// Resident memory in bytes.
-inline double ResidentBytes()
+/// Heap bytes in use (malloc's own count over all arenas, small and mapped
+/// chunks). Unlike the resident set it falls back when memory is freed, so
+/// a fragmented heap or a high-water mark from one large sequence does not
+/// read as growth.
+inline double HeapBytesInUse()
 {
-  long pages = 0, resident = 0;
-  if (FILE* f = std::fopen("/proc/self/statm", "r"))
-  {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2)
-    {
-      resident = 0;
-    }
-    std::fclose(f);
-  }
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks) + static_cast<double>(info.hblkhd);
 }
 }
 
