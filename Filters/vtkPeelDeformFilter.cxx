@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <new>
 #include <string>
 #include <vector>
@@ -423,8 +424,9 @@ int vtkPeelDeformFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   // Every allocation of the filter is made below Deform: one that fails
-  // (VTK's arrays throw std::bad_alloc in release builds) is reported here
-  // and leaves an empty output, never an abort.
+  // (the output's values or the input's copy) throws
+  // std::bad_alloc, is reported here and leaves an empty output, never an
+  // abort.
   try
   {
     return this->Deform(inputVector, outputVector);
@@ -538,18 +540,15 @@ int vtkPeelDeformFilter::Deform(
     spacing[0] / this->Subdivision, spacing[1] / this->Subdivision, spacing[2] / this->Subdivision);
   vtkNew<vtkFloatArray> values;
   values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
-  // VTK built with VTK_DONT_THROW_BAD_ALLOC returns failure instead of
-  // throwing: the same error.
+  // Allocated here rather than by the array, whose own failure message
+  // would come before the filter's and say less.
   const vtkIdType points = output->GetNumberOfPoints();
-  if (!values->Allocate(points))
+  void* buffer = std::malloc(static_cast<size_t>(points) * sizeof(float));
+  if (!buffer)
   {
     throw std::bad_alloc();
   }
-  values->SetNumberOfTuples(points);
-  if (values->GetNumberOfTuples() != points)
-  {
-    throw std::bad_alloc();
-  }
+  values->SetArray(static_cast<float*>(buffer), points, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(values);
 
   OutputWorker worker;

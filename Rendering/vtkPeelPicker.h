@@ -20,6 +20,14 @@
  * Other props, and peel mappers without an active peel, are picked as
  * vtkVolumePicker picks them.
  *
+ * Images VTK's picker cannot sample (empty, no point scalars, fewer values
+ * than points, a zero or non-finite spacing), non-finite rays and pickable
+ * props with a non-finite matrix (VTK's picker crashes on all of them) give
+ * no pick and one error, repeated only when the problem changes. Before it
+ * samples a peeled volume the picker orients the mapper's peels for the
+ * renderer it picks in, as that renderer's mapper does when it draws, so a
+ * peel shared by several windows picks what this window shows.
+ *
  * @sa
  * vtkVolumePicker vtkPeelVolumeMapper vtkPeelRepresentation
  */
@@ -29,6 +37,8 @@
 
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkVolumePicker.h"
+
+#include <string> // For LastProblem
 
 class PEELAWAYRENDERING_EXPORT vtkPeelPicker : public vtkVolumePicker
 {
@@ -57,6 +67,7 @@ protected:
   ~vtkPeelPicker() override;
 
   void ResetPickInfo() override;
+  int Pick3DInternal(vtkRenderer* ren, double p1World[4], double p2World[4]) override;
   double IntersectVolumeWithLine(const double p1[3], const double p2[3], double t1, double t2,
     vtkProp3D* prop, vtkAbstractVolumeMapper* mapper) override;
 
@@ -64,6 +75,9 @@ protected:
   bool PeelPicked;
 
 private:
+  void ReportProblem(const std::string& problem);
+  std::string LastProblem;
+
   vtkPeelPicker(const vtkPeelPicker&) = delete;
   void operator=(const vtkPeelPicker&) = delete;
 };

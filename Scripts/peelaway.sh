@@ -17,10 +17,10 @@
 # Environment: BUILD_DIR (default build), JOBS (default 2), FUZZ_SECONDS
 # (default 60).
 #
-# After the suite, `test` builds the Filters library and its C++ tests with
+# After the suite, `test` builds the libraries and their C++ tests with
 # AddressSanitizer + UndefinedBehaviorSanitizer (gcc, PEELAWAY_SANITIZE) in
-# $BUILD_DIR-asan and runs them, then builds the libFuzzer target (clang,
-# PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
+# $BUILD_DIR-asan and runs them (the GL tests under Xvfb), then builds the
+# libFuzzer target (clang, PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
 # of Testing/Fuzz/corpus, and the math target for half as long. Any
 # sanitizer report fails the script. Last it builds the ParaView plugin
 # against Debian's ParaView 5.11, unpacked (not installed) into
@@ -33,7 +33,9 @@ cd "$here"
 build_dir="${BUILD_DIR:-build}"
 jobs="${JOBS:-2}"
 python=/usr/bin/python3
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+# -noreset: Xvfb otherwise resets when its last client leaves, and a window
+# opened during the reset fails with "bad X server connection".
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24 -noreset")
 
 packages=(
   build-essential cmake git pkg-config
@@ -70,7 +72,17 @@ demo() {
 }
 
 run_tests() {
-  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" && return 0
+  # A test that could not open the display (VTK's "bad X server connection"
+  # from Xvfb, seen now and then on loaded machines) says nothing about
+  # PeelAway: when every failure is one of those, they run once more, on a
+  # new Xvfb; any other failure, or a second display failure, fails the run.
+  local rerun
+  rerun="$("$python" Scripts/display_failures.py "$build_dir")"
+  [ -n "$rerun" ] || return 1
+  echo "== could not open the display, running again: $(echo "$rerun" | tr '\n' ' ')"
+  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure \
+    -R "^($(echo "$rerun" | sed 's/[][\.*^$+?(){}|]/\\&/g' | paste -sd '|'))\$"
 }
 
 # Reports are fatal and come with a stack; only the suppressions in
@@ -81,14 +93,52 @@ sanitizer_env=(
   LSAN_OPTIONS="suppressions=$here/Testing/Sanitizers/lsan.supp:print_suppressions=0"
 )
 
-# The tests that need no OpenGL (PeelAway::Filters), under ASan + UBSan.
+# PeelAway's C++ tests under ASan + UBSan in $BUILD_DIR-asan: the Filters
+# tests, then the GL tests (run_sanitizer_gl_tests).
 run_sanitizer_tests() {
   local dir="$build_dir-asan"
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEELAWAY_SANITIZE=ON \
     -DPEELAWAY_WRAP_PYTHON=OFF -DPEELAWAY_BUILD_EXAMPLES=OFF -DPEELAWAY_BUILD_BENCHMARKS=OFF
-  cmake --build "$dir" -j "$jobs" --target PeelAwayFiltersCxxTests
+  cmake --build "$dir" -j "$jobs" \
+    --target PeelAwayFiltersCxxTests PeelAwayRenderingCxxTests PeelAwayInteractionCxxTests
   env "${sanitizer_env[@]}" ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
     -L '^PeelAwayFilters$' --no-tests=error
+  run_sanitizer_gl_tests "$dir"
+}
+
+# The GL tests that the ASan run leaves out, each with the reason:
+# - label PeelAwayLarge (TestPeelVolumeMapperExtremeLarge: a 512^3 volume
+#   and template, about 3 GiB): the main suite runs it; under ASan it adds
+#   time and memory and checks no code that the 48^3 extreme cases do not.
+sanitizer_gl_exclude_labels='^PeelAwayLarge$'
+
+# The Rendering and Interaction C++ tests under ASan + UBSan, under Xvfb
+# with Mesa's llvmpipe (neither VTK nor Mesa is instrumented; the test
+# executables link -fsanitize=address, so libasan comes first).
+# Leak detection stays on. Mesa's DRI driver (swrast_dri.so, llvmpipe) is
+# dlopen'd by libGL and dlclose'd when the display closes, before LSan looks:
+# what it still holds then (two 56-byte blocks per context, allocated by
+# code unloaded with it) is referenced only from the unloaded driver's data,
+# so LSan reports it as leaked, from a frame with no module that no
+# suppression can name.
+# Preloading the driver keeps it mapped to the end: LSan then finds those
+# blocks reachable and reports nothing, with no suppression. LD_PRELOAD is
+# given to ctest (and so to the tests), not to xvfb-run and the X server;
+# libasan is preloaded first because ASan must be the first DSO.
+# Xvfb's -noreset (in xvfb) matters most here: with the driver preloaded a
+# test's next window often met the server's reset.
+run_sanitizer_gl_tests() {
+  local dir="$1"
+  local asan driver
+  asan="$(ldd "$dir/bin/PeelAwayRenderingCxxTests" | awk '$1 ~ /^libasan\.so/ { print $3 }')"
+  driver="/usr/lib/$(gcc -dumpmachine)/dri/swrast_dri.so"
+  if [ ! -f "$asan" ] || [ ! -f "$driver" ]; then
+    echo "== sanitizer GL tests: libasan ($asan) or Mesa's driver ($driver) not found" >&2
+    return 1
+  fi
+  "${xvfb[@]}" env "${sanitizer_env[@]}" LD_PRELOAD="$asan $driver" \
+    ctest --test-dir "$dir" --output-on-failure -j "$jobs" \
+    -L '^PeelAway(Rendering|Interaction)$' -LE "$sanitizer_gl_exclude_labels" --no-tests=error
 }
 
 # libFuzzer (Testing/Fuzz): PeelFuzz on the Filters for FUZZ_SECONDS, then
@@ -162,9 +212,25 @@ run_plugin() {
   ctest --test-dir "$dir/build" --output-on-failure --no-tests=error
 }
 
+# The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md): random
+# sequences for API_FUZZ_SECONDS (default 120) from API_FUZZ_SEED (default:
+# the time, printed), failures saved and shortened in $BUILD_DIR/api-fuzz.
+# Failures the corpus lists as known (known-*.txt) are reported only.
+# The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md) for
+# API_FUZZ_SECONDS (default 120). Its seed is fixed by default, so that the
+# test command is a reproducible gate (the corpus replay in ctest holds the
+# sequences that once failed); API_FUZZ_SEED=time draws a new one.
+run_api_fuzz() {
+  local seed="${API_FUZZ_SEED:-1797599402}"
+  [ "$seed" != time ] || seed="$(date +%s)"
+  echo "== PeelApiFuzz --seed $seed"
+  "${xvfb[@]}" "$build_dir/bin/PeelApiFuzz" --seconds "${API_FUZZ_SECONDS:-120}" \
+    --seed "$seed" --known Testing/ApiFuzz/corpus --out "$build_dir/api-fuzz"
+}
+
 case "${1:-}" in
   demo) install_packages; build; demo ;;
-  test) install_packages; build; run_tests; run_sanitizer_tests; run_fuzzer; run_plugin ;;
+  test) install_packages; build; run_tests; run_api_fuzz; run_sanitizer_tests; run_fuzzer; run_plugin ;;
   plugin) install_packages; build; run_plugin ;;
   build) install_packages; build ;;
   sanitize) install_packages; run_sanitizer_tests; run_fuzzer ;;

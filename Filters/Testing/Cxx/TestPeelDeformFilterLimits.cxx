@@ -1,12 +1,11 @@
 // vtkPeelDeformFilter's limits: MaximumNumberOfPoints bounds Subdivision
 // and the template box's growth together and is checked before anything is
 // allocated (an error that names the sizes, no output); the output grows
-// with the box only as far as a rigid flap carries the input, and no
-// further however large the box, so a box is refused or accepted
-// monotonically in its size; an allocation
-// that fails within the limit is an error and an empty output, not an
-// abort; an empty input gets the filter's own message first, before any
-// pipeline error.
+// with the box only as far as the flap, rigid or curling, carries the
+// input, and no further however large the box, so a box is refused or
+// accepted monotonically in its size; an allocation that fails within the
+// limit is the filter's error and an empty output, not an abort; an empty
+// input gets the filter's own message first, before any pipeline error.
 #include "PeelTestCheck.h"
 
 #include "vtkCommand.h"
@@ -22,8 +21,12 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -78,6 +81,21 @@ void PlaceFixed(vtkPeel* peel, const double c[3], double s)
   peel->SetOrientationModeToFixed();
   const double any[3] = { 0.0, 0.0, 1.0 };
   peel->UpdateTemplateMatrix(any);
+}
+
+/// The address space the process maps now, in bytes.
+double MappedBytes()
+{
+  long pages = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r"))
+  {
+    if (std::fscanf(f, "%ld", &pages) != 1)
+    {
+      pages = 0;
+    }
+    std::fclose(f);
+  }
+  return static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
 /// Updates and returns the messages it gave.
@@ -162,18 +180,23 @@ std::string Box(double factor)
   return name.str();
 }
 
-void BoxSize(CaptureWindow* window)
+void BoxSize(CaptureWindow* window, bool curl)
 {
-  // A rigid flap carries the input's material only as far as its motion
-  // takes the input: the output grows with the box up to that reach and no
-  // further, so a box is refused or accepted monotonically in its size
-  // (however large: 1e300). The limit lies between
-  // the output that the flap can fill and the box of 2.6 times the input.
+  // A flap, rigid or curling, carries the input's material only as far as
+  // its motion takes the input: the output grows with the box up to that
+  // reach and no further, so a box is refused or accepted monotonically in
+  // its size (however large: 1e300). The limit lies between the output that
+  // the flap can fill and the box of 2.6 times the input.
+  const std::string kind = curl ? "curl " : "";
   auto input = Volume(21, 21, 21);
   vtkNew<vtkPeelDeformFilter> filter;
   filter->SetInputData(input);
   filter->SetEmptyValue(0.0);
   vtkNew<vtkPeel> peel;
+  if (curl)
+  {
+    peel->SetTemplateTypeToCurl();
+  }
   filter->SetPeel(peel);
   const double corner[3] = { 16.0, 10.0, 18.0 };
   const double half = 10.0; // the input's half size
@@ -186,17 +209,17 @@ void BoxSize(CaptureWindow* window)
     filter->SetMaximumNumberOfPoints(VTK_ID_MAX);
     auto messages = Run(window, filter);
     const vtkIdType n = filter->GetOutput()->GetNumberOfPoints();
-    std::cout << Box(factor) << ": " << n << " points"
+    std::cout << kind << Box(factor) << ": " << n << " points"
               << (messages.empty() ? "" : ", " + messages[0]) << "\n";
     points.push_back(n);
     Check(messages.empty() && n >= previous,
-      Box(factor) + ": accepted, no smaller than a smaller box's (" + All(messages) + ")");
+      kind + Box(factor) + ": accepted, no smaller than a smaller box's (" + All(messages) + ")");
     previous = n;
     largest = std::max(largest, n);
   }
   // 2.6 x: the box alone would be 53^3 points, more than the flap can fill.
   const vtkIdType limit = largest;
-  Check(limit < 53 * 53 * 53, "the flap fills less than the box of 2.6 x the input");
+  Check(limit < 53 * 53 * 53, kind + "the flap fills less than the box of 2.6 x the input");
   for (size_t i = 0; i < points.size(); ++i)
   {
     const double factor = factors[i];
@@ -204,24 +227,23 @@ void BoxSize(CaptureWindow* window)
     filter->SetMaximumNumberOfPoints(limit);
     auto messages = Run(window, filter);
     Check(messages.empty() && filter->GetOutput()->GetNumberOfPoints() == points[i],
-      Box(factor) + " within the flap's limit: accepted (" + All(messages) + ")");
+      kind + Box(factor) + " within the flap's limit: accepted (" + All(messages) + ")");
   }
-
-  // A curling flap's sources lie in its box: the box bounds it, and boxes
-  // are refused from a size on, every larger one too.
-  peel->SetTemplateTypeToCurl();
-  filter->SetMaximumNumberOfPoints(1000000);
+  // Below the flap's reach: refused from a size on, every larger box too.
+  filter->SetMaximumNumberOfPoints(points[0]);
   bool refused = false;
-  for (double factor : { 1.0, 2.6, 10.0, 1e6 })
+  for (double factor : factors)
   {
     PlaceFixed(peel, corner, factor * half);
     auto messages = Run(window, filter);
-    const bool now = Contains(All(messages), "MaximumNumberOfPoints (1000000)");
-    std::cout << "curl " << Box(factor) << ": " << (now ? "refused" : "accepted") << "\n";
-    Check(!refused || now, "curl " + Box(factor) + ": refused as a smaller one");
+    const bool now = !messages.empty();
+    Check(!now || Contains(All(messages), "MaximumNumberOfPoints (" + std::to_string(points[0])),
+      kind + Box(factor) + ": refused for its size (" + All(messages) + ")");
+    Check(!refused || now, kind + Box(factor) + ": refused as a smaller one");
     refused = refused || now;
   }
-  Check(refused, "a curling box of 1e6 x the input is refused");
+  Check(refused == (largest > points[0]),
+    kind + "boxes whose output outgrows the smallest's are refused at its limit");
 }
 
 void EmptyInput(CaptureWindow* window)
@@ -257,40 +279,46 @@ void EmptyInput(CaptureWindow* window)
 void FailedAllocation(CaptureWindow* window)
 {
 #if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer's allocator aborts on a request beyond its maximum
-  // unless allocator_may_return_null is set; the limit above is what keeps
-  // the filter from asking.
+  // AddressSanitizer's allocator aborts when a mapping fails unless
+  // allocator_may_return_null is set; the limit above is what keeps the
+  // filter from asking.
   (void)window;
   std::cout << "failed allocation: not tried under AddressSanitizer\n";
 #else
-  // Within the limit (raised to the largest) but beyond any address space:
-  // a 2 x 2 x 2^21 input at Subdivision 8 in a curling box that grows the
-  // output by 4096 points a side is 8201 x 8201 x 16785409 = 1.1e15 points
-  // (4 PiB of float), more than a process can map (128 TiB on x86-64), so
-  // the allocation fails at once whatever the overcommit policy. VTK's
-  // release builds throw std::bad_alloc there (the filter's catch), builds
-  // with VTK_DONT_THROW_BAD_ALLOC return failure (the filter's check); the
-  // filter says so and gives an empty output.
+  // Within the limit (raised to the largest) but beyond the address space
+  // the process may map: a 2 x 2 x 2^21 input at Subdivision 8 is
+  // 9 x 9 x 16777209 = 1.36e9 points (5.06 GiB of float), and the address
+  // space is capped at what the process maps now plus 2 GiB while it
+  // updates, so the allocation fails whatever the machine's memory and
+  // overcommit policy. VTK's release builds throw std::bad_alloc there (the
+  // filter's catch), builds with VTK_DONT_THROW_BAD_ALLOC return failure
+  // (the filter's check); the filter says so and gives an empty output.
   auto input = Volume(2, 2, 1 << 21);
-  vtkNew<vtkPeel> peel;
-  peel->SetTemplateTypeToCurl();
-  const double centre[3] = { 0.5, 0.5, 0.5 * ((1 << 21) - 1) };
-  PlaceFixed(peel, centre, 1e7);
   vtkNew<vtkPeelDeformFilter> filter;
   filter->SetInputData(input);
-  filter->SetPeel(peel);
   filter->SetSubdivision(8);
   filter->SetMaximumNumberOfPoints(VTK_ID_MAX);
-  auto messages = Run(window, filter);
-  const std::string all = All(messages);
-  size_t own = messages.size();
-  for (size_t i = 0; i < messages.size(); ++i)
+  struct rlimit saved;
+  getrlimit(RLIMIT_AS, &saved);
+  struct rlimit capped = saved;
+  capped.rlim_cur = static_cast<rlim_t>(MappedBytes() + 2.0 * 1073741824.0);
+  if (saved.rlim_cur != RLIM_INFINITY && saved.rlim_cur < capped.rlim_cur)
   {
-    own = (own == messages.size() && Contains(messages[i], "vtkPeelDeformFilter")) ? i : own;
+    capped.rlim_cur = saved.rlim_cur;
   }
-  Check(own < messages.size() && Contains(messages[own], "Out of memory") &&
-      Contains(messages[own], "1.1") && Contains(messages[own], "GiB of float"),
-    "a failed allocation: the filter's own error (" + all + ")");
+  Check(setrlimit(RLIMIT_AS, &capped) == 0, "the address space can be capped");
+  auto messages = Run(window, filter);
+  setrlimit(RLIMIT_AS, &saved);
+  const std::string all = All(messages);
+  Check(!messages.empty() && Contains(messages[0], "vtkPeelDeformFilter") &&
+      Contains(messages[0], "Out of memory") && Contains(messages[0], "1.35895e+09 points") &&
+      Contains(messages[0], "5.0625 GiB of float"),
+    "a failed allocation: the filter's own error first (" + all + ")");
+  for (size_t i = 1; i < messages.size(); ++i)
+  {
+    Check(Contains(messages[i], "returned failure"),
+      "a failed allocation: no other error (" + messages[i] + ")");
+  }
   Check(filter->GetOutput()->GetNumberOfPoints() == 0 &&
       filter->GetOutput()->GetPointData()->GetScalars() == nullptr,
     "a failed allocation: an empty output");
@@ -312,7 +340,8 @@ int TestPeelDeformFilterLimits(int, char*[])
   vtkOutputWindow::SetInstance(window);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   PointLimit(window);
-  BoxSize(window);
+  BoxSize(window, false);
+  BoxSize(window, true);
   EmptyInput(window);
   FailedAllocation(window);
   vtkOutputWindow::SetInstance(nullptr);
