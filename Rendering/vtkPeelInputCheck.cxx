@@ -1,11 +1,73 @@
 #include "vtkPeelInputCheck.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPeelCameraOrientation.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkAlgorithm.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
 #include <cmath>
 #include <sstream>
+
+namespace
+{
+std::string DimensionsText(const int dims[3])
+{
+  return std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
+}
+
+// The stock shader's ray never leaves a box of no thickness when every ray
+// runs exactly along its flat axis (seen to hang from 1e-14 rad off the
+// axis; 1e-10 rad finishes): a margin far below any visible angle.
+const double FlatViewTolerance = 1e-6;
+
+std::string FlatViewProblem(vtkImageData* image, vtkRenderer* ren, vtkVolume* vol)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkCamera* camera = ren && vol ? ren->GetActiveCamera() : nullptr;
+  if (!camera || !camera->GetParallelProjection())
+  {
+    return std::string();
+  }
+  const double* centre = image->GetCenter();
+  double view[3];
+  if (!vtkPeelCameraOrientation::ComputeViewVector(ren, vol, centre, view))
+  {
+    return std::string();
+  }
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  double along[3], length = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    along[axis] = 0.0;
+    for (int row = 0; row < 3; ++row)
+    {
+      along[axis] += direction->GetElement(row, axis) * view[row];
+    }
+    length += along[axis] * along[axis];
+  }
+  length = std::sqrt(length);
+  for (int flat = 0; flat < 3; ++flat)
+  {
+    const int a = (flat + 1) % 3, b = (flat + 2) % 3;
+    if (dims[flat] == 1 && length > 0.0 &&
+      std::hypot(along[a], along[b]) <= FlatViewTolerance * length)
+    {
+      return "The input is a 2D image (" + DimensionsText(dims) +
+        ") seen exactly along its flat axis by a parallel camera, a frame VTK's ray caster "
+        "never finishes; nothing is drawn until the camera turns.";
+    }
+  }
+  return std::string();
+}
+}
 
 //------------------------------------------------------------------------------
 std::string vtkPeelInputCheck::InputProblem(vtkDataSet* input, vtkDataArray* scalars)
@@ -29,8 +91,7 @@ std::string vtkPeelInputCheck::InputProblem(vtkDataSet* input, vtkDataArray* sca
   // At least two points along every axis: something the peel can cut.
   if (!(dims[0] > 1 && dims[1] > 1 && dims[2] > 1))
   {
-    return "the input is a 2D image (" + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) +
-      "x" + std::to_string(dims[2]) + ") and the peel needs a volume";
+    return "the input is a 2D image (" + DimensionsText(dims) + ") and the peel needs a volume";
   }
   const double* s = image->GetSpacing();
   for (int axis = 0; axis < 3; ++axis)
@@ -82,4 +143,100 @@ std::string vtkPeelInputCheck::ScalarCountProblem(
   message << "The input's scalars have " << scalars->GetNumberOfTuples() << " values for "
           << expected << (cellFlag ? " cells" : " points") << "; nothing is drawn.";
   return message.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPeelInputCheck::DrawProblem(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol)
+{
+  if (mapper->GetNumberOfInputConnections(0) == 0)
+  {
+    return "The mapper has no input (SetInputData or SetInputConnection); nothing is drawn.";
+  }
+  if (!ren || !vol)
+  {
+    return std::string();
+  }
+  mapper->GetInputAlgorithm()->Update();
+  vtkDataSet* input = mapper->GetInput();
+  int cellFlag = 0;
+  const char* arrayName = mapper->GetArrayName();
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
+                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(), arrayName,
+                                    cellFlag)
+                                : nullptr;
+  vtkImageData* image = vtkImageData::SafeDownCast(input);
+  if (!image)
+  {
+    return std::string();
+  }
+  if (!scalars)
+  {
+    return "The input has no point or cell scalars (array \"" +
+      std::string(arrayName ? arrayName : "") + "\", id " + std::to_string(mapper->GetArrayId()) +
+      "); nothing is drawn.";
+  }
+  if (cellFlag == 2)
+  {
+    return "The input's scalars are field data, and only point or cell scalars can be drawn; "
+           "nothing is drawn.";
+  }
+  const int type = scalars->GetDataType();
+  if (type == VTK_CHAR || type == VTK_BIT || type == VTK_ID_TYPE || type == VTK_STRING)
+  {
+    return std::string("The input's scalars are of type ") + scalars->GetDataTypeAsString() +
+      ", which VTK's ray caster cannot draw (VTK_CHAR: use VTK_SIGNED_CHAR or "
+      "VTK_UNSIGNED_CHAR); nothing is drawn.";
+  }
+  const int components = scalars->GetNumberOfComponents();
+  vtkVolumeProperty* property = vol ? vol->GetProperty() : nullptr;
+  if (components < 1 || components > 4 ||
+    (property && !property->GetIndependentComponents() && components % 2 == 1))
+  {
+    return "The input's scalars have " + std::to_string(components) +
+      " components: VTK's ray caster draws 1 to 4 independent components, or 2 or 4 dependent "
+      "ones; nothing is drawn.";
+  }
+  const std::string count = ScalarCountProblem(input, scalars, cellFlag == 1);
+  if (!count.empty())
+  {
+    return count;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (cellFlag == 1 && !(dims[0] > 1 && dims[1] > 1 && dims[2] > 1))
+  {
+    return "The input has cell scalars on a 2D image (" + DimensionsText(dims) +
+      " points), whose cells give VTK's ray caster no 3D texture; nothing is drawn.";
+  }
+  return FlatViewProblem(image, ren, vol);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPeelInputCheck::PeelProblem(
+  vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned)
+{
+  vtkDataSet* input = mapper->GetInput();
+  int cellFlag = 0;
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
+                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(),
+                                    mapper->GetArrayName(), cellFlag)
+                                : nullptr;
+  std::string problem = InputProblem(input, scalars);
+  if (problem.empty() && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    problem = "only composite blending is supported";
+  }
+  if (problem.empty() && partitioned)
+  {
+    problem = "partitioned volumes are not supported";
+  }
+  if (problem.empty() && (mapper->GetUseDepthPass() || mapper->GetRenderToImage()))
+  {
+    problem = "the depth pass and render-to-image modes are not supported";
+  }
+  if (problem.empty())
+  {
+    problem = PropertyProblem(vol->GetProperty());
+  }
+  return problem;
 }

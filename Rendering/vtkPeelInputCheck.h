@@ -4,7 +4,8 @@
  * before it peels
  *
  * Each function returns why the peel cannot render ("" when it can), in
- * words for the mapper's warning. Private to vtkPeelVolumeMapper.
+ * words for the mapper's warning, or (DrawProblem) why nothing can be
+ * drawn at all. Private to vtkPeelVolumeMapper.
  */
 
 #ifndef vtkPeelInputCheck_h
@@ -14,6 +15,10 @@
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkGPUVolumeRayCastMapper;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
 class vtkVolumeProperty;
 
 namespace vtkPeelInputCheck
@@ -28,6 +33,20 @@ std::string ScalarCountProblem(vtkDataSet* input, vtkDataArray* scalars, bool ce
 
 /// The property must use 1D transfer functions and no gradient opacity.
 std::string PropertyProblem(vtkVolumeProperty* property);
+
+/// Why the peel cannot render this volume (the first problem found): the
+/// input, the blend mode (composite only), partitions, the depth pass and
+/// render-to-image modes, the property.
+std::string PeelProblem(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned);
+
+/// Why VTK's ray caster cannot draw the mapper's input at all, after
+/// updating it: no input, and the problems its own checks report on every
+/// frame (no scalars, field scalars, an unsupported type or number of
+/// components, a scalar count that does not match the image, cell scalars
+/// on a 2D image, which give no 3D texture), and a 2D image seen exactly
+/// along its flat axis by a parallel camera, a frame the ray caster never
+/// finishes.
+std::string DrawProblem(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol);
 }
 
 #endif

@@ -49,7 +49,6 @@ bool FitsFloat(vtkMatrix4x4* m)
   }
   return true;
 }
-
 }
 
 /// What one render's preparation steps hand on: the volume's texture and
@@ -200,29 +199,7 @@ void vtkPeelVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsi
 //------------------------------------------------------------------------------
 bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
 {
-  vtkDataSet* input = this->GetInput();
-  int cellFlag = 0;
-  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-                                : nullptr;
-  // The first problem found is the one reported.
-  std::string problem = vtkPeelInputCheck::InputProblem(input, scalars);
-  if (problem.empty() && this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    problem = "only composite blending is supported";
-  }
-  if (problem.empty() && this->Partitioned)
-  {
-    problem = "partitioned volumes are not supported";
-  }
-  if (problem.empty() && (this->GetUseDepthPass() || this->GetRenderToImage()))
-  {
-    problem = "the depth pass and render-to-image modes are not supported";
-  }
-  if (problem.empty())
-  {
-    problem = vtkPeelInputCheck::PropertyProblem(vol->GetProperty());
-  }
+  const std::string problem = vtkPeelInputCheck::PeelProblem(this, vol, this->Partitioned);
   if (problem.empty())
   {
     this->LastWarning.clear();
@@ -485,30 +462,45 @@ bool vtkPeelVolumeMapper::OrientPeel(vtkPeel* peel, vtkRenderer* ren, vtkProp3D*
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+void vtkPeelVolumeMapper::Update(int port)
 {
-  // Scalars with fewer values than the image has points (or cells) would be
-  // read past their end, by the stock ray caster too: draw nothing.
-  vtkDataSet* input = this->GetInput();
-  int cellFlag = 0;
-  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-                                : nullptr;
-  const std::string count = vtkPeelInputCheck::ScalarCountProblem(input, scalars, cellFlag != 0);
-  if (!count.empty())
+  // Without an input the executive errs on every call, and vtkVolume
+  // updates its mapper on every frame: said once here instead.
+  if (this->GetNumberOfInputConnections(0) > 0)
   {
-    if (this->LastWarning != "scalar count")
-    {
-      vtkErrorMacro(<< count);
-      this->LastWarning = "scalar count";
-    }
+    this->Superclass::Update(port);
     return;
   }
-  if (this->LastWarning == "scalar count")
-  {
-    this->LastWarning.clear();
-  }
+  this->SayDrawProblem(vtkPeelInputCheck::DrawProblem(this, nullptr, nullptr));
+}
 
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  // VTK's own checks say their problem on every frame (and one view never
+  // finishes): what the ray caster cannot draw is said once, until it
+  // changes, and nothing is drawn. Scalars with fewer values than the image
+  // has points would be read past their end, by the stock ray caster too.
+  if (!this->SayDrawProblem(vtkPeelInputCheck::DrawProblem(this, ren, vol)))
+  {
+    this->Superclass::Render(ren, vol);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeMapper::SayDrawProblem(const std::string& problem)
+{
+  if (!problem.empty() && problem != this->DrawProblem)
+  {
+    vtkErrorMacro(<< problem);
+  }
+  this->DrawProblem = problem;
+  return !problem.empty();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
+{
   this->InRender = true;
   this->Injector = this->Contexts->GetInjector(vol->GetShaderProperty());
   const bool peel = this->Peels->GetNumberOfPeels() > 0 && this->PeelEnabled &&

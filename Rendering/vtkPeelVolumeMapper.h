@@ -236,6 +236,18 @@ public:
    */
   void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
 
+  /**
+   * As the superclass's, but what VTK's ray caster cannot draw at all (no
+   * input, no usable scalars, a scalar count that does not match the image,
+   * cell scalars on a 2D image, a 2D image seen exactly along its
+   * flat axis by a parallel camera) is an error said once, until it
+   * changes, and nothing is drawn; VTK would say it on every frame.
+   */
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  /// As the superclass's, but without an input an error said once, not the
+  /// executive's on every call.
+  using vtkOpenGLGPUVolumeRayCastMapper::Update;
+  void Update(int port) override;
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -301,6 +313,10 @@ private:
   bool TemplateActive;
   unsigned long ShaderObserver;
   std::string LastWarning;
+  // What the ray caster cannot draw (vtkPeelInputCheck::DrawProblem), said
+  // once; whether there is one.
+  std::string DrawProblem;
+  bool SayDrawProblem(const std::string& problem);
   // The peels of this render (those with a usable matrix), and why the
   // others were left out.
   std::vector<vtkPeel*> ActivePeels;

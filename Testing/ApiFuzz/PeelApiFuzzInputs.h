@@ -4,6 +4,7 @@
 #ifndef PeelApiFuzzInputs_h
 #define PeelApiFuzzInputs_h
 
+#include "PeelMessageCapture.h"
 #include "PeelTestCheck.h"
 
 #include "vtkCellData.h"
@@ -169,34 +170,7 @@ inline uint64_t HashInput(vtkImageData* image)
 }
 
 /// Captures VTK's messages (errors, warnings, text) as they come.
-class CaptureWindow : public vtkOutputWindow
-{
-public:
-  static CaptureWindow* New();
-  vtkTypeMacro(CaptureWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override
-  {
-    std::string message = text ? text : "";
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-    {
-      message.pop_back();
-    }
-    for (char& c : message)
-    {
-      c = c == '\n' ? ' ' : c;
-    }
-    this->Messages.push_back(message);
-    ++this->Total;
-    if (this->Echo)
-    {
-      std::cerr << message << "\n";
-    }
-  }
-  std::vector<std::string> Messages;
-  long long Total = 0;
-  bool Echo = false;
-};
-vtkStandardNewMacro(CaptureWindow);
+using CaptureWindow = peeltest::MessageCapture;
 
 /// Empty when the window's float RGBA pixels are all finite, else why not.
 inline std::string CheckPixels(vtkRenderWindow* window)

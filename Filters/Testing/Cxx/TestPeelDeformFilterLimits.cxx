@@ -6,6 +6,7 @@
 // accepted monotonically in its size; an allocation that fails within the
 // limit is the filter's error and an empty output, not an abort; an empty
 // input gets the filter's own message first, before any pipeline error.
+#include "PeelMessageCapture.h"
 #include "PeelTestCheck.h"
 
 #include "vtkCommand.h"
@@ -38,15 +39,7 @@ using peeltest::Check;
 
 /// Every message of every object, in order (the filter's, its executive's,
 /// VTK's arrays'), kept from the console.
-class CaptureWindow : public vtkOutputWindow
-{
-public:
-  static CaptureWindow* New();
-  vtkTypeMacro(CaptureWindow, vtkOutputWindow);
-  void DisplayText(const char* text) override { this->Messages.emplace_back(text ? text : ""); }
-  std::vector<std::string> Messages;
-};
-vtkStandardNewMacro(CaptureWindow);
+using CaptureWindow = peeltest::MessageCapture;
 
 bool Contains(const std::string& text, const std::string& what)
 {

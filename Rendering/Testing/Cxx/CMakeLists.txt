@@ -20,6 +20,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperAnimation.cxx
   TestPeelVolumeMapperBadInput.cxx
   TestPeelVolumeMapperDeformReference.cxx
+  TestPeelVolumeMapperDrawProblems.cxx
   TestPeelVolumeMapperExtremeCases.cxx
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx

@@ -103,12 +103,11 @@ int TestPeelVolumeMapperBadInput(int, char*[])
   Case("fewer values than points", shortScalars, "4624 values for 4913 points",
     "4624 tuples for 4913 points", false);
 
-  // (The ray caster's own error comes first for these.)
   vtkNew<vtkImageData> empty;
-  Case("an empty image", empty, "No scalars", "no point scalars");
+  Case("an empty image", empty, "no point or cell scalars", "no point scalars");
   vtkNew<vtkImageData> noScalars;
   noScalars->SetDimensions(8, 8, 8);
-  Case("an image without scalars", noScalars, "No scalars", "no point scalars");
+  Case("an image without scalars", noScalars, "no point or cell scalars", "no point scalars");
 
   // A damaged template (its array replaced by three components, then
   // removed): the mapper draws the stock image, and both say what is wrong.
