@@ -169,6 +169,8 @@ if (BUILD_TESTING)
       "-DSOURCE_DIR=${CMAKE_SOURCE_DIR}"
       "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/InstallTree"
       "-DPYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
+      "-DVTK_DIR=${VTK_DIR}"
+      "-DWRAP_PYTHON=${PEELAWAY_WRAP_PYTHON}"
       -P "${CMAKE_SOURCE_DIR}/Testing/InstallTree.cmake")
   set_tests_properties(PeelAway-InstallTree PROPERTIES TIMEOUT 600)
   if (PEELAWAY_WRAP_PYTHON)

@@ -1,7 +1,8 @@
 # Installs the build into a fresh prefix and builds Examples/Cxx against it
 # with find_package(PeelAway), then runs it; also imports the installed
-# Python package. Run by ctest as `cmake -P` with BUILD_DIR, SOURCE_DIR,
-# WORK_DIR and PYTHON set.
+# Python package (where the build wraps it). Run by ctest as `cmake -P` with
+# BUILD_DIR, SOURCE_DIR, WORK_DIR, PYTHON, VTK_DIR (the VTK the build used,
+# which the downstream project must find too) and WRAP_PYTHON set.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
@@ -15,7 +16,7 @@ endfunction()
 
 run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}")
 run("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/Examples/Cxx" -B "${WORK_DIR}/example"
-  "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
+  "-DCMAKE_PREFIX_PATH=${prefix}" "-DVTK_DIR=${VTK_DIR}" -DCMAKE_BUILD_TYPE=Release)
 run("${CMAKE_COMMAND}" --build "${WORK_DIR}/example" -j 2)
 run("${WORK_DIR}/example/PeelTemplateInfo" 90)
 # The C++ viewer, offscreen (ctest runs under Xvfb).
@@ -25,6 +26,9 @@ if (NOT EXISTS "${WORK_DIR}/PeelViewer.png")
   message(FATAL_ERROR "PeelViewer wrote no image")
 endif ()
 
+if (NOT WRAP_PYTHON)
+  return()
+endif ()
 file(GLOB_RECURSE init "${prefix}/__init__.py")
 list(FILTER init INCLUDE REGEX "/peelaway/__init__\\.py$")
 if (NOT init)
