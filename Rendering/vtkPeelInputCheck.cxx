@@ -1,5 +1,6 @@
 #include "vtkPeelInputCheck.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
@@ -8,7 +9,6 @@
 #include "vtkPeelCameraOrientation.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
-#include "vtkAlgorithm.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
@@ -17,6 +17,17 @@
 
 namespace
 {
+// The scalars the mapper draws (its scalar mode and array), as the ray
+// caster finds them; cellFlag as vtkAbstractMapper::GetScalars sets it.
+vtkDataArray* MapperScalars(vtkVolumeMapper* mapper, int& cellFlag)
+{
+  vtkDataSet* input = mapper->GetInput();
+  return input
+    ? vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(), mapper->GetArrayAccessMode(),
+        mapper->GetArrayId(), mapper->GetArrayName(), cellFlag)
+    : nullptr;
+}
+
 std::string DimensionsText(const int dims[3])
 {
   return std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" + std::to_string(dims[2]);
@@ -146,7 +157,8 @@ std::string vtkPeelInputCheck::ScalarCountProblem(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkPeelInputCheck::DrawProblem(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol)
+std::string vtkPeelInputCheck::DrawProblem(
+  vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol)
 {
   if (mapper->GetNumberOfInputConnections(0) == 0)
   {
@@ -160,10 +172,7 @@ std::string vtkPeelInputCheck::DrawProblem(vtkVolumeMapper* mapper, vtkRenderer*
   vtkDataSet* input = mapper->GetInput();
   int cellFlag = 0;
   const char* arrayName = mapper->GetArrayName();
-  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
-                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(), arrayName,
-                                    cellFlag)
-                                : nullptr;
+  vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   vtkImageData* image = vtkImageData::SafeDownCast(input);
   if (!image)
   {
@@ -217,10 +226,7 @@ std::string vtkPeelInputCheck::PeelProblem(
 {
   vtkDataSet* input = mapper->GetInput();
   int cellFlag = 0;
-  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
-                                    mapper->GetArrayAccessMode(), mapper->GetArrayId(),
-                                    mapper->GetArrayName(), cellFlag)
-                                : nullptr;
+  vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
   if (problem.empty() && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
   {

@@ -479,8 +479,8 @@ int RandomRun(const Options& o)
   {
     double n = 0, warm = 0, growth = 0;
     std::sscanf(memory.c_str(), "%lf %lf %lf", &n, &warm, &growth);
-    std::cout << "heap in use: " << warm / 1048576.0 << " MiB after warm-up, "
-              << growth / 1048576.0 << " MiB growth over the next " << n << " renders" << std::endl;
+    std::cout << "heap in use: " << warm / 1048576.0 << " MiB after warm-up, " << growth / 1048576.0
+              << " MiB growth over the next " << n << " renders" << std::endl;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
