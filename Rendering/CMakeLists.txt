@@ -27,6 +27,7 @@ vtk_module_add_module(PeelAway::Rendering
     vtkPeelContexts
     vtkPeelProxyGeometry
     vtkPeelShaderInjector
+    vtkPeelSteadyLights
     vtkPeelTextures
   SOURCES ${shader_sources} vtkPeelInputCheck.cxx vtkPeelUniformUpload.cxx
   PRIVATE_HEADERS ${shader_headers} vtkPeelInputCheck.h vtkPeelUniformUpload.h)

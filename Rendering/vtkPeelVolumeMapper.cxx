@@ -15,6 +15,7 @@
 #include "vtkPeelProxyGeometry.h"
 #include "vtkPeelShaderInjector.h"
 #include "vtkPeelStack.h"
+#include "vtkPeelSteadyLights.h"
 #include "vtkPeelTextures.h"
 #include "vtkPeelUniformUpload.h"
 #include "vtkPiecewiseFunction.h"
@@ -112,6 +113,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
         static_cast<vtkPeelVolumeMapper*>(self), "Rendering without the peel: " << text);
     });
   this->Contexts = new vtkPeelContexts(onTextureError);
+  this->SteadyLights = new vtkPeelSteadyLights;
   this->SetPeels(nullptr);
 }
 
@@ -121,6 +123,7 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   delete this->ProxyGeometry;
   delete this->Contexts;
+  delete this->SteadyLights;
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
 }
@@ -517,7 +520,9 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
 
   this->ShaderUpdated = false;
+  this->SteadyLights->Begin(ren);
   this->Superclass::GPURender(ren, vol);
+  this->SteadyLights->End();
   if (!this->ShaderUpdated)
   {
     ++this->NumberOfShaderBuilds;

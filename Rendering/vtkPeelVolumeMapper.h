@@ -45,6 +45,7 @@ class vtkPeelContexts;
 class vtkPeelProxyGeometry;
 class vtkPeelShaderInjector;
 class vtkPeelStack;
+class vtkPeelSteadyLights;
 class vtkPeelTextures;
 class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
@@ -298,6 +299,7 @@ private:
   // are the current render's.
   vtkPeelContexts* Contexts = nullptr;
   vtkPeelShaderInjector* Injector = nullptr;
+  vtkPeelSteadyLights* SteadyLights = nullptr;
   vtkPeelTextures* Textures = nullptr;
   // Set while rendering and while the ray caster releases its resources
   // (see ReleaseGraphicsResources).

@@ -25,6 +25,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperExtremeInputs.cxx
   TestPeelVolumeMapperFallback.cxx
   TestPeelVolumeMapperFeatureBadInput.cxx
+  TestPeelVolumeMapperLights.cxx
   TestPeelVolumeMapperNoFloatTextures.cxx
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperSamples.cxx
