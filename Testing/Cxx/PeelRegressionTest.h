@@ -15,6 +15,7 @@
 
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
 #include "vtkTesting.h"
 
@@ -42,26 +43,55 @@ inline bool RegressionTest(vtkRenderWindow* window, int argc, char* argv[])
     return false;
   }
   std::string baseline;
+  std::string temporary;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (std::strcmp(argv[i], "-V") == 0)
     {
       baseline = argv[i + 1];
     }
+    else if (std::strcmp(argv[i], "-T") == 0)
+    {
+      temporary = argv[i + 1];
+    }
   }
   if (baseline.empty())
   {
     return true; // no baseline asked for: nothing to compare
   }
-  vtkNew<vtkPNGReader> reader;
-  if (!reader->CanReadFile(baseline.c_str()))
+  // VTK's alternative baselines: name.png, then name_1.png, name_2.png, ...
+  // up to the first that is missing (where the stock renderer's image
+  // differs between VTK versions); the closest one is the one checked.
+  const std::string stem =
+    baseline.size() > 4 && baseline.compare(baseline.size() - 4, 4, ".png") == 0
+    ? baseline.substr(0, baseline.size() - 4)
+    : baseline;
+  auto image = Grab(window);
+  Difference d;
+  std::string chosen;
+  for (int alternative = 0;; ++alternative)
   {
-    std::cerr << "FAILED: cannot read the baseline " << baseline << "\n";
-    return false;
+    const std::string name =
+      alternative == 0 ? baseline : stem + "_" + std::to_string(alternative) + ".png";
+    vtkNew<vtkPNGReader> reader;
+    if (!reader->CanReadFile(name.c_str()))
+    {
+      if (alternative == 0)
+      {
+        std::cerr << "FAILED: cannot read the baseline " << name << "\n";
+        return false;
+      }
+      break;
+    }
+    reader->SetFileName(name.c_str());
+    reader->Update();
+    const Difference candidate = Compare(image, reader->GetOutput());
+    if (candidate.Valid && (!d.Valid || candidate.RMSE < d.RMSE))
+    {
+      d = candidate;
+      chosen = name;
+    }
   }
-  reader->SetFileName(baseline.c_str());
-  reader->Update();
-  const Difference d = Compare(Grab(window), reader->GetOutput());
   if (!d.Valid)
   {
     std::cerr << "FAILED: the baseline's size or format differs from the image (RGB)\n";
@@ -69,12 +99,24 @@ inline bool RegressionTest(vtkRenderWindow* window, int argc, char* argv[])
   }
   const double rmse = d.RMSE;
   const double fraction = d.DiffFraction;
-  std::cout << "pixels against the baseline: RMSE " << rmse << " (bound " << BaselineRMSE
-            << "), max " << d.Max << ", differing " << 100.0 * fraction << "% (bound "
-            << 100.0 * BaselineDiffering << "%)\n";
+  std::cout << "pixels against the baseline " << chosen << ": RMSE " << rmse << " (bound "
+            << BaselineRMSE << "), max " << d.Max << ", differing " << 100.0 * fraction
+            << "% (bound " << 100.0 * BaselineDiffering << "%)\n";
   if (!(rmse <= BaselineRMSE && fraction <= BaselineDiffering))
   {
     std::cerr << "FAILED: the image differs from the baseline beyond rounding\n";
+    if (!temporary.empty())
+    {
+      // As vtkTesting does when its own check fails: the image, to look at.
+      const std::size_t slash = baseline.find_last_of('/');
+      const std::string written =
+        temporary + "/" + (slash == std::string::npos ? baseline : baseline.substr(slash + 1));
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetFileName(written.c_str());
+      writer->SetInputData(image);
+      writer->Write();
+      std::cerr << "the image is in " << written << "\n";
+    }
     return false;
   }
   return true;
