@@ -188,6 +188,7 @@ if (BUILD_TESTING)
     add_test(NAME PeelAway-ExampleRenderPeelBadInput
       COMMAND "${CMAKE_COMMAND}" -E env
         "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "PEELAWAY_PYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
         "${PEELAWAY_PYTHON_EXECUTABLE}"
         "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderPeelBadInput.py"
         "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
@@ -197,6 +198,7 @@ if (BUILD_TESTING)
     add_test(NAME PeelAway-ExampleRenderFeaturePeel
       COMMAND "${CMAKE_COMMAND}" -E env
         "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "PEELAWAY_PYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
         "${PEELAWAY_PYTHON_EXECUTABLE}"
         "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderFeaturePeel.py"
         "${CMAKE_SOURCE_DIR}/Examples/Python/RenderFeaturePeel.py"
@@ -208,6 +210,7 @@ if (BUILD_TESTING)
       add_test(NAME PeelAway-ExampleRenderPeelValgrind
         COMMAND "${CMAKE_COMMAND}" -E env
           "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+          "PEELAWAY_PYTHON=${PEELAWAY_PYTHON_EXECUTABLE}"
           "${PEELAWAY_PYTHON_EXECUTABLE}"
           "${CMAKE_SOURCE_DIR}/Examples/Testing/TestRenderPeelValgrind.py"
           "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"

@@ -11,6 +11,8 @@
 #                               tests and the fuzzer of `test`
 #   Scripts/peelaway.sh plugin  install packages, build, then build and test
 #                               the ParaView plugin (in $BUILD_DIR-paraview)
+#   Scripts/peelaway.sh vtk92   install packages, then build and run the suite
+#                               against ParaView 5.11's VTK 9.2 (below)
 #
 # Packages are installed with apt-get when the script runs as root (as on a
 # fresh machine or CI); otherwise it uses sudo if the packages are missing.
@@ -22,10 +24,12 @@
 # $BUILD_DIR-asan and runs them (the GL tests under Xvfb), then builds the
 # libFuzzer target (clang, PEELAWAY_FUZZ) in $BUILD_DIR-fuzz and fuzzes for FUZZ_SECONDS from a copy
 # of Testing/Fuzz/corpus, and the math target for half as long. Any
-# sanitizer report fails the script. Last it builds the ParaView plugin
+# sanitizer report fails the script. Then it builds the ParaView plugin
 # against Debian's ParaView 5.11, unpacked (not installed) into
 # $BUILD_DIR-paraview/root, and runs its tests with ctest: pvpython, pvbatch
 # (2 MPI ranks) and a smoke test of its box widget in the paraview GUI.
+# Then the whole suite once more against that ParaView's VTK 9.2, in
+# $BUILD_DIR-vtk92 (run_vtk92_tests says what it leaves out).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -71,17 +75,21 @@ demo() {
     "${xvfb[@]}" "$python" Examples/Python/RenderPeel.py --output "$out"
 }
 
+# ctest in a build folder (default $BUILD_DIR) under Xvfb; further
+# arguments go to ctest.
 run_tests() {
-  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" && return 0
+  local dir="${1:-$build_dir}"
+  [ $# -eq 0 ] || shift
+  "${xvfb[@]}" ctest --test-dir "$dir" --output-on-failure -j "$jobs" "$@" && return 0
   # A test that could not open the display (VTK's "bad X server connection"
   # from Xvfb, seen now and then on loaded machines) says nothing about
   # PeelAway: when every failure is one of those, they run once more, on a
   # new Xvfb; any other failure, or a second display failure, fails the run.
   local rerun
-  rerun="$("$python" Scripts/display_failures.py "$build_dir")"
+  rerun="$("$python" Scripts/display_failures.py "$dir")"
   [ -n "$rerun" ] || return 1
   echo "== could not open the display, running again: $(echo "$rerun" | tr '\n' ' ')"
-  "${xvfb[@]}" ctest --test-dir "$build_dir" --output-on-failure \
+  "${xvfb[@]}" ctest --test-dir "$dir" --output-on-failure \
     -R "^($(echo "$rerun" | sed 's/[][\.*^$+?(){}|]/\\&/g' | paste -sd '|'))\$"
 }
 
@@ -190,19 +198,29 @@ plugin_packages=(
 # and x11-apps for xwd, its screen capture.
 plugin_gui_packages=(libqt5core5a libqt5gui5 libqt5widgets5 libqt5network5 libqt5help5
   libqt5opengl5 x11-apps)
-run_plugin() {
+# Debian's paraview, paraview-dev and python3-paraview, unpacked (not
+# installed) into $BUILD_DIR-paraview/root, with the packages their
+# libraries need; paraview_root is set to that folder.
+unpack_paraview() {
   packages=("${plugin_packages[@]}" "${plugin_gui_packages[@]}")
   install_packages
   local dir="$build_dir-paraview"
   mkdir -p "$dir"
   dir="$(cd "$dir" && pwd)"
-  local root="$dir/root"
-  if [ ! -x "$root/usr/bin/pvbatch" ]; then
+  paraview_root="$dir/root"
+  if [ ! -x "$paraview_root/usr/bin/pvbatch" ]; then
     mkdir -p "$dir/debs"
     (cd "$dir/debs" && apt-get download paraview paraview-dev python3-paraview)
     local deb
-    for deb in "$dir"/debs/*.deb; do dpkg -x "$deb" "$root"; done
+    for deb in "$dir"/debs/*.deb; do dpkg -x "$deb" "$paraview_root"; done
   fi
+}
+
+run_plugin() {
+  unpack_paraview
+  local dir="$build_dir-paraview"
+  dir="$(cd "$dir" && pwd)"
+  local root="$paraview_root"
   cmake -S Module/ParaView -B "$dir/build" -DCMAKE_BUILD_TYPE=Release \
     -DParaView_DIR="$root/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11" \
     -DPython3_EXECUTABLE="$python" -DPEELAWAY_REFERENCE_PYTHON="$python" \
@@ -212,10 +230,35 @@ run_plugin() {
   ctest --test-dir "$dir/build" --output-on-failure --no-tests=error
 }
 
-# The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md): random
-# sequences for API_FUZZ_SECONDS (default 120) from API_FUZZ_SEED (default:
-# the time, printed), failures saved and shortened in $BUILD_DIR/api-fuzz.
-# Failures the corpus lists as known (known-*.txt) are reported only.
+# The suite again against ParaView 5.11's VTK 9.2, in $BUILD_DIR-vtk92:
+# PeelAway built on the unpacked ParaView's VTK (its headers, CMake files
+# and Python wrapping tools), every C++ test, and the Python tests under
+# ParaView's pvpython, which imports that build's package. Left out, with
+# the reason:
+# - PeelAway-ExampleRenderPeelValgrind: pvpython loads Debian's libhwy (for
+#   ParaView's image codecs), whose initializer runs an instruction that
+#   Debian's valgrind does not know ("Unrecognised instruction" in
+#   hwy::platform::TimerResolution): memcheck stops with SIGILL before the
+#   example starts. The Debian build's run checks PeelAway's code under
+#   memcheck.
+vtk92_exclude='^PeelAway-ExampleRenderPeelValgrind$'
+run_vtk92_tests() {
+  unpack_paraview
+  local dir="$build_dir-vtk92"
+  local lib="$paraview_root/usr/lib/x86_64-linux-gnu"
+  # ParaView's libraries (and its wrapping tools, run during the build) are
+  # found through LD_LIBRARY_PATH, since nothing is installed.
+  local LD_LIBRARY_PATH="$lib:$lib/paraview-5.11${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+  export LD_LIBRARY_PATH
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release \
+    -DVTK_DIR="$lib/cmake/paraview-5.11/vtk" -DPEELAWAY_WRAP_PYTHON=ON \
+    -DPEELAWAY_BUILD_EXAMPLES=ON -DPEELAWAY_BUILD_BENCHMARKS=OFF \
+    -DPython3_EXECUTABLE="$python" -DPEELAWAY_PYTHON_EXECUTABLE="$paraview_root/usr/bin/pvpython"
+  cmake --build "$dir" -j "$jobs"
+  echo "== the suite against VTK 9.2 (ParaView 5.11)"
+  run_tests "$dir" -E "$vtk92_exclude"
+}
+
 # The API-sequence fuzzer (Testing/ApiFuzz, docs/RELIABILITY.md) for
 # API_FUZZ_SECONDS (default 120). Its seed is fixed by default, so that the
 # test command is a reproducible gate (the corpus replay in ctest holds the
@@ -230,9 +273,11 @@ run_api_fuzz() {
 
 case "${1:-}" in
   demo) install_packages; build; demo ;;
-  test) install_packages; build; run_tests; run_api_fuzz; run_sanitizer_tests; run_fuzzer; run_plugin ;;
+  test) install_packages; build; run_tests; run_api_fuzz; run_sanitizer_tests; run_fuzzer; run_plugin
+    run_vtk92_tests ;;
+  vtk92) install_packages; run_vtk92_tests ;;
   plugin) install_packages; build; run_plugin ;;
   build) install_packages; build ;;
   sanitize) install_packages; run_sanitizer_tests; run_fuzzer ;;
-  *) echo "usage: $0 demo|test|build|sanitize|plugin" >&2; exit 2 ;;
+  *) echo "usage: $0 demo|test|build|sanitize|plugin|vtk92" >&2; exit 2 ;;
 esac

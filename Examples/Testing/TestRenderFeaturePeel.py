@@ -18,11 +18,15 @@ from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkIOImage import vtkNIFTIImageWriter, vtkPNGReader
 
+# The interpreter that has VTK, as the build chose it: under ParaView's
+# pvpython, sys.executable does not name pvpython.
+PYTHON = os.environ.get("PEELAWAY_PYTHON") or sys.executable
+
 TEMPLATES = "/usr/share/mricron/templates"
 
 
 def run(example, *args):
-    result = subprocess.run([sys.executable, example, "--size", "160", "160", *args],
+    result = subprocess.run([PYTHON, example, "--size", "160", "160", *args],
                             capture_output=True, text=True, timeout=240)
     return result.returncode, result.stdout + result.stderr
 

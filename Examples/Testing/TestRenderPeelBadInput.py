@@ -19,6 +19,10 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkCommonCore import VTK_UNSIGNED_CHAR
 from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
 
+# The interpreter that has VTK, as the build chose it: under ParaView's
+# pvpython, sys.executable does not name pvpython.
+PYTHON = os.environ.get("PEELAWAY_PYTHON") or sys.executable
+
 
 def write_nifti(path, components=1, size=24):
     image = vtkImageData()
@@ -68,7 +72,7 @@ def main(example, scratch):
     for name, (path, expected) in cases.items():
         output = os.path.join(scratch, name.replace(" ", "_") + ".png")
         run = subprocess.run(
-            [sys.executable, example, "--input", path, "--output", output, "--size", "64", "64"],
+            [PYTHON, example, "--input", path, "--output", output, "--size", "64", "64"],
             capture_output=True, text=True, timeout=120)
         lines = [line for line in run.stderr.splitlines() if line.strip()]
         problems = []

@@ -16,6 +16,10 @@ import re
 import subprocess
 import sys
 
+# The interpreter that has VTK, as the build chose it: under ParaView's
+# pvpython, sys.executable does not name pvpython.
+PYTHON = os.environ.get("PEELAWAY_PYTHON") or sys.executable
+
 RUNTIME = re.compile(r"vgpreload|/libc\.so|/libstdc\+\+|/libm\.so|ld-linux|\(dl-|"
                      r"malloc|calloc|realloc|operator new")
 OURS = re.compile(r"libPeelAway|PeelAway.*\.so|vtkPeel")
@@ -55,7 +59,7 @@ def main(example, scratch):
     env = dict(os.environ, PYTHONMALLOC="malloc")
     run = subprocess.run(
         ["valgrind", "--leak-check=full", "--show-leak-kinds=definite", "--num-callers=40",
-         f"--log-file={log_path}", sys.executable, example, "--dimensions", "32",
+         f"--log-file={log_path}", PYTHON, example, "--dimensions", "32",
          "--size", "64", "64", "--output", output],
         env=env, capture_output=True, text=True, timeout=1500)
     if run.returncode != 0 or not os.path.exists(output):
