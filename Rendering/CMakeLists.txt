@@ -25,6 +25,7 @@ vtk_module_add_module(PeelAway::Rendering
     vtkPeelVolumeMapper
   PRIVATE_CLASSES
     vtkPeelContexts
+    vtkPeelHookCheck
     vtkPeelProxyGeometry
     vtkPeelShaderInjector
     vtkPeelSteadyLights

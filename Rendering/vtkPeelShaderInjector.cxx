@@ -17,10 +17,10 @@ vtkStandardNewMacro(vtkPeelShaderInjector);
 
 namespace
 {
-// VTK 9.1's sample loop in raycasterfs.glsl, verbatim (9.2 and 9.3 have
-// the same text): the "first" replacement that splits it must match it
-// exactly. Its VTK:: tags are substituted by the mapper after the
-// replacement, in every copy.
+// The sample loop of raycasterfs.glsl, verbatim (VTK 9.1 to 9.5 have the
+// same text): the "first" replacement that splits it must match it
+// exactly, and the mapper checks that it did. Its VTK:: tags are substituted by the mapper after
+// the replacement, in every copy.
 const std::string RawRayLoopHead = "  /// For all samples along the ray\n  while (!g_exit)\n  {\n";
 const std::string RawRayLoopBody = "    //VTK::Base::Impl\n\n"
                                    "    //VTK::Cropping::Impl\n\n"
@@ -228,39 +228,50 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   std::vector<Replacement> r;
   // "First" replacements work on the raw raycasterfs.glsl, before the
   // mapper substitutes its //VTK:: tags; the others on the generated code.
-  r.push_back({ "vec3 g_terminatePos;", true,
-    "vec3 g_terminatePos;\n" + defines + vtkPeelDeclarations, false });
-  r.push_back({ "uniform float in_scale;", true,
-    std::string(vtkPeelSampling) + vtkPeelShading + "\nuniform float in_scale;", false });
-  r.push_back({ RawRayLoopHead + RawRayLoopBody + RawRayLoopTail, true, MakeRayLoop(), false });
+  // The declarations follow the custom uniforms they use, and the sampling
+  // functions the ray caster's own functions (the last of their
+  // declaration tags is DepthPeeling's): both keep the tag, which the
+  // mapper then substitutes as before.
+  r.push_back({ "the custom uniform declarations", "//VTK::CustomUniforms::Dec", true,
+    "//VTK::CustomUniforms::Dec\n" + defines + vtkPeelDeclarations, false });
+  r.push_back({ "the last declaration tag", "//VTK::DepthPeeling::Dec", true,
+    std::string("//VTK::DepthPeeling::Dec\n") + vtkPeelSampling + vtkPeelShading, false });
+  // The sample loop has no tag around it, only inside: its text, verbatim.
+  r.push_back({ "the sample loop", RawRayLoopHead + RawRayLoopBody + RawRayLoopTail, true,
+    MakeRayLoop(), false });
 
   // The stock body's calls go through the macros that vtkPeelRayLoop.glsl
   // defines for each copy: every volume fetch of the template-aware copy
   // goes through the template-aware sampling function, and so do the
   // central differences of the lighting gradient (one function for both
   // copies: away from the templates it is the stock gradient).
-  r.push_back({ "texture3D(in_volume[0], g_dataPos)", false, "PEEL_SAMPLE(g_dataPos)", true });
-  r.push_back({ "computeGradient(g_dataPos, component, in_volume[0], 0)", false,
-    "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true });
-  r.push_back({ "g_srcColor.a = computeOpacity(scalar);", false,
+  r.push_back({ "the volume fetch", "texture3D(in_volume[0], g_dataPos)", false,
+    "PEEL_SAMPLE(g_dataPos)", true });
+  r.push_back({ "the lighting gradient", "computeGradient(g_dataPos, component, in_volume[0], 0)",
+    false, "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true, c.Shade });
+  r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
     "g_srcColor.a = PEEL_OPACITY(scalar);", true });
   if (c.SeparateTransferFunction)
   {
-    r.push_back({ "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
+    r.push_back({ "the colour lookup", "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
       "g_srcColor = PEEL_COLOR(scalar, g_srcColor.a);", true });
   }
 
   // Rays run through the union of the volume box and the template box.
-  r.push_back({ "g_dataPos - in_texMax[0]", false, "g_dataPos - in_peelRayBoxMax", true });
-  r.push_back({ "g_dataPos - in_texMin[0]", false, "g_dataPos - in_peelRayBoxMin", true });
-  r.push_back({ "startPosTex, in_texMax[0]", false, "startPosTex, in_peelRayBoxMax", true });
-  r.push_back({ "startPosTex, in_texMin[0]", false, "startPosTex, in_peelRayBoxMin", true });
+  r.push_back({ "the ray's exit test", "g_dataPos - in_texMax[0]", false,
+    "g_dataPos - in_peelRayBoxMax", true });
+  r.push_back({ "the ray's exit test", "g_dataPos - in_texMin[0]", false,
+    "g_dataPos - in_peelRayBoxMin", true });
+  r.push_back({ "the clipped ray's box", "startPosTex, in_texMax[0]", false,
+    "startPosTex, in_peelRayBoxMax", true, true, true });
+  r.push_back({ "the clipped ray's box", "startPosTex, in_texMin[0]", false,
+    "startPosTex, in_peelRayBoxMin", true, true, true });
   // A sample that needs further evaluations holds the ray for as many
   // iterations (PEEL_ADVANCE = 0; 1 multiplies exactly, so samples away
   // from the peel lie where the stock ray's do).
-  r.push_back({ "g_currentT >= g_terminatePointMax)", false,
+  r.push_back({ "the step count's end", "g_currentT >= g_terminatePointMax)", false,
     "(g_currentT >= g_terminatePointMax && PEEL_ADVANCE > 0.0))", true });
-  r.push_back({ "++g_currentT;", false, "g_currentT += PEEL_ADVANCE;", true });
+  r.push_back({ "the step count", "++g_currentT;", false, "g_currentT += PEEL_ADVANCE;", true });
 
   // Custom uniforms can only be scalars, vectors and matrices: samplers are
   // declared as int (their texture unit) and retyped here.
@@ -268,7 +279,8 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   {
     if (IsSampler(spec.Type) && spec.UsedBy(c))
     {
-      r.push_back({ IntDeclaration(spec), false, SamplerDeclaration(spec), false });
+      r.push_back(
+        { "the custom uniforms", IntDeclaration(spec), false, SamplerDeclaration(spec), false });
     }
   }
   return r;

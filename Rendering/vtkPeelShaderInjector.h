@@ -156,6 +156,34 @@ public:
    */
   static std::string GetInjectedText(const Configuration& configuration);
 
+  /**
+   * One shader replacement: the text it looks for (Original: in the ray
+   * caster's raw template when First, else in the code the ray caster
+   * generates from it), what it puts there, and whether it replaces every
+   * occurrence (All). Required: whether the configuration's peel needs it
+   * to take effect (without it the shader would be broken or half a peel);
+   * OnlyWithClipping: needed only when the mapper has clipping planes (the
+   * text is the ray caster's clipping code). Name says what it hooks into,
+   * for messages.
+   */
+  struct Replacement
+  {
+    std::string Name;
+    std::string Original;
+    bool First;
+    std::string Value;
+    bool All;
+    bool Required = true;
+    bool OnlyWithClipping = false;
+  };
+  /// The replacements for a configuration, in the order they are installed.
+  static std::vector<Replacement> MakeReplacements(const Configuration& configuration);
+  /// Those installed now (empty when nothing is).
+  const std::vector<Replacement>& GetInstalledReplacements() const
+  {
+    return this->InstalledReplacements;
+  }
+
 protected:
   vtkPeelShaderInjector();
   ~vtkPeelShaderInjector() override;
@@ -164,14 +192,6 @@ private:
   vtkPeelShaderInjector(const vtkPeelShaderInjector&) = delete;
   void operator=(const vtkPeelShaderInjector&) = delete;
 
-  struct Replacement
-  {
-    std::string Original;
-    bool First;
-    std::string Value;
-    bool All;
-  };
-  static std::vector<Replacement> MakeReplacements(const Configuration& configuration);
   // The vtkUniforms setter a row's type and arity call for.
   static void Upload(
     vtkUniforms* uniforms, const UniformSpec& spec, int count, const float* values);

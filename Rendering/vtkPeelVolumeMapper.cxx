@@ -11,6 +11,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelContexts.h"
+#include "vtkPeelHookCheck.h"
 #include "vtkPeelInputCheck.h"
 #include "vtkPeelProxyGeometry.h"
 #include "vtkPeelShaderInjector.h"
@@ -114,6 +115,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
     });
   this->Contexts = new vtkPeelContexts(onTextureError);
   this->SteadyLights = new vtkPeelSteadyLights;
+  this->HookCheck = new vtkPeelHookCheck;
   this->SetPeels(nullptr);
 }
 
@@ -124,6 +126,7 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
   delete this->ProxyGeometry;
   delete this->Contexts;
   delete this->SteadyLights;
+  delete this->HookCheck;
   this->SetPeeledColor(nullptr);
   this->SetPeeledScalarOpacity(nullptr);
 }
@@ -223,7 +226,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   this->Textures = this->Contexts->GetTextures(window);
   RenderState state;
   if (!window || !this->PrepareFrames(ren, vol, state) || !this->CollectPeels(ren, vol, state) ||
-    !this->Configure(window, vol, state))
+    !this->Configure(window, vol, state) ||
+    !this->HookCheck->TakesEffect(this, this->Injector, ren, vol, state.Configuration))
   {
     return false;
   }

@@ -42,6 +42,7 @@
 class vtkColorTransferFunction;
 class vtkPeel;
 class vtkPeelContexts;
+class vtkPeelHookCheck;
 class vtkPeelProxyGeometry;
 class vtkPeelShaderInjector;
 class vtkPeelStack;
@@ -300,6 +301,10 @@ private:
   vtkPeelContexts* Contexts = nullptr;
   vtkPeelShaderInjector* Injector = nullptr;
   vtkPeelSteadyLights* SteadyLights = nullptr;
+  vtkPeelHookCheck* HookCheck = nullptr;
+  // Composes the shader as the ray caster does (its template and
+  // substitutions are protected).
+  friend class vtkPeelHookCheck;
   vtkPeelTextures* Textures = nullptr;
   // Set while rendering and while the ray caster releases its resources
   // (see ReleaseGraphicsResources).

@@ -1,5 +1,7 @@
-//PeelAway fills: appended after the ray caster's "vec3 g_terminatePos;"
-// (raw template, before every VTK:: tag is substituted). Forward
+//PeelAway fills: appended after the ray caster's tag for its custom
+// uniforms, CustomUniforms::Dec (raw template, before every VTK:: tag is
+// substituted; a tag is never written out in this text, where the mapper
+// would substitute it too). Forward
 // declarations, so that computeLighting() and the main loop can call the
 // template-aware functions defined further down. PEEL_COUNT peels (stages)
 // are applied, one after the other (vtkPeelStack).

@@ -1,7 +1,7 @@
-//PeelAway fills: inserted before the ray caster's "uniform float in_scale;"
+//PeelAway fills: inserted after the ray caster's last declaration tag
 // (raw template), after all declarations. The template-aware sampling
 // function f'(p) of docs/DESIGN.md §3.3, in the volume's texture coordinates. It
-// replaces texture3D(in_volume[0], g_dataPos), and computeLighting's call of
+// replaces the main loop's volume fetch at g_dataPos, and computeLighting's call of
 // computeGradient() by one whose central differences see the peel too.
 // PEEL_COUNT peels are applied one after the other, as
 // vtkPeelMath::SamplePeeledStack applies them: stage k (the k-th peel

@@ -1,4 +1,4 @@
-//PeelAway fills: inserted before the ray caster's "uniform float in_scale;"
+//PeelAway fills: inserted after the ray caster's last declaration tag
 // (raw template), after vtkPeelSampling.glsl. Replaces the main loop's
 // computeOpacity(scalar) and, with a separate peel transfer function,
 // computeColor(scalar, opacity): empty samples are transparent, flap material

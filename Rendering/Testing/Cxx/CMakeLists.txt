@@ -30,6 +30,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperSamples.cxx
   TestPeelVolumeMapperShaderFeatures.cxx
+  TestPeelVolumeMapperShaderHooks.cxx
   TestPeelVolumeMapperSharedWindows.cxx
   TestPeelVolumeMapperStock.cxx
   TestPeelVolumeMapperUniformTable.cxx
