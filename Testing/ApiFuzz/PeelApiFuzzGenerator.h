@@ -164,7 +164,7 @@ inline std::string WindowStep(Draw& d, int w)
   const std::string ws = I(w);
   static const int sizes[][2] = { { 1, 1 }, { 2, 3 }, { 17, 13 }, { 64, 64 }, { 100, 80 },
     { 48, 96 } };
-  switch (d.Int(0, 11))
+  switch (d.Int(0, 13))
   {
     case 0:
       return Line({ "win", ws, "new" });
@@ -190,6 +190,14 @@ inline std::string WindowStep(Draw& d, int w)
       return Line({ "win", ws, "parallel", I(d.Int(0, 1)) });
     case 10:
       return Line({ "win", ws, "clip" });
+    case 11:
+    {
+      static const char* kinds[] = { "headlight", "camera", "scene", "positional" };
+      return Line({ "win", ws, "light", d.Pick(kinds), D(d.Chance(0.5) ? 1.0 : d.Real(0.0, 2.0)) });
+    }
+    case 12:
+      return d.Chance(0.5) ? Line({ "win", ws, "nolights" })
+                           : Line({ "win", ws, "follow", I(d.Int(0, 1)) });
     default:
       return Line({ "win", ws, "reset" });
   }

@@ -11,6 +11,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkGenericRenderWindowInteractor.h"
+#include "vtkLight.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeel.h"
 #include "vtkPeelDeformFilter.h"
@@ -461,6 +462,30 @@ private:
       camera->SetParallelProjection(t.I(3));
     else if (op == "clip")
       slot->Renderer->ResetCameraClippingRange();
+    else if (op == "light")
+    {
+      // The lights the ray caster reads (and, from VTK 9.2 on, rebuilds
+      // for): the mapper puts steady copies in their place while it draws.
+      vtkNew<vtkLight> light;
+      const std::string& kind = t.S(3);
+      if (kind == "headlight")
+        light->SetLightTypeToHeadlight();
+      else if (kind == "camera")
+        light->SetLightTypeToCameraLight();
+      else
+      {
+        light->SetLightTypeToSceneLight();
+        light->SetPosition(-50.0, -80.0, 60.0);
+        light->SetPositional(kind == "positional");
+        light->SetConeAngle(35.0);
+      }
+      light->SetIntensity(t.D(4));
+      slot->Renderer->AddLight(light);
+    }
+    else if (op == "nolights")
+      slot->Renderer->RemoveAllLights();
+    else if (op == "follow")
+      slot->Renderer->SetLightFollowCamera(t.I(3));
     else if (op == "reset")
       slot->Renderer->ResetCamera();
     else
