@@ -1,13 +1,7 @@
-# GLSL lives in real files, one per concern, embedded as C strings.
-set(shader_files
-  glsl/vtkPeelDeclarations.glsl
-  glsl/vtkPeelRayInit.glsl
-  glsl/vtkPeelRayLoop.glsl
-  glsl/vtkPeelSampling.glsl
-  glsl/vtkPeelShading.glsl)
+include("${CMAKE_CURRENT_SOURCE_DIR}/PeelAwayRenderingFiles.cmake")
 set(shader_sources)
 set(shader_headers)
-foreach (shader_file IN LISTS shader_files)
+foreach (shader_file IN LISTS peelaway_rendering_shader_files)
   vtk_encode_string(
     INPUT         "${shader_file}"
     HEADER_OUTPUT header
@@ -17,18 +11,7 @@ foreach (shader_file IN LISTS shader_files)
 endforeach ()
 
 vtk_module_add_module(PeelAway::Rendering
-  CLASSES
-    vtkPeelCameraOrientation
-    vtkPeelFeaturePlacement
-    vtkPeelPicker
-    vtkPeelTransferFunctionPresets
-    vtkPeelVolumeMapper
-  PRIVATE_CLASSES
-    vtkPeelContexts
-    vtkPeelHookCheck
-    vtkPeelProxyGeometry
-    vtkPeelShaderInjector
-    vtkPeelSteadyLights
-    vtkPeelTextures
-  SOURCES ${shader_sources} vtkPeelInputCheck.cxx vtkPeelUniformUpload.cxx
-  PRIVATE_HEADERS ${shader_headers} vtkPeelInputCheck.h vtkPeelUniformUpload.h)
+  CLASSES ${peelaway_rendering_classes}
+  PRIVATE_CLASSES ${peelaway_rendering_private_classes}
+  SOURCES ${shader_sources} ${peelaway_rendering_private_sources}
+  PRIVATE_HEADERS ${shader_headers} ${peelaway_rendering_private_headers})

@@ -15,7 +15,8 @@ project(PeelAwayParaView LANGUAGES C CXX)
 # Only the components a server-side plugin needs: ParaView's default list
 # includes its Qt client, which needs Qt's development files.
 find_package(ParaView REQUIRED COMPONENTS
-  RemotingServerManager RemotingApplication VTKExtensionsCore ProcessXML WrapClientServer)
+  RemotingServerManager RemotingApplication RemotingViews VTKExtensionsCore ProcessXML
+  WrapClientServer)
 find_package(glm REQUIRED)
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON)

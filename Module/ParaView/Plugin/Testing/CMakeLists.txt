@@ -4,6 +4,8 @@
 #   PeelAwayPlugin-pvpython   the plugin in pvpython equals them
 #   PeelAwayPlugin-MPI        2 ranks of pvbatch equal them piece by piece and
 #                             render the baseline image
+#   PeelAwayPlugin-Representation  the Peel Volume representation in pvpython
+#                             draws the GPU peel: the baseline image
 #   PeelAwayPlugin-GUI        the paraview GUI shows the Peel's box widget
 # The reference needs the VTK build's peelaway package: PEELAWAY_PYTHONPATH.
 get_filename_component(peelaway_root "${CMAKE_CURRENT_SOURCE_DIR}/../../../.." ABSOLUTE)
@@ -54,6 +56,19 @@ add_test(NAME PeelAwayPlugin-MPI
 set_tests_properties(PeelAwayPlugin-MPI PROPERTIES
   ENVIRONMENT "PYTHONPATH=${tests};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   FIXTURES_REQUIRED PeelAwayPluginReference
+  TIMEOUT 660)
+
+# The Peel Volume representation (vtkPeelVolumeRepresentation) in pvpython,
+# on an Xvfb of its own: angle 0 draws the plain volume, an open peel the
+# baseline image (TestPeelVolumeRepresentation.py; images in representation/).
+add_test(NAME PeelAwayPlugin-Representation
+  COMMAND "${driver}" --log "${out}/representation.log"
+    --pass "TestPeelVolumeRepresentation: passed" --timeout 300
+    --retry-on "bad X server connection" --
+    "${peelaway_pvpython}" "${tests}/TestPeelVolumeRepresentation.py" "${plugin}"
+    "${out}/representation" "${tests}/Data/Baseline/TestPeelVolumeRepresentation.png")
+set_tests_properties(PeelAwayPlugin-Representation PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${tests}"
   TIMEOUT 660)
 
 # The GUI loads the plugin and shows the Peel's box widget for the active

@@ -1,0 +1,73 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's image volume representation drawn by vtkPeelVolumeMapper:
+         it has every property of the Volume representation, and the peel. -->
+    <RepresentationProxy name="PeelVolumeRepresentation" class="vtkPeelVolumeRepresentation"
+      processes="client|renderserver|dataserver"
+      base_proxygroup="representations" base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation short_help="Volume rendering with a view-dependent peel-away.">
+        The volume, drawn on the GPU with a view-dependent peel: the layer
+        above the peel's cut is folded away like a flap of skin, turned away
+        from the camera on every render.
+      </Documentation>
+      <ProxyProperty name="Peel" command="SetPeel" label="Peel">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="peelaway_peels" name="Peel" />
+        </ProxyListDomain>
+        <Documentation short_help="The peel: placement, size, depth, angle, orientation.">
+          The peel drawn: its surface point and normal, half extents, depth,
+          angle and orientation mode (View Dependent turns it away from the
+          render view's camera on every render).
+        </Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="PeelEnabled" command="SetPeelEnabled" number_of_elements="1"
+        default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation short_help="Draw the peel (off: the plain volume).">
+          Whether the peel is drawn; off, the volume is drawn as the Volume
+          representation draws it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PeelSamplingMode" command="SetSamplingMode"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Template" />
+          <Entry value="1" text="Analytic" />
+        </EnumerationDomain>
+        <Documentation short_help="Template: the peel's template texture; Analytic: the rigid peel's formulas.">
+          How the shader finds where a sample comes from: from the peel's
+          template texture, or (rigid peels only) from the peel's formulas.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PeelSmoothRegions" command="SetSmoothRegions"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation short_help="Interpolated region boundaries (off: the template's nearest point).">
+          Region boundaries from the interpolated region function; off, from
+          the template's nearest grid point.
+        </Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <RepresentationType subproxy="PeelVolumeRepresentation" text="Peel Volume" />
+      <SubProxy>
+        <Proxy name="PeelVolumeRepresentation" proxygroup="representations"
+          proxyname="PeelVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Peel">
+            <Property name="Peel" />
+            <Property name="PeelEnabled" />
+            <Property name="PeelSamplingMode" />
+            <Property name="PeelSmoothRegions" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

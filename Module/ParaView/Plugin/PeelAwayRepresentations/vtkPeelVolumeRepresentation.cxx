@@ -1,0 +1,116 @@
+#include "vtkPeelVolumeRepresentation.h"
+
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
+#include "vtkPeel.h"
+#include "vtkPeelStack.h"
+#include "vtkPeelVolumeMapper.h"
+
+vtkStandardNewMacro(vtkPeelVolumeRepresentation);
+
+//------------------------------------------------------------------------------
+vtkPeelVolumeRepresentation::vtkPeelVolumeRepresentation()
+{
+  vtkNew<vtkPeelVolumeMapper> mapper;
+  // As ParaView's own volume mapper samples: half a voxel, finer when
+  // the interactor asks for a still frame.
+  mapper->LockSampleDistanceToInputSpacingOn();
+  this->VolumeMapper = mapper;
+}
+
+//------------------------------------------------------------------------------
+vtkPeelVolumeRepresentation::~vtkPeelVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+vtkPeelVolumeMapper* vtkPeelVolumeRepresentation::GetPeelMapper()
+{
+  return vtkPeelVolumeMapper::SafeDownCast(this->VolumeMapper);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetPeel(vtkPeel* peel)
+{
+  if (peel != this->GetPeel())
+  {
+    this->GetPeelMapper()->SetPeel(peel);
+    this->MarkModified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPeel* vtkPeelVolumeRepresentation::GetPeel()
+{
+  return this->GetPeelMapper()->GetPeel();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetPeelEnabled(bool enabled)
+{
+  this->PeelEnabled = enabled;
+  this->GetPeelMapper()->SetPeelEnabled(enabled && !this->Distributed);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetSamplingMode(int mode)
+{
+  this->GetPeelMapper()->SetSamplingMode(mode);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetSmoothRegions(bool smooth)
+{
+  this->GetPeelMapper()->SetSmoothRegions(smooth);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Each rank draws its own piece; a flap carries material across pieces,
+  // which no rank holds whole.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  this->Distributed = controller && controller->GetNumberOfProcesses() > 1;
+  if (this->Distributed && this->GetPeel() && !this->DistributedSaid)
+  {
+    vtkWarningMacro("Peel Volume draws the peel only when one rank holds the whole volume; with "
+      << controller->GetNumberOfProcesses()
+      << " ranks it draws the volume without the peel. The Peel Deform filter peels a "
+         "volume split over ranks.");
+    this->DistributedSaid = true;
+  }
+  this->SetPeelEnabled(this->PeelEnabled);
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  vtkPeel* peel = this->GetPeel();
+  // Only where the data is (a client holds none and has no bounds).
+  if (request_type == vtkPVView::REQUEST_UPDATE() && peel && !this->Distributed &&
+    vtkMath::AreBoundsInitialized(this->DataBounds))
+  {
+    double bounds[6];
+    peel->GetViewIndependentPeeledBounds(this->DataBounds, bounds);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PeelEnabled: " << this->PeelEnabled << "\n";
+  os << indent << "Distributed: " << this->Distributed << "\n";
+  os << indent << "Peel: " << this->GetPeel() << "\n";
+}

@@ -1,0 +1,80 @@
+/**
+ * @class   vtkPeelVolumeRepresentation
+ * @brief   ParaView's volume representation of image data, drawn with the peel
+ *
+ * vtkPeelVolumeRepresentation is ParaView's vtkImageVolumeRepresentation
+ * with vtkPeelVolumeMapper in place of its volume mapper: the view-dependent
+ * peel, oriented for the render view's camera on every render, on the
+ * volume's own colour and opacity functions. It is the "Peel Volume"
+ * representation of image data in ParaView. The peel (vtkPeel: placement,
+ * size, depth, angle, orientation mode) is set with SetPeel; the mapper's
+ * own settings (whether the peel is drawn, the sampling mode, smooth
+ * regions) are forwarded. The bounds the representation reports to the
+ * view hold the flap from every view (vtkPeel::GetViewIndependentPeeledBounds),
+ * so that resetting the camera and its clipping range keep it in sight.
+ *
+ * The peel needs the whole flap's material on the rank that draws it: with
+ * the volume split over several ranks, the representation says so once and
+ * draws the volume without the peel (the Peel Deform filter, which streams,
+ * is the distributed path).
+ *
+ * @sa
+ * vtkPeelVolumeMapper vtkPeel vtkImageVolumeRepresentation
+ */
+
+#ifndef vtkPeelVolumeRepresentation_h
+#define vtkPeelVolumeRepresentation_h
+
+#include "PeelAwayRepresentationsModule.h" // For export macro
+#include "vtkImageVolumeRepresentation.h"
+
+class vtkPeel;
+class vtkPeelVolumeMapper;
+
+class PEELAWAYREPRESENTATIONS_EXPORT vtkPeelVolumeRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkPeelVolumeRepresentation* New();
+  vtkTypeMacro(vtkPeelVolumeRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The peel drawn (default: none, the plain volume).
+   */
+  void SetPeel(vtkPeel* peel);
+  vtkPeel* GetPeel();
+  ///@}
+
+  ///@{
+  /// vtkPeelVolumeMapper's settings: whether the peel is drawn (default on),
+  /// the sampling mode (default Template) and smooth regions (default on).
+  void SetPeelEnabled(bool enabled);
+  void SetSamplingMode(int mode);
+  void SetSmoothRegions(bool smooth);
+  ///@}
+
+  /// The mapper that draws the volume.
+  vtkPeelVolumeMapper* GetPeelMapper();
+
+  /// As the superclass's; the bounds given to the view hold the flap.
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+protected:
+  vtkPeelVolumeRepresentation();
+  ~vtkPeelVolumeRepresentation() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkPeelVolumeRepresentation(const vtkPeelVolumeRepresentation&) = delete;
+  void operator=(const vtkPeelVolumeRepresentation&) = delete;
+
+  bool PeelEnabled = true;
+  bool Distributed = false;
+  bool DistributedSaid = false;
+};
+
+#endif

@@ -1,0 +1,128 @@
+"""The Peel Volume representation in pvpython: ParaView's volume
+representation of image data drawn by vtkPeelVolumeMapper, with the peel on
+its properties (Peel, PeelEnabled, ...). It is offered for image data; with
+the peel closed (angle 0) it draws what it draws with the peel off, up to
+rounding; opened, it changes the image where the peel is, follows the
+view's camera, and matches the baseline image (needs an X display).
+
+    pvpython TestPeelVolumeRepresentation.py <PeelAway.so> <output folder> <baseline PNG>
+"""
+
+import os
+import sys
+
+import numpy
+import paraview.simple as pvs
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import peelaway_plugin_scene as scene
+
+SIZE = [300, 300]
+
+
+def png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    n = data.GetPointData().GetScalars().GetNumberOfComponents()
+    return vtk_to_numpy(data.GetPointData().GetScalars()).reshape(-1, n)[:, :3].astype(float)
+
+
+def shot(view, output, name):
+    path = os.path.join(output, name + ".png")
+    pvs.Render(view)
+    pvs.SaveScreenshot(path, view, ImageResolution=SIZE)
+    return png(path), path
+
+
+def difference(a, b):
+    """Largest channel difference and the fraction of pixels that differ."""
+    delta = numpy.abs(a - b)
+    return float(delta.max()), float((delta.max(axis=-1) > 0).mean())
+
+
+def main(plugin, output, baseline):
+    os.makedirs(output, exist_ok=True)
+    # The plugin's proxies are added to the namespace given (the module's).
+    pvs.LoadPlugin(plugin, remote=False, ns=globals())
+    failures = 0
+
+    def check(ok, what):
+        nonlocal failures
+        if not ok:
+            print(f"FAILED: {what}")
+            failures += 1
+
+    phantom = globals()["PeelPhantom"](Dimensions=scene.DIMENSIONS)
+    view = pvs.CreateRenderView()
+    view.ViewSize = SIZE
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.15]
+    display = pvs.Show(phantom, view)
+    check("Peel Volume" in display.Representation.Available,
+          "image data offers the Peel Volume representation")
+    display.Representation = "Peel Volume"
+    pvs.ColorBy(display, ("POINTS", "Density"))
+    pvs.GetColorTransferFunction("Density").ApplyPreset("Cool to Warm", True)
+    pvs.GetOpacityTransferFunction("Density").Points = [0, 0, 0.5, 0, 60, 0, 0.5, 0,
+                                                         250, 0.8, 0.5, 0]
+    display.Shade = 1
+    for name, value in scene.PEEL.items():
+        setattr(display.Peel, name, value)
+    # After a first render, which resets the camera to the data.
+    pvs.Render(view)
+    view.CameraPosition = [48.0, -30.0, 62.0]
+    view.CameraFocalPoint = [19.5, 17.5, 22.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+
+    display.PeelEnabled = 0
+    plain, _ = shot(view, output, "plain")
+    display.PeelEnabled = 1
+    display.Peel.Angle = 0.0
+    closed, _ = shot(view, output, "closed")
+    most, fraction = difference(plain, closed)
+    print(f"angle 0 against the peel off: max {most:.0f}, {100 * fraction:.3f}% of the pixels")
+    check(most <= 1 and fraction < 0.001, "angle 0: the image without the peel, up to rounding")
+
+    display.Peel.Angle = scene.PEEL["Angle"]
+    opened, path = shot(view, output, "TestPeelVolumeRepresentation")
+    most, fraction = difference(plain, opened)
+    print(f"open peel against the peel off: {100 * fraction:.1f}% of the pixels differ")
+    check(fraction > 0.02, "an open peel changes the image")
+    if not os.path.isfile(baseline):
+        check(False, f"no baseline {baseline}; the image is {path}")
+    else:
+        want = png(baseline)
+        if want.shape != opened.shape:
+            check(False, f"the image is {opened.shape}, the baseline {want.shape}")
+        else:
+            delta = opened - want
+            rmse = float(numpy.sqrt((delta ** 2).mean()))
+            differing = float((numpy.abs(delta).max(axis=-1) > 0).mean())
+            print(f"against the baseline: RMSE {rmse:.3f} (bound 0.5), "
+                  f"{100 * differing:.2f}% of the pixels differ (bound 1%)")
+            check(rmse <= 0.5 and differing <= 0.01,
+                  f"the open peel matches the baseline; the image is {path}")
+
+    # The flap turns with the camera: from another side the open peel is
+    # drawn differently from the first view's peel seen from there.
+    camera = view.GetActiveCamera()
+    camera.Azimuth(50.0)
+    turned, _ = shot(view, output, "turned")
+    display.PeelEnabled = 0
+    turned_plain, _ = shot(view, output, "turned-plain")
+    most, fraction = difference(turned, turned_plain)
+    check(fraction > 0.02, "after the camera turns, the peel is still drawn")
+    # The view's window is closed before Python exits: left to pvpython's
+    # exit, it ends in an X error (GLXBadContext) and exit status 1.
+    pvs.Delete(view)
+    return failures
+
+
+if __name__ == "__main__":
+    result = main(*sys.argv[1:4])
+    print("TestPeelVolumeRepresentation: " + ("passed" if result == 0 else "FAILED"))
+    sys.exit(1 if result else 0)
