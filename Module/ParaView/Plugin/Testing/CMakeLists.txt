@@ -4,8 +4,10 @@
 #   PeelAwayPlugin-pvpython   the plugin in pvpython equals them
 #   PeelAwayPlugin-MPI        2 ranks of pvbatch equal them piece by piece and
 #                             render the baseline image
-#   PeelAwayPlugin-Representation  the Peel Volume representation in pvpython
-#                             draws the GPU peel: the baseline image
+#   PeelAwayPlugin-Representation-pvpython, -pvbatch, -MPI
+#                             the Peel Volume representation draws the GPU
+#                             peel (the baseline image); on 2 ranks it says
+#                             why it does not
 #   PeelAwayPlugin-GUI        the paraview GUI shows the Peel's box widget
 # The reference needs the VTK build's peelaway package: PEELAWAY_PYTHONPATH.
 get_filename_component(peelaway_root "${CMAKE_CURRENT_SOURCE_DIR}/../../../.." ABSOLUTE)
@@ -58,18 +60,28 @@ set_tests_properties(PeelAwayPlugin-MPI PROPERTIES
   FIXTURES_REQUIRED PeelAwayPluginReference
   TIMEOUT 660)
 
-# The Peel Volume representation (vtkPeelVolumeRepresentation) in pvpython,
-# on an Xvfb of its own: angle 0 draws the plain volume, an open peel the
-# baseline image (TestPeelVolumeRepresentation.py; images in representation/).
-add_test(NAME PeelAwayPlugin-Representation
-  COMMAND "${driver}" --log "${out}/representation.log"
-    --pass "TestPeelVolumeRepresentation: passed" --timeout 300
-    --retry-on "bad X server connection" --
-    "${peelaway_pvpython}" "${tests}/TestPeelVolumeRepresentation.py" "${plugin}"
-    "${out}/representation" "${tests}/Data/Baseline/TestPeelVolumeRepresentation.png")
-set_tests_properties(PeelAwayPlugin-Representation PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${tests}"
-  TIMEOUT 660)
+# The Peel Volume representation (vtkPeelVolumeRepresentation), each run on
+# an Xvfb of its own (TestPeelVolumeRepresentation.py; images in
+# representation-*/): in pvpython and in pvbatch, angle 0 draws the plain
+# volume and an open peel the baseline image; on 2 ranks of pvbatch it says
+# once that it draws without the peel, and does.
+set(representation_baseline "${tests}/Data/Baseline/TestPeelVolumeRepresentation.png")
+foreach (runner IN ITEMS pvpython pvbatch MPI)
+  if (runner STREQUAL "MPI")
+    set(command "${PEELAWAY_MPIEXEC}" --oversubscribe -n 2 "${peelaway_pvbatch}")
+  else ()
+    set(command "${peelaway_${runner}}")
+  endif ()
+  add_test(NAME PeelAwayPlugin-Representation-${runner}
+    COMMAND "${driver}" --log "${out}/representation-${runner}.log"
+      --pass "TestPeelVolumeRepresentation: passed" --timeout 300
+      --retry-on "bad X server connection" --ignore-status --
+      ${command} "${tests}/TestPeelVolumeRepresentation.py" "${plugin}"
+      "${out}/representation-${runner}" "${representation_baseline}")
+  set_tests_properties(PeelAwayPlugin-Representation-${runner} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${tests};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    TIMEOUT 660)
+endforeach ()
 
 # The GUI loads the plugin and shows the Peel's box widget for the active
 # Peel Deform (TestPeelAwayPluginGUI.py; screen captures in gui/). Its

@@ -1,11 +1,16 @@
-"""The Peel Volume representation in pvpython: ParaView's volume
+"""The Peel Volume representation in pvpython or pvbatch: ParaView's volume
 representation of image data drawn by vtkPeelVolumeMapper, with the peel on
 its properties (Peel, PeelEnabled, ...). It is offered for image data; with
 the peel closed (angle 0) it draws what it draws with the peel off, up to
 rounding; opened, it changes the image where the peel is, follows the
-view's camera, and matches the baseline image (needs an X display).
+view's camera, keeps a large flap in the frame when the camera is reset,
+and matches the baseline image (needs an X display). On several ranks
+(mpiexec -n 2 pvbatch) each rank holds a piece, which no flap can be drawn
+from: the representation says so once and draws the volume without the
+peel.
 
     pvpython TestPeelVolumeRepresentation.py <PeelAway.so> <output folder> <baseline PNG>
+    [mpiexec -n 2] pvbatch TestPeelVolumeRepresentation.py <the same>
 """
 
 import os
@@ -13,6 +18,8 @@ import sys
 
 import numpy
 import paraview.simple as pvs
+from paraview import servermanager
+from vtkmodules.vtkCommonCore import vtkFileOutputWindow, vtkOutputWindow
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -43,11 +50,44 @@ def difference(a, b):
     return float(delta.max()), float((delta.max(axis=-1) > 0).mean())
 
 
+def distributed(view, display, output, ranks):
+    """Several ranks: one warning, and the image without the peel."""
+    display.PeelEnabled = 0
+    plain, _ = shot(view, output, "ranks-plain")
+    display.PeelEnabled = 1
+    opened, _ = shot(view, output, "ranks-peel")
+    shot(view, output, "ranks-peel-again")
+    vtkOutputWindow.SetInstance(None)
+    with open(os.path.join(output, "messages.txt")) as f:
+        text = f.read()
+    said = text.count("draws the volume without the peel")
+    most, fraction = difference(plain, opened)
+    print(f"{ranks} ranks: said {said} time(s); the peel against the peel off: max {most:.0f}")
+    failures = 0
+    if said != 1:
+        print(f"FAILED: on {ranks} ranks the representation says once why it does not peel")
+        failures += 1
+    if most != 0:
+        print(f"FAILED: on {ranks} ranks the volume is drawn without the peel")
+        failures += 1
+    pvs.Delete(view)
+    return failures
+
+
 def main(plugin, output, baseline):
     os.makedirs(output, exist_ok=True)
     # The plugin's proxies are added to the namespace given (the module's).
     pvs.LoadPlugin(plugin, remote=False, ns=globals())
     failures = 0
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+    if ranks > 1:
+        # What this rank says, from its first render on.
+        log = os.path.join(output, "messages.txt")
+        if os.path.exists(log):
+            os.remove(log)
+        messages = vtkFileOutputWindow()
+        messages.SetFileName(log)
+        vtkOutputWindow.SetInstance(messages)
 
     def check(ok, what):
         nonlocal failures
@@ -77,6 +117,9 @@ def main(plugin, output, baseline):
     view.CameraPosition = [48.0, -30.0, 62.0]
     view.CameraFocalPoint = [19.5, 17.5, 22.0]
     view.CameraViewUp = [0.0, 0.0, 1.0]
+
+    if ranks > 1:
+        return failures + distributed(view, display, output, ranks)
 
     display.PeelEnabled = 0
     plain, _ = shot(view, output, "plain")
@@ -116,6 +159,23 @@ def main(plugin, output, baseline):
     turned_plain, _ = shot(view, output, "turned-plain")
     most, fraction = difference(turned, turned_plain)
     check(fraction > 0.02, "after the camera turns, the peel is still drawn")
+
+    # A large flap folded right over: the bounds the representation gives
+    # the view hold it, so that a camera reset keeps all of it in the frame.
+    display.PeelEnabled = 1
+    display.Peel.HalfExtents = [14.0, 12.0, 14.0]
+    display.Peel.Angle = 175.0
+    view.ResetCamera()
+    reset, path = shot(view, output, "reset")
+    background = numpy.array(view.Background) * 255.0
+    foreground = numpy.abs(reset - background).max(axis=-1) > 8
+    foreground = foreground.reshape(SIZE[1], SIZE[0])
+    border = numpy.concatenate([foreground[:2].ravel(), foreground[-2:].ravel(),
+                                foreground[:, :2].ravel(), foreground[:, -2:].ravel()])
+    print(f"camera reset with a large flap: {int(border.sum())} foreground pixels on the "
+          f"border, {int(foreground.sum())} in all")
+    check(foreground.sum() > 5000 and border.sum() == 0,
+          f"after a camera reset the flap is in the frame; the image is {path}")
     # The view's window is closed before Python exits: left to pvpython's
     # exit, it ends in an X error (GLXBadContext) and exit status 1.
     pvs.Delete(view)
@@ -123,6 +183,7 @@ def main(plugin, output, baseline):
 
 
 if __name__ == "__main__":
-    result = main(*sys.argv[1:4])
-    print("TestPeelVolumeRepresentation: " + ("passed" if result == 0 else "FAILED"))
-    sys.exit(1 if result else 0)
+    # No sys.exit: under pvbatch every rank must reach MPI's finalize. The
+    # caller looks for the verdict line.
+    print("TestPeelVolumeRepresentation: " +
+          ("passed" if main(*sys.argv[1:4]) == 0 else "FAILED"))
