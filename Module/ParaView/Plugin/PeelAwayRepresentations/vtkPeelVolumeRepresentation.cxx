@@ -9,6 +9,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
+#include "vtkRenderWindow.h"
 
 vtkStandardNewMacro(vtkPeelVolumeRepresentation);
 
@@ -16,8 +17,9 @@ vtkStandardNewMacro(vtkPeelVolumeRepresentation);
 vtkPeelVolumeRepresentation::vtkPeelVolumeRepresentation()
 {
   vtkNew<vtkPeelVolumeMapper> mapper;
-  // As ParaView's own volume mapper samples: half a voxel, finer when
-  // the interactor asks for a still frame.
+  // As ParaView's own volume mapper (vtkSmartVolumeMapper) samples: at the
+  // input's spacing, adapted to the frame rate in interactive renders only
+  // (ProcessViewRequest).
   mapper->LockSampleDistanceToInputSpacingOn();
   this->VolumeMapper = mapper;
 }
@@ -90,6 +92,16 @@ int vtkPeelVolumeRepresentation::RequestData(
 int vtkPeelVolumeRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // The render view asks for 5 frames per second in interactive renders
+    // and 0.002 in still ones; vtkSmartVolumeMapper adapts its sample
+    // distances from 1 frame per second on.
+    auto* view = vtkPVRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+    vtkRenderWindow* window = view ? view->GetRenderWindow() : nullptr;
+    this->GetPeelMapper()->SetAutoAdjustSampleDistances(
+      window && window->GetDesiredUpdateRate() >= 1.0);
+  }
   if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
   {
     return 0;

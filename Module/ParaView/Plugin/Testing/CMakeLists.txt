@@ -4,7 +4,7 @@
 #   PeelAwayPlugin-pvpython   the plugin in pvpython equals them
 #   PeelAwayPlugin-MPI        2 ranks of pvbatch equal them piece by piece and
 #                             render the baseline image
-#   PeelAwayPlugin-Representation-pvpython, -pvbatch, -MPI
+#   PeelAwayPlugin-Representation-pvpython, -pvbatch, -MPI, -pvserver
 #                             the Peel Volume representation draws the GPU
 #                             peel (the baseline image); on 2 ranks it says
 #                             why it does not
@@ -17,7 +17,7 @@ set(PEELAWAY_REFERENCE_PYTHON "/usr/bin/python3" CACHE FILEPATH
   "Python interpreter that has the VTK build's vtkmodules (Debian: /usr/bin/python3)")
 find_program(PEELAWAY_MPIEXEC NAMES mpiexec)
 find_program(PEELAWAY_XVFB_RUN NAMES xvfb-run)
-foreach (program IN ITEMS pvpython pvbatch paraview)
+foreach (program IN ITEMS pvpython pvbatch pvserver paraview)
   set(peelaway_${program} "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}/${program}")
   if (NOT EXISTS "${peelaway_${program}}")
     message(FATAL_ERROR "The plugin's tests need ${peelaway_${program}}.")
@@ -62,13 +62,17 @@ set_tests_properties(PeelAwayPlugin-MPI PROPERTIES
 
 # The Peel Volume representation (vtkPeelVolumeRepresentation), each run on
 # an Xvfb of its own (TestPeelVolumeRepresentation.py; images in
-# representation-*/): in pvpython and in pvbatch, angle 0 draws the plain
-# volume and an open peel the baseline image; on 2 ranks of pvbatch it says
-# once that it draws without the peel, and does.
+# representation-*/): in pvpython, in pvbatch and in pvpython connected to
+# a pvserver on loopback (the data and the peel on the server), angle 0
+# draws the plain volume and an open peel the baseline image; on 2 ranks of
+# pvbatch it says once that it draws without the peel, and does.
 set(representation_baseline "${tests}/Data/Baseline/TestPeelVolumeRepresentation.png")
-foreach (runner IN ITEMS pvpython pvbatch MPI)
+foreach (runner IN ITEMS pvpython pvbatch MPI pvserver)
   if (runner STREQUAL "MPI")
     set(command "${PEELAWAY_MPIEXEC}" --oversubscribe -n 2 "${peelaway_pvbatch}")
+  elseif (runner STREQUAL "pvserver")
+    set(command "${tests}/peelaway_client_server.sh" "${peelaway_pvserver}"
+      "${out}/pvserver.log" -- "${peelaway_pvpython}")
   else ()
     set(command "${peelaway_${runner}}")
   endif ()
@@ -78,6 +82,7 @@ foreach (runner IN ITEMS pvpython pvbatch MPI)
       --retry-on "bad X server connection" --ignore-status --
       ${command} "${tests}/TestPeelVolumeRepresentation.py" "${plugin}"
       "${out}/representation-${runner}" "${representation_baseline}")
+  # (the pvserver runner appends the server's address)
   set_tests_properties(PeelAwayPlugin-Representation-${runner} PROPERTIES
     ENVIRONMENT "PYTHONPATH=${tests};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     TIMEOUT 660)

@@ -11,6 +11,7 @@ peel.
 
     pvpython TestPeelVolumeRepresentation.py <PeelAway.so> <output folder> <baseline PNG>
     [mpiexec -n 2] pvbatch TestPeelVolumeRepresentation.py <the same>
+    pvpython TestPeelVolumeRepresentation.py <the same> <host:port of a pvserver>
 """
 
 import os
@@ -74,8 +75,14 @@ def distributed(view, display, output, ranks):
     return failures
 
 
-def main(plugin, output, baseline):
+def main(plugin, output, baseline, server=None):
     os.makedirs(output, exist_ok=True)
+    if server:
+        # A client of a pvserver (host:port): the plugin on both sides; the
+        # data and the GPU peel are the server's, the image comes back.
+        host, port = server.rsplit(":", 1)
+        pvs.Connect(host, int(port))
+        pvs.LoadPlugin(plugin, remote=True, ns=globals())
     # The plugin's proxies are added to the namespace given (the module's).
     pvs.LoadPlugin(plugin, remote=False, ns=globals())
     failures = 0
@@ -186,4 +193,4 @@ if __name__ == "__main__":
     # No sys.exit: under pvbatch every rank must reach MPI's finalize. The
     # caller looks for the verdict line.
     print("TestPeelVolumeRepresentation: " +
-          ("passed" if main(*sys.argv[1:4]) == 0 else "FAILED"))
+          ("passed" if main(*sys.argv[1:5]) == 0 else "FAILED"))
