@@ -63,6 +63,26 @@
           the thesis does.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TemplateType" command="SetTemplateType"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Rigid" />
+          <Entry value="1" text="Curl" />
+        </EnumerationDomain>
+        <Documentation short_help="Rigid: the flap turns as a plate; Curl: it bends from the hinge like skin.">
+          How the flap moves: as a rigid plate about the hinge, or curling
+          progressively from the hinge like skin (by Curl Fraction of the
+          angle).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CurlFraction" command="SetCurlFraction"
+        number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.05" max="1" />
+        <Documentation short_help="The part of the angle a curling flap bends by.">
+          For a curling flap, the part of the angle it bends by, from 0.05
+          to 1.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="OrientationMode" command="SetOrientationMode"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

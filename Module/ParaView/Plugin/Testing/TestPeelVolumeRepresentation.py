@@ -157,6 +157,39 @@ def main(plugin, output, baseline, server=None):
             check(rmse <= 0.5 and differing <= 0.01,
                   f"the open peel matches the baseline; the image is {path}")
 
+    # A curling flap (the Peel's Template Type) draws another flap.
+    display.Peel.TemplateType = "Curl"
+    curled, _ = shot(view, output, "curl")
+    most, fraction = difference(curled, opened)
+    print(f"curl against the rigid flap: {100 * fraction:.1f}% of the pixels differ")
+    check(fraction > 0.02, "a curling flap changes the image")
+    display.Peel.TemplateType = "Rigid"
+
+    # The Angle animated as ParaView's animation view animates it: a
+    # key-frame track on the Peel's property, from closed to open.
+    track = pvs.GetAnimationTrack("Angle", proxy=display.Peel)
+    start, end = pvs.CompositeKeyFrame(), pvs.CompositeKeyFrame()
+    start.KeyTime, start.KeyValues = 0.0, [0.0]
+    end.KeyTime, end.KeyValues = 1.0, [180.0]
+    track.KeyFrames = [start, end]
+    animation = pvs.GetAnimationScene()
+    animation.ViewModules = [view]
+    animation.StartTime, animation.EndTime = 0.0, 1.0
+    frames = []
+    for time in (0.0, 0.25, 0.5, 0.75, 1.0):
+        animation.AnimationTime = time
+        angle = display.Peel.Angle
+        frames.append(angle)
+        image, _ = shot(view, output, f"animated-{int(time * 100):03d}")
+        if time == 0.0:
+            most, fraction = difference(image, plain)
+            check(most <= 1 and fraction < 0.001, "the animation's first frame is closed")
+    print("animated angles: " + ", ".join(f"{a:.0f}" for a in frames))
+    check([round(a) for a in frames] == [0, 45, 90, 135, 180],
+          "the animation track sets the Peel's Angle")
+    track.KeyFrames = []
+    display.Peel.Angle = scene.PEEL["Angle"]
+
     # The flap turns with the camera: from another side the open peel is
     # drawn differently from the first view's peel seen from there.
     camera = view.GetActiveCamera()
