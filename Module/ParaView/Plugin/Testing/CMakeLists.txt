@@ -9,6 +9,8 @@
 #                             peel (the baseline image); on 2 ranks it says
 #                             why it does not
 #   PeelAwayPlugin-GUI        the paraview GUI shows the Peel's box widget
+#   PeelAwayPlugin-RepresentationGUI  the GUI draws the Peel Volume
+#                             representation and its Peel's box widget
 # The reference needs the VTK build's peelaway package: PEELAWAY_PYTHONPATH.
 get_filename_component(peelaway_root "${CMAKE_CURRENT_SOURCE_DIR}/../../../.." ABSOLUTE)
 set(PEELAWAY_PYTHONPATH "${peelaway_root}/build/lib/python3/dist-packages" CACHE PATH
@@ -98,5 +100,18 @@ add_test(NAME PeelAwayPlugin-GUI
     --script=${tests}/TestPeelAwayPluginGUI.py --test-script=${tests}/TestPeelAwayPluginGUI.xml
     --exit)
 set_tests_properties(PeelAwayPlugin-GUI PROPERTIES
-  ENVIRONMENT "PEELAWAY_PLUGIN=${plugin};PEELAWAY_GUI_OUTPUT=${out}/gui;XDG_CONFIG_HOME=${out}/gui/config"
+  ENVIRONMENT "PYTHONPATH=${tests};PEELAWAY_PLUGIN=${plugin};PEELAWAY_GUI_OUTPUT=${out}/gui;XDG_CONFIG_HOME=${out}/gui/config"
+  TIMEOUT 300)
+
+# The GUI draws the Peel Volume representation and shows its Peel's box
+# widget (TestPeelVolumeRepresentationGUI.py; screen captures in
+# gui-representation/).
+add_test(NAME PeelAwayPlugin-RepresentationGUI
+  COMMAND "${driver}" --log "${out}/gui-representation.log"
+    --pass "TestPeelVolumeRepresentationGUI: passed" --clean "${out}/gui-representation" --
+    timeout -k 10 120 "${peelaway_paraview}" --dr --data-directory=${tests}
+    --script=${tests}/TestPeelVolumeRepresentationGUI.py
+    --test-script=${tests}/TestPeelVolumeRepresentationGUI.xml --exit)
+set_tests_properties(PeelAwayPlugin-RepresentationGUI PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${tests};PEELAWAY_PLUGIN=${plugin};PEELAWAY_GUI_OUTPUT=${out}/gui-representation;XDG_CONFIG_HOME=${out}/gui-representation/config"
   TIMEOUT 300)

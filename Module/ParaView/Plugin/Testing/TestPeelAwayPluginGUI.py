@@ -40,8 +40,6 @@ Output goes to the terminal (sys.__stdout__), not to the Python shell.
 """
 
 import os
-import struct
-import subprocess
 import sys
 import traceback
 import types
@@ -50,12 +48,14 @@ import numpy
 
 import paraview.simple as pvs
 
+from peelaway_gui_helpers import (WIDGET_FUNCTIONS, box_widgets, capture, close, values,
+                                  view_on_screen)
+
 MIN_WIDGET_PIXELS = 150   # light pixels the box adds to the view (about 1900 seen)
 INSIDE_FRACTION = 0.9     # of the new light pixels, inside the box's projection
 MARGIN = 12               # pixels around the projection (the handles' spheres)
 BOX = {"BoxPosition": [8.0, 6.0, 14.0], "BoxRotation": [0.0, 10.0, 30.0],
        "BoxScale": [24.0, 20.0, 22.0]}
-WIDGET_FUNCTIONS = {"BoxPosition": "Position", "BoxRotation": "Rotation", "BoxScale": "Scale"}
 
 out = sys.__stdout__
 
@@ -68,22 +68,6 @@ def say(text):
 def fail(state, text):
     state.failures.append(text)
     say(f"FAILED: {text}")
-
-
-def values(proxy, name):
-    prop = proxy.GetProperty(name)
-    return [prop.GetElement(i) for i in range(prop.GetNumberOfElements())] if prop else None
-
-
-def close(a, b, tol=1e-6):
-    return a is not None and b is not None and len(a) == len(b) and \
-        all(abs(x - y) <= tol * max(1.0, abs(y)) for x, y in zip(a, b))
-
-
-def box_widgets(view):
-    hidden = view.SMProxy.GetProperty("HiddenRepresentations")
-    return [hidden.GetProxy(i) for i in range(hidden.GetNumberOfProxies())
-            if hidden.GetProxy(i).GetXMLName() == "BoxWidgetRepresentation"]
 
 
 def find_widget(state):
@@ -121,53 +105,6 @@ def check_widget(state, visible):
     if shown != visible or vtk_shown != visible:
         fail(state, f"the box widget is {'not ' if visible else ''}shown, expected "
                     f"{'shown' if visible else 'hidden'}")
-
-
-def capture(state, name):
-    """The whole X screen (xwd -root) as an RGB array, saved as screen_<name>.png."""
-    path = os.path.join(state.output, f"screen_{name}.xwd")
-    subprocess.run(["xwd", "-root", "-silent", "-out", path], check=True, timeout=30)
-    with open(path, "rb") as f:
-        data = f.read()
-    os.remove(path)
-    header = struct.unpack(">25I", data[:100])
-    size, width, height, byte_order = header[0], header[4], header[5], header[7]
-    bits, line, colours = header[11], header[12], header[19]
-    if bits not in (24, 32):
-        raise RuntimeError(f"xwd: {bits} bits per pixel")
-    step = bits // 8
-    pixels = numpy.frombuffer(data, numpy.uint8, count=line * height,
-                              offset=size + 12 * colours).reshape(height, line)
-    pixels = pixels[:, :width * step].reshape(height, width, step)
-    rgb = pixels[:, :, 2::-1] if byte_order == 0 else pixels[:, :, step - 3:]
-    rgb = numpy.ascontiguousarray(rgb)
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    image = vtkImageData()
-    image.SetDimensions(width, height, 1)
-    image.GetPointData().SetScalars(numpy_to_vtk(rgb[::-1].reshape(-1, 3).copy()))
-    writer = vtkPNGWriter()
-    writer.SetFileName(os.path.join(state.output, f"screen_{name}.png"))
-    writer.SetInputData(image)
-    writer.Write()
-    state.screens[name] = rgb
-    return rgb
-
-
-def view_on_screen(state, rgb):
-    """The render view's pixels on the screen: where its background colour is."""
-    background = numpy.array([round(255 * c) for c in state.view.Background])
-    mask = (numpy.abs(rgb.astype(int) - background) <= 2).all(axis=2)
-    rows, cols = numpy.nonzero(mask)
-    width, height = state.view.ViewSize
-    if rows.size == 0:
-        return None
-    found = (cols.max() - cols.min() + 1, rows.max() - rows.min() + 1)
-    if abs(found[0] - width) > 2 or abs(found[1] - height) > 2:
-        say(f"view background spans {found} pixels on the screen, the view is {width} x {height}")
-        return None
-    return rows.min(), cols.min(), height, width
 
 
 def projection(state):

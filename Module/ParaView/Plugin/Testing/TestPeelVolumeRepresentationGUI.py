@@ -1,0 +1,135 @@
+"""The Peel Volume representation in ParaView's Qt GUI: the GUI offers it
+for image data, draws the GPU peel in its render view, and shows the box
+widget of the representation's Peel (Fixed orientation) as it does for the
+Peel Deform filter's.
+
+Run inside the `paraview` executable, under an X server (xvfb-run), with
+TestPeelVolumeRepresentationGUI.xml replaying the steps (see
+TestPeelAwayPluginGUI.py for how):
+
+  0. load the plugin; Peel Phantom shown as Peel Volume, its Peel in Fixed
+     (box) orientation on a box, the phantom the active source.
+  1. "peel": the screen is captured (xwd -root); the box widget linked to
+     the representation's Peel is in the view, shown. Peel Enabled off.
+  2. "plain": captured again. The render view on the screen (found by its
+     background colour) differs from step 1 where the peel is: at least
+     MIN_PEEL_PIXELS pixels change. Prints
+     "TestPeelVolumeRepresentationGUI: passed" or "... FAILED" last; on
+     failure paraview exits with status 1.
+
+The screen captures are written to PEELAWAY_GUI_OUTPUT as screen_<step>.png.
+"""
+
+import os
+import sys
+import traceback
+import types
+
+import numpy
+
+import paraview.simple as pvs
+
+import peelaway_gui_helpers as gui
+
+MIN_PEEL_PIXELS = 5000    # of the render view (about 14,000 seen)
+BOX = {"BoxPosition": [8.0, 6.0, 14.0], "BoxRotation": [0.0, 10.0, 30.0],
+       "BoxScale": [24.0, 20.0, 22.0]}
+
+out = sys.__stdout__
+
+
+def say(text):
+    out.write(f"TestPeelVolumeRepresentationGUI: {text}\n")
+    out.flush()
+
+
+def fail(state, text):
+    state.failures.append(text)
+    say(f"FAILED: {text}")
+
+
+def step_setup(state):
+    pvs.LoadPlugin(os.environ["PEELAWAY_PLUGIN"], remote=False, ns=vars(pvs))
+    phantom = pvs.PeelPhantom(Dimensions=[40, 36, 32])
+    view = pvs.GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [300, 300]
+    view.OrientationAxesVisibility = 0
+    display = pvs.Show(phantom, view)
+    if "Peel Volume" not in display.Representation.Available:
+        fail(state, "the GUI does not offer Peel Volume for image data")
+    display.Representation = "Peel Volume"
+    pvs.ColorBy(display, ("POINTS", "Density"))
+    pvs.GetOpacityTransferFunction("Density").Points = [0, 0, 0.5, 0, 60, 0, 0.5, 0,
+                                                         250, 0.8, 0.5, 0]
+    display.Shade = 1
+    display.Peel.OrientationMode = "Fixed (box)"
+    for name, value in BOX.items():
+        setattr(display.Peel, name, value)
+    display.Peel.Angle = 120.0
+    pvs.SetActiveSource(phantom)
+    pvs.Render(view)
+    view.CameraPosition = [48.0, -30.0, 62.0]
+    view.CameraFocalPoint = [19.5, 17.5, 22.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    pvs.Render(view)
+    state.view, state.display = view, display
+    say("plugin loaded; Peel Phantom shown as Peel Volume (Fixed box)")
+
+
+def step_peel(state):
+    rgb = gui.capture(state, "peel")
+    state.view_rect = gui.view_on_screen(state, rgb)
+    if state.view_rect is None:
+        fail(state, "the render view is not found on the screen")
+    peel = state.display.Peel
+    widgets = [w for w in gui.box_widgets(state.view)
+               if all(gui.close(gui.values(w, f), list(getattr(peel, p)))
+                      for p, f in gui.WIDGET_FUNCTIONS.items())]
+    shown = [w for w in widgets if gui.values(w, "Visibility") == [1]]
+    say(f"box widgets of the representation's Peel: {len(widgets)}, shown {len(shown)}")
+    if not shown:
+        fail(state, "no box widget is shown for the representation's Peel")
+    state.display.PeelEnabled = 0
+    pvs.Render(state.view)
+
+
+def step_plain(state):
+    plain = gui.capture(state, "plain")
+    if state.view_rect is None:
+        return
+    top, left, height, width = state.view_rect
+    a = state.screens["peel"][top:top + height, left:left + width].astype(int)
+    b = plain[top:top + height, left:left + width].astype(int)
+    changed = int((numpy.abs(a - b).max(axis=2) > 8).sum())
+    say(f"pixels of the render view that the peel changes: {changed}")
+    if changed < MIN_PEEL_PIXELS:
+        fail(state, f"the peel changes {changed} pixels of the view (at least {MIN_PEEL_PIXELS})")
+
+
+STEPS = [step_setup, step_peel, step_plain]
+
+
+def main():
+    state = sys.modules.get("_peelaway_representation_gui_test")
+    if state is None:
+        state = types.ModuleType("_peelaway_representation_gui_test")
+        state.step, state.failures, state.screens = 0, [], {}
+        state.view = state.display = state.view_rect = None
+        state.output = os.environ.get("PEELAWAY_GUI_OUTPUT", ".")
+        os.makedirs(state.output, exist_ok=True)
+        sys.modules["_peelaway_representation_gui_test"] = state
+    step = STEPS[state.step]
+    state.step += 1
+    say(f"step {state.step - 1}: {step.__name__[5:]}")
+    if not state.failures or step is STEPS[-1]:
+        try:
+            step(state)
+        except Exception:
+            fail(state, f"{step.__name__}: {traceback.format_exc()}")
+    if step is STEPS[-1]:
+        say("FAILED" if state.failures else "passed")
+        if state.failures:
+            os._exit(1)
+
+
+main()

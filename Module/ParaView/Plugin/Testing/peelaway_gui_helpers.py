@@ -1,0 +1,77 @@
+"""Helpers that PeelAway's GUI tests share (TestPeelAwayPluginGUI.py,
+TestPeelVolumeRepresentationGUI.py): proxy property values, the render
+view's box widgets, and screen captures (xwd -root) with the render view
+found on them. A state object carries the output folder (output), the
+captures by name (screens) and the view (view)."""
+
+import os
+import struct
+import subprocess
+
+import numpy
+
+# The box widget's properties for the Peel's box.
+WIDGET_FUNCTIONS = {"BoxPosition": "Position", "BoxRotation": "Rotation", "BoxScale": "Scale"}
+
+
+def values(proxy, name):
+    prop = proxy.GetProperty(name)
+    return [prop.GetElement(i) for i in range(prop.GetNumberOfElements())] if prop else None
+
+
+def close(a, b, tol=1e-6):
+    return a is not None and b is not None and len(a) == len(b) and \
+        all(abs(x - y) <= tol * max(1.0, abs(y)) for x, y in zip(a, b))
+
+
+def box_widgets(view):
+    hidden = view.SMProxy.GetProperty("HiddenRepresentations")
+    return [hidden.GetProxy(i) for i in range(hidden.GetNumberOfProxies())
+            if hidden.GetProxy(i).GetXMLName() == "BoxWidgetRepresentation"]
+
+
+def capture(state, name):
+    """The whole X screen (xwd -root) as an RGB array, saved as screen_<name>.png."""
+    path = os.path.join(state.output, f"screen_{name}.xwd")
+    subprocess.run(["xwd", "-root", "-silent", "-out", path], check=True, timeout=30)
+    with open(path, "rb") as f:
+        data = f.read()
+    os.remove(path)
+    header = struct.unpack(">25I", data[:100])
+    size, width, height, byte_order = header[0], header[4], header[5], header[7]
+    bits, line, colours = header[11], header[12], header[19]
+    if bits not in (24, 32):
+        raise RuntimeError(f"xwd: {bits} bits per pixel")
+    step = bits // 8
+    pixels = numpy.frombuffer(data, numpy.uint8, count=line * height,
+                              offset=size + 12 * colours).reshape(height, line)
+    pixels = pixels[:, :width * step].reshape(height, width, step)
+    rgb = pixels[:, :, 2::-1] if byte_order == 0 else pixels[:, :, step - 3:]
+    rgb = numpy.ascontiguousarray(rgb)
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    image = vtkImageData()
+    image.SetDimensions(width, height, 1)
+    image.GetPointData().SetScalars(numpy_to_vtk(rgb[::-1].reshape(-1, 3).copy()))
+    writer = vtkPNGWriter()
+    writer.SetFileName(os.path.join(state.output, f"screen_{name}.png"))
+    writer.SetInputData(image)
+    writer.Write()
+    state.screens[name] = rgb
+    return rgb
+
+
+def view_on_screen(state, rgb):
+    """The render view's pixels on the screen: where its background colour is."""
+    background = numpy.array([round(255 * c) for c in state.view.Background])
+    mask = (numpy.abs(rgb.astype(int) - background) <= 2).all(axis=2)
+    rows, cols = numpy.nonzero(mask)
+    width, height = state.view.ViewSize
+    if rows.size == 0:
+        return None
+    found = (cols.max() - cols.min() + 1, rows.max() - rows.min() + 1)
+    if abs(found[0] - width) > 2 or abs(found[1] - height) > 2:
+        say(f"view background spans {found} pixels on the screen, the view is {width} x {height}")
+        return None
+    return rows.min(), cols.min(), height, width
