@@ -52,7 +52,6 @@ def step_setup(state):
     pvs.LoadPlugin(os.environ["PEELAWAY_PLUGIN"], remote=False, ns=vars(pvs))
     phantom = pvs.PeelPhantom(Dimensions=[40, 36, 32])
     view = pvs.GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [300, 300]
     view.OrientationAxesVisibility = 0
     display = pvs.Show(phantom, view)
     if "Peel Volume" not in display.Representation.Available:
