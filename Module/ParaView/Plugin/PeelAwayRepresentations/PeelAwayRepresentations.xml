@@ -20,6 +20,16 @@
           render view's camera on every render).
         </Documentation>
       </ProxyProperty>
+      <ProxyProperty name="MorePeels" command="AddMorePeel" clean_command="RemoveAllMorePeels"
+        label="More Peels">
+        <ProxyGroupDomain name="groups">
+          <Group name="peelaway_peels" />
+        </ProxyGroupDomain>
+        <Documentation short_help="Further peels, each applied to what the ones before it show.">
+          Peels after the first, in order: each peels what the peels before
+          it leave (at most eight peels in all).
+        </Documentation>
+      </ProxyProperty>
       <IntVectorProperty name="PeelEnabled" command="SetPeelEnabled" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool" />
@@ -62,6 +72,7 @@
         <ExposedProperties>
           <PropertyGroup label="Peel">
             <Property name="Peel" />
+            <Property name="MorePeels" />
             <Property name="PeelEnabled" />
             <Property name="PeelSamplingMode" />
             <Property name="PeelSmoothRegions" />

@@ -36,17 +36,52 @@ vtkPeelVolumeMapper* vtkPeelVolumeRepresentation::GetPeelMapper()
 //------------------------------------------------------------------------------
 void vtkPeelVolumeRepresentation::SetPeel(vtkPeel* peel)
 {
-  if (peel != this->GetPeel())
+  if (peel != this->FirstPeel)
   {
-    this->GetPeelMapper()->SetPeel(peel);
-    this->MarkModified();
+    this->FirstPeel = peel;
+    this->UpdatePeels();
   }
 }
 
 //------------------------------------------------------------------------------
 vtkPeel* vtkPeelVolumeRepresentation::GetPeel()
 {
-  return this->GetPeelMapper()->GetPeel();
+  return this->FirstPeel;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::AddMorePeel(vtkPeel* peel)
+{
+  this->MorePeels.emplace_back(peel);
+  this->UpdatePeels();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::RemoveAllMorePeels()
+{
+  if (!this->MorePeels.empty())
+  {
+    this->MorePeels.clear();
+    this->UpdatePeels();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::UpdatePeels()
+{
+  // The stack says what it refuses (a null peel, one given twice, one past
+  // its limit).
+  vtkPeelStack* stack = this->GetPeelMapper()->GetPeels();
+  stack->RemoveAllPeels();
+  if (this->FirstPeel)
+  {
+    stack->AddPeel(this->FirstPeel);
+  }
+  for (const auto& peel : this->MorePeels)
+  {
+    stack->AddPeel(peel);
+  }
+  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
@@ -76,7 +111,8 @@ int vtkPeelVolumeRepresentation::RequestData(
   // which no rank holds whole.
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   this->Distributed = controller && controller->GetNumberOfProcesses() > 1;
-  if (this->Distributed && this->GetPeel() && !this->DistributedSaid)
+  if (this->Distributed && this->GetPeelMapper()->GetPeels()->GetNumberOfPeels() > 0 &&
+    !this->DistributedSaid)
   {
     vtkWarningMacro("Peel Volume draws the peel only when one rank holds the whole volume; with "
       << controller->GetNumberOfProcesses()
@@ -106,13 +142,13 @@ int vtkPeelVolumeRepresentation::ProcessViewRequest(
   {
     return 0;
   }
-  vtkPeel* peel = this->GetPeel();
+  vtkPeelStack* peels = this->GetPeelMapper()->GetPeels();
   // Only where the data is (a client holds none and has no bounds).
-  if (request_type == vtkPVView::REQUEST_UPDATE() && peel && !this->Distributed &&
-    vtkMath::AreBoundsInitialized(this->DataBounds))
+  if (request_type == vtkPVView::REQUEST_UPDATE() && peels->GetNumberOfPeels() > 0 &&
+    !this->Distributed && vtkMath::AreBoundsInitialized(this->DataBounds))
   {
     double bounds[6];
-    peel->GetViewIndependentPeeledBounds(this->DataBounds, bounds);
+    peels->GetViewIndependentPeeledBounds(this->DataBounds, bounds);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds);
   }
   return 1;
@@ -124,5 +160,6 @@ void vtkPeelVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PeelEnabled: " << this->PeelEnabled << "\n";
   os << indent << "Distributed: " << this->Distributed << "\n";
-  os << indent << "Peel: " << this->GetPeel() << "\n";
+  os << indent << "Peel: " << this->FirstPeel << "\n";
+  os << indent << "MorePeels: " << this->MorePeels.size() << "\n";
 }

@@ -7,7 +7,9 @@
  * peel, oriented for the render view's camera on every render, on the
  * volume's own colour and opacity functions. It is the "Peel Volume"
  * representation of image data in ParaView. The peel (vtkPeel: placement,
- * size, depth, angle, orientation mode) is set with SetPeel; the mapper's
+ * size, depth, angle, orientation mode) is set with SetPeel, further peels,
+ * each applied to what the ones before it show (vtkPeelStack), with
+ * AddMorePeel; the mapper's
  * own settings (whether the peel is drawn, the sampling mode, smooth
  * regions) are forwarded. The bounds the representation reports to the
  * view hold the flap from every view (vtkPeel::GetViewIndependentPeeledBounds),
@@ -27,6 +29,9 @@
 
 #include "PeelAwayRepresentationsModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <vector> // For std::vector
 
 class vtkPeel;
 class vtkPeelVolumeMapper;
@@ -45,6 +50,14 @@ public:
    */
   void SetPeel(vtkPeel* peel);
   vtkPeel* GetPeel();
+  ///@}
+
+  ///@{
+  /**
+   * Peels after the first, in order (at most vtkPeelStack's limit in all).
+   */
+  void AddMorePeel(vtkPeel* peel);
+  void RemoveAllMorePeels();
   ///@}
 
   ///@{
@@ -72,6 +85,11 @@ private:
   vtkPeelVolumeRepresentation(const vtkPeelVolumeRepresentation&) = delete;
   void operator=(const vtkPeelVolumeRepresentation&) = delete;
 
+  /// Puts the peels in the mapper's stack: the first, then the others.
+  void UpdatePeels();
+
+  vtkSmartPointer<vtkPeel> FirstPeel;
+  std::vector<vtkSmartPointer<vtkPeel>> MorePeels;
   bool PeelEnabled = true;
   bool Distributed = false;
   bool DistributedSaid = false;

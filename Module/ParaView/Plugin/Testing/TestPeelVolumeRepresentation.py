@@ -157,6 +157,25 @@ def main(plugin, output, baseline, server=None):
             check(rmse <= 0.5 and differing <= 0.01,
                   f"the open peel matches the baseline; the image is {path}")
 
+    # A second peel (More Peels), on the other side of the top: it opens
+    # the surface there too; without it the image is the one peel's again.
+    second = servermanager._getPyProxy(servermanager.CreateProxy("peelaway_peels", "Peel"))
+    for name, value in scene.PEEL.items():
+        setattr(second, name, value)
+    second.SurfacePoint = [10.0, 20.0, 27.0]
+    second.Normal = [-0.5, 0.0, 1.0]
+    second.HalfExtents = [6.0, 6.0, 8.0]
+    second.Depth = 5.0
+    display.MorePeels = [second]
+    two, _ = shot(view, output, "two-peels")
+    most, fraction = difference(two, opened)
+    print(f"two peels against one: {100 * fraction:.1f}% of the pixels differ")
+    check(fraction > 0.02, "a second peel changes the image")
+    display.MorePeels = []
+    one, _ = shot(view, output, "one-peel-again")
+    most, fraction = difference(one, opened)
+    check(most == 0, "without the second peel: the one peel's image again")
+
     # A curling flap (the Peel's Template Type) draws another flap.
     display.Peel.TemplateType = "Curl"
     curled, _ = shot(view, output, "curl")
