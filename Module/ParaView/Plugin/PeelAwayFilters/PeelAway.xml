@@ -1,8 +1,11 @@
 <ServerManagerConfiguration>
   <!-- One peel (vtkPeel): placement, size, angle, template. The Peel
-       Deform filter holds one; its properties show in the filter's panel. -->
+       Deform filter and the Peel Volume representation hold them; their
+       properties show in their panels. It lives on the client and both
+       servers, as the representation does, so that a peel made on its own
+       (More Peels) can be given to it in client-server mode. -->
   <ProxyGroup name="peelaway_peels">
-    <Proxy name="Peel" class="vtkPeel" label="Peel">
+    <Proxy name="Peel" class="vtkPeel" label="Peel" processes="client|dataserver|renderserver">
       <Documentation short_help="One view-dependent peel-away."
         long_help="The peel cut and folded away from the volume: a box of half extents HalfExtents whose cut plane lies Depth below SurfacePoint (along Normal), with its flap lifted by Angle degrees about the hinge. In View Dependent orientation the flap bends away from the viewer (the filter's View Vector).">
         A peel is placed on the volume's surface like a flap of skin: the cut
