@@ -41,15 +41,13 @@ Output goes to the terminal (sys.__stdout__), not to the Python shell.
 
 import os
 import sys
-import traceback
-import types
 
 import numpy
 
 import paraview.simple as pvs
 
-from peelaway_gui_helpers import (WIDGET_FUNCTIONS, box_widgets, capture, close, values,
-                                  view_on_screen)
+from peelaway_plugin_helpers import (WIDGET_FUNCTIONS, box_widgets, capture, close,
+                                     run_steps, values, view_on_screen)
 
 MIN_WIDGET_PIXELS = 150   # light pixels the box adds to the view (about 1900 seen)
 INSIDE_FRACTION = 0.9     # of the new light pixels, inside the box's projection
@@ -270,28 +268,4 @@ def step_deleted(state):
 STEPS = [step_setup, step_shown, step_hidden, step_reshown, step_deleted]
 
 
-def main():
-    state = sys.modules.get("_peelaway_gui_test")
-    if state is None:
-        state = types.ModuleType("_peelaway_gui_test")
-        state.step, state.failures, state.screens = 0, [], {}
-        state.deform = state.view = state.widget = state.view_rect = None
-        state.output = os.environ.get("PEELAWAY_GUI_OUTPUT", ".")
-        os.makedirs(state.output, exist_ok=True)
-        sys.modules["_peelaway_gui_test"] = state
-    step = STEPS[state.step]
-    state.step += 1
-    say(f"step {state.step - 1}: {step.__name__[5:]}")
-    if not state.failures or step is STEPS[-1]:
-        try:
-            step(state)
-        except Exception:
-            fail(state, f"{step.__name__}: {traceback.format_exc()}")
-    if step is STEPS[-1]:
-        say("FAILED" if state.failures else "passed")
-        if state.failures:
-            # paraview's exit status (--exit gives 0): a failure exits with 1.
-            os._exit(1)
-
-
-main()
+run_steps("_peelaway_gui_test", STEPS, say, ("deform", "view", "widget", "view_rect"))

@@ -21,10 +21,10 @@ import numpy
 from paraview import servermanager
 import paraview.simple as pvs
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPImageDataReader
 
 import peelaway_plugin_scene as scene
+from peelaway_plugin_helpers import png
 
 
 def main(plugin, folder, output, baseline):
@@ -112,15 +112,6 @@ def render(deform, baseline, output):
         print(f"FAILED: the rendering differs from the baseline; the image is {image}")
         return 1
     return 0
-
-
-def png(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    n = data.GetPointData().GetScalars().GetNumberOfComponents()
-    return vtk_to_numpy(data.GetPointData().GetScalars()).reshape(-1, n)[:, :3]
 
 
 if __name__ == "__main__":

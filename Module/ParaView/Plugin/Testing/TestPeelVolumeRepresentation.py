@@ -21,28 +21,17 @@ import numpy
 import paraview.simple as pvs
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkFileOutputWindow, vtkOutputWindow
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
-
 import peelaway_plugin_scene as scene
+from peelaway_plugin_helpers import png
 
 SIZE = [300, 300]
-
-
-def png(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    n = data.GetPointData().GetScalars().GetNumberOfComponents()
-    return vtk_to_numpy(data.GetPointData().GetScalars()).reshape(-1, n)[:, :3].astype(float)
 
 
 def shot(view, output, name):
     path = os.path.join(output, name + ".png")
     pvs.Render(view)
     pvs.SaveScreenshot(path, view, ImageResolution=SIZE)
-    return png(path), path
+    return png(path).astype(float), path
 
 
 def difference(a, b):
@@ -145,7 +134,7 @@ def main(plugin, output, baseline, server=None):
     if not os.path.isfile(baseline):
         check(False, f"no baseline {baseline}; the image is {path}")
     else:
-        want = png(baseline)
+        want = png(baseline).astype(float)
         if want.shape != opened.shape:
             check(False, f"the image is {opened.shape}, the baseline {want.shape}")
         else:

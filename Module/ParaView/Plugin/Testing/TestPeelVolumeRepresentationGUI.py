@@ -22,14 +22,12 @@ The screen captures are written to PEELAWAY_GUI_OUTPUT as screen_<step>.png.
 
 import os
 import sys
-import traceback
-import types
 
 import numpy
 
 import paraview.simple as pvs
 
-import peelaway_gui_helpers as gui
+import peelaway_plugin_helpers as gui
 
 MIN_PEEL_PIXELS = 5000    # of the render view (about 14,000 seen)
 BOX = {"BoxPosition": [8.0, 6.0, 14.0], "BoxRotation": [0.0, 10.0, 30.0],
@@ -108,27 +106,5 @@ def step_plain(state):
 STEPS = [step_setup, step_peel, step_plain]
 
 
-def main():
-    state = sys.modules.get("_peelaway_representation_gui_test")
-    if state is None:
-        state = types.ModuleType("_peelaway_representation_gui_test")
-        state.step, state.failures, state.screens = 0, [], {}
-        state.view = state.display = state.view_rect = None
-        state.output = os.environ.get("PEELAWAY_GUI_OUTPUT", ".")
-        os.makedirs(state.output, exist_ok=True)
-        sys.modules["_peelaway_representation_gui_test"] = state
-    step = STEPS[state.step]
-    state.step += 1
-    say(f"step {state.step - 1}: {step.__name__[5:]}")
-    if not state.failures or step is STEPS[-1]:
-        try:
-            step(state)
-        except Exception:
-            fail(state, f"{step.__name__}: {traceback.format_exc()}")
-    if step is STEPS[-1]:
-        say("FAILED" if state.failures else "passed")
-        if state.failures:
-            os._exit(1)
-
-
-main()
+gui.run_steps("_peelaway_representation_gui_test", STEPS, say,
+              ("view", "display", "view_rect"))

@@ -1,12 +1,16 @@
-"""Helpers that PeelAway's GUI tests share (TestPeelAwayPluginGUI.py,
-TestPeelVolumeRepresentationGUI.py): proxy property values, the render
-view's box widgets, and screen captures (xwd -root) with the render view
-found on them. A state object carries the output folder (output), the
-captures by name (screens) and the view (view)."""
+"""Helpers that the plugin's tests share: PNG images as arrays; and for the
+GUI tests (TestPeelAwayPluginGUI.py, TestPeelVolumeRepresentationGUI.py)
+the step runner, proxy property values, the render view's box widgets, and
+screen captures (xwd -root) with the render view found on them. A GUI
+test's state carries the output folder (output), the captures by name
+(screens), the view (view) and the failures."""
 
 import os
 import struct
 import subprocess
+import sys
+import traceback
+import types
 
 import numpy
 
@@ -75,3 +79,46 @@ def view_on_screen(state, rgb):
         say(f"view background spans {found} pixels on the screen, the view is {width} x {height}")
         return None
     return rows.min(), cols.min(), height, width
+
+
+def png(path):
+    """A PNG file's RGB pixels, one row per pixel."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    n = data.GetPointData().GetScalars().GetNumberOfComponents()
+    return vtk_to_numpy(data.GetPointData().GetScalars()).reshape(-1, n)[:, :3]
+
+
+def run_steps(name, steps, say, fields):
+    """Runs the next of a GUI test's steps. paraview runs the test's script
+    once per step (at start-up, then from the Python shell as the test XML
+    replays it), so the state lives in a module of this name; fields are its
+    further attributes (None at first). After a failure only the last step
+    runs; the last says "passed" or "FAILED", and a failure ends paraview
+    with exit status 1 (--exit gives 0)."""
+    state = sys.modules.get(name)
+    if state is None:
+        state = types.ModuleType(name)
+        state.step, state.failures, state.screens = 0, [], {}
+        for field in fields:
+            setattr(state, field, None)
+        state.output = os.environ.get("PEELAWAY_GUI_OUTPUT", ".")
+        os.makedirs(state.output, exist_ok=True)
+        sys.modules[name] = state
+    step = steps[state.step]
+    state.step += 1
+    say(f"step {state.step - 1}: {step.__name__[5:]}")
+    if not state.failures or step is steps[-1]:
+        try:
+            step(state)
+        except Exception:
+            state.failures.append(f"{step.__name__}: {traceback.format_exc()}")
+            say(f"FAILED: {state.failures[-1]}")
+    if step is steps[-1]:
+        say("FAILED" if state.failures else "passed")
+        if state.failures:
+            os._exit(1)
