@@ -170,27 +170,12 @@ bool vtkPeelRepresentation::PlaceAtDisplayPosition(int x, int y)
   {
     return false;
   }
-  // World to data: points by the inverse prop matrix, normals by its
-  // transpose's inverse (the transpose of the prop matrix).
-  vtkNew<vtkMatrix4x4> toWorld, toData;
-  PropMatrix(this->Volume, toWorld);
-  vtkMatrix4x4::Invert(toWorld, toData);
-  const double* p = this->Picker->GetPickPosition();
-  const double* n = this->Picker->GetPickNormal();
-  const double world[4] = { p[0], p[1], p[2], 1.0 };
-  double data[4];
-  toData->MultiplyPoint(world, data);
-  double normal[3];
-  for (int r = 0; r < 3; ++r)
-  {
-    normal[r] = toWorld->GetElement(0, r) * n[0] + toWorld->GetElement(1, r) * n[1] +
-      toWorld->GetElement(2, r) * n[2];
-  }
-  if (!(vtkMath::Normalize(normal) > 0.0) || !std::isfinite(data[3]) || data[3] == 0.0)
+  double point[3], normal[3];
+  if (!this->Picker->GetPickInDataCoordinates(point, normal))
   {
     return false;
   }
-  this->Peel->SetSurfacePoint(data[0] / data[3], data[1] / data[3], data[2] / data[3]);
+  this->Peel->SetSurfacePoint(point);
   this->Peel->SetNormal(normal);
   this->Modified();
   return true;

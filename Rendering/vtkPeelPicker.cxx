@@ -4,7 +4,9 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
 #include "vtkPeelCameraOrientation.h"
@@ -321,6 +323,47 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     this->MapperNormal[axis] = normal[axis];
   }
   return hit.T;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelPicker::GetPickInDataCoordinates(double point[3], double normal[3])
+{
+  vtkProp3D* prop = this->GetProp3D();
+  if (!prop)
+  {
+    return false;
+  }
+  vtkMatrix4x4* toWorld = prop->GetMatrix();
+  vtkNew<vtkMatrix4x4> toData;
+  vtkMatrix4x4::Invert(toWorld, toData);
+  const double* p = this->GetPickPosition();
+  const double* n = this->GetPickNormal();
+  const double world[4] = { p[0], p[1], p[2], 1.0 };
+  double data[4];
+  toData->MultiplyPoint(world, data);
+  double direction[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    direction[r] = toWorld->GetElement(0, r) * n[0] + toWorld->GetElement(1, r) * n[1] +
+      toWorld->GetElement(2, r) * n[2];
+  }
+  if (!(vtkMath::Normalize(direction) > 0.0) ||
+    !std::isfinite(direction[0] + direction[1] + direction[2]) || !std::isfinite(data[3]) ||
+    data[3] == 0.0)
+  {
+    return false;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const double value = data[i] / data[3];
+    if (!std::isfinite(value))
+    {
+      return false;
+    }
+    point[i] = value;
+  }
+  std::copy(direction, direction + 3, normal);
+  return true;
 }
 
 //------------------------------------------------------------------------------

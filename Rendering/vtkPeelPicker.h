@@ -62,6 +62,16 @@ public:
    */
   vtkGetMacro(PeelPicked, bool);
 
+  /**
+   * The last pick's position and outward normal in the picked prop's data
+   * coordinates, as a peel's surface point and normal are given: the
+   * position by the inverse of the prop's matrix, the normal by the
+   * matrix's transpose, normalised. Returns false, leaving both unchanged,
+   * when nothing was picked or the matrix maps them to no finite point or
+   * direction.
+   */
+  bool GetPickInDataCoordinates(double point[3], double normal[3]);
+
 protected:
   vtkPeelPicker();
   ~vtkPeelPicker() override;

@@ -276,7 +276,8 @@ inline std::string Step(Draw& d, const Known& k)
   }
   if (kind < 80)
   {
-    return Line({ "pick", I(w), I(d.Int(-5, 105)), I(d.Int(-5, 105)) });
+    return Line({ "pick", I(w), I(d.Int(-5, 105)), I(d.Int(-5, 105)),
+      d.Chance(0.5) ? "display" : "segment" });
   }
   if (kind < 92)
   {

@@ -90,7 +90,39 @@ inline bool World::PickStep(const Tokens& t)
   WindowSlot* slot = this->Window(t.I(1));
   if (!slot)
     return false;
-  this->Picker->Pick(t.I(2), t.I(3), 0.0, slot->Renderer);
+  int hit = 0;
+  if (t.S(4) == "segment")
+  {
+    // The display position's near and far points, homogeneous, as a
+    // server-side pick gives them (Pick3DPoint reads four coordinates).
+    double ends[2][4];
+    for (int end = 0; end < 2; ++end)
+    {
+      slot->Renderer->SetDisplayPoint(t.I(2), t.I(3), end);
+      slot->Renderer->DisplayToWorld();
+      const double* w = slot->Renderer->GetWorldPoint();
+      for (int i = 0; i < 4; ++i)
+      {
+        ends[end][i] = i < 3 && w[3] != 0.0 ? w[i] / w[3] : 1.0;
+      }
+    }
+    hit = this->Picker->Pick3DPoint(ends[0], ends[1], slot->Renderer);
+  }
+  else
+  {
+    hit = this->Picker->Pick(t.I(2), t.I(3), 0.0, slot->Renderer);
+  }
+  // A hit in data coordinates is a finite point and a unit normal.
+  double point[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 1 };
+  if (hit && this->Picker->GetPickInDataCoordinates(point, normal))
+  {
+    const double length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    if (!std::isfinite(point[0] + point[1] + point[2]) || !(std::abs(length - 1.0) < 1e-9))
+    {
+      throw Failure{ "a pick in data coordinates is not a finite point and a unit normal" };
+    }
+  }
   return true;
 }
 

@@ -15,6 +15,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPeelFeaturePlacement.cxx
   TestPeelPickerBadInput.cxx
+  TestPeelPickerDataCoordinates.cxx
   TestPeelPickerSharedPeel.cxx
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
