@@ -195,14 +195,19 @@ plugin_packages=(
 )
 # What the unpacked paraview (the Qt GUI) needs beyond those: Qt 5 (Core,
 # Gui, Widgets, Network also come with libvtk9-dev; Help and OpenGL do not),
-# and x11-apps for xwd, its screen capture.
+# x11-apps for xwd, its screen capture, and xdotool for the mouse and key
+# input its test gives through the X server.
 plugin_gui_packages=(libqt5core5a libqt5gui5 libqt5widgets5 libqt5network5 libqt5help5
-  libqt5opengl5 x11-apps)
+  libqt5opengl5 x11-apps xdotool)
+# What the plugin's Qt part (its panel widget) is built with: Qt 5's
+# development files for the components ParaView's Qt modules use (OpenGL, Network,
+# Widgets, Svg, Help).
+plugin_qt_dev_packages=(qtbase5-dev libqt5opengl5-dev libqt5svg5-dev qttools5-dev)
 # Debian's paraview, paraview-dev and python3-paraview, unpacked (not
 # installed) into $BUILD_DIR-paraview/root, with the packages their
 # libraries need; paraview_root is set to that folder.
 unpack_paraview() {
-  packages=("${plugin_packages[@]}" "${plugin_gui_packages[@]}")
+  packages=("${plugin_packages[@]}" "${plugin_gui_packages[@]}" "${plugin_qt_dev_packages[@]}")
   install_packages
   local dir="$build_dir-paraview"
   mkdir -p "$dir"

@@ -12,11 +12,12 @@
 cmake_minimum_required(VERSION 3.12)
 project(PeelAwayParaView LANGUAGES C CXX)
 
-# Only the components a server-side plugin needs: ParaView's default list
-# includes its Qt client, which needs Qt's development files.
+# The server-side components, and the Qt client's (the panel widget that
+# places a peel on the rendered surface), which need Qt's development files
+# (Debian's qtbase5-dev, libqt5opengl5-dev, libqt5svg5-dev, qttools5-dev).
 find_package(ParaView REQUIRED COMPONENTS
   RemotingServerManager RemotingApplication RemotingViews VTKExtensionsCore ProcessXML
-  WrapClientServer)
+  WrapClientServer pqApplicationComponents)
 find_package(glm REQUIRED)
 include(GNUInstallDirs)
 set(BUILD_SHARED_LIBS ON)

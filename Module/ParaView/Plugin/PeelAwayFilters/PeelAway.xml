@@ -128,9 +128,12 @@
             property="OrientationMode" value="1" />
         </Hints>
       </PropertyGroup>
-      <!-- In the GUI: a handle in the render view moves the surface point. -->
-      <PropertyGroup label="Surface Point" panel_widget="InteractiveHandle">
-        <Property function="WorldPosition" name="SurfacePoint" />
+      <!-- In the GUI: the surface point and normal, and P over the render
+           view places the peel on the surface of the Peel Volume that
+           draws it (pqPeelSurfacePlacementWidget). -->
+      <PropertyGroup label="Surface Placement" panel_widget="PeelSurfacePlacement">
+        <Property function="SurfacePoint" name="SurfacePoint" />
+        <Property function="Normal" name="Normal" />
       </PropertyGroup>
     </Proxy>
   </ProxyGroup>

@@ -1,4 +1,48 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="misc">
+    <!-- The server side of a click that places a peel on the rendered
+         surface: the client sets the representation and the ray under the
+         cursor, invokes Update and reads the result back. Only on the
+         render server, where the representation's renderer and data are
+         (the client holds no data in client-server mode). -->
+    <Proxy name="PeelSurfacePickHelper" class="vtkPeelSurfacePickHelper"
+      processes="renderserver">
+      <Documentation short_help="Picks a Peel Volume's rendered surface on the server.">
+        Picks the first visible surface of a Peel Volume representation
+        along a world-space ray, through its peels as last drawn.
+      </Documentation>
+      <ProxyProperty name="Representation" command="SetRepresentation">
+        <Documentation>The Peel Volume representation picked.</Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty name="NearPoint" command="SetNearPoint" number_of_elements="3"
+        default_values="0 0 0">
+        <Documentation>The ray's near point, world coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FarPoint" command="SetFarPoint" number_of_elements="3"
+        default_values="0 0 1">
+        <Documentation>The ray's far point, world coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <Property name="Update" command="Update">
+        <Documentation>Picks along the ray.</Documentation>
+      </Property>
+      <IntVectorProperty name="SurfacePicked" command="GetSurfacePicked" information_only="1"
+        number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper />
+        <Documentation>1 where the last pick hit the surface.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SurfacePoint" command="GetSurfacePoint" information_only="1"
+        number_of_elements="3" default_values="0 0 0">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The picked surface point, the volume's data coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="GetNormal" information_only="1"
+        number_of_elements="3" default_values="0 0 1">
+        <SimpleDoubleInformationHelper />
+        <Documentation>The outward unit normal at the picked point.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
   <ProxyGroup name="representations">
     <!-- ParaView's image volume representation drawn by vtkPeelVolumeMapper:
          it has every property of the Volume representation, and the peel. -->

@@ -3,13 +3,16 @@
 #include "vtkInformation.h"
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPeel.h"
+#include "vtkPeelPicker.h"
 #include "vtkPeelStack.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 
 vtkStandardNewMacro(vtkPeelVolumeRepresentation);
 
@@ -152,6 +155,42 @@ int vtkPeelVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds);
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelVolumeRepresentation::PickSurface(
+  const double nearPoint[3], const double farPoint[3], double point[3], double normal[3])
+{
+  if (this->Distributed)
+  {
+    if (!this->DistributedPickSaid)
+    {
+      vtkWarningMacro("Peel Volume picks its surface only when one rank holds the whole volume.");
+      this->DistributedPickSaid = true;
+    }
+    return false;
+  }
+  auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  vtkRenderer* renderer = view ? view->GetRenderer() : nullptr;
+  if (!renderer || !this->GetVisibility())
+  {
+    vtkErrorMacro("PickSurface needs the representation shown in a render view.");
+    return false;
+  }
+  vtkNew<vtkPeelPicker> picker;
+  picker->PickFromListOn();
+  picker->AddPickList(this->Actor);
+  // The pick is of this volume alone, whether or not ParaView's own
+  // selection may pick it.
+  const vtkTypeBool pickable = this->Actor->GetPickable();
+  this->Actor->PickableOn();
+  // Homogeneous: VTK's picker reads a fourth coordinate from these.
+  double a[4] = { nearPoint[0], nearPoint[1], nearPoint[2], 1.0 };
+  double b[4] = { farPoint[0], farPoint[1], farPoint[2], 1.0 };
+  const int hit = picker->Pick3DPoint(a, b, renderer);
+  this->Actor->SetPickable(pickable);
+  return hit && picker->GetProp3D() == this->Actor &&
+    picker->GetPickInDataCoordinates(point, normal);
 }
 
 //------------------------------------------------------------------------------

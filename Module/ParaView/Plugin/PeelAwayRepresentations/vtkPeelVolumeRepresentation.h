@@ -15,13 +15,17 @@
  * view hold the flap from every view (vtkPeel::GetViewIndependentPeeledBounds),
  * so that resetting the camera and its clipping range keep it in sight.
  *
+ * PickSurface picks the rendered surface along a ray, where the data is
+ * (vtkPeelSurfacePickHelper runs it on the server for a client, which
+ * holds no data), for a click on the view to place a peel.
+ *
  * The peel needs the whole flap's material on the rank that draws it: with
  * the volume split over several ranks, the representation says so once and
  * draws the volume without the peel (the Peel Deform filter, which streams,
  * is the distributed path).
  *
  * @sa
- * vtkPeelVolumeMapper vtkPeel vtkImageVolumeRepresentation
+ * vtkPeelVolumeMapper vtkPeel vtkImageVolumeRepresentation vtkPeelSurfacePickHelper
  */
 
 #ifndef vtkPeelVolumeRepresentation_h
@@ -68,6 +72,19 @@ public:
   void SetSmoothRegions(bool smooth);
   ///@}
 
+  /**
+   * Picks the first visible surface of the volume along the world-space
+   * segment from nearPoint to farPoint (a display position's near and far
+   * points), with vtkPeelPicker in the renderer of the view the
+   * representation is shown in, through the peels as they were last drawn.
+   * Returns whether it hit; point and normal are then the surface point and
+   * outward unit normal in the volume's data coordinates, as vtkPeel takes
+   * them. With several ranks nothing is picked (no rank holds the whole
+   * volume), said once.
+   */
+  bool PickSurface(
+    const double nearPoint[3], const double farPoint[3], double point[3], double normal[3]);
+
   /// The mapper that draws the volume.
   vtkPeelVolumeMapper* GetPeelMapper();
 
@@ -93,6 +110,7 @@ private:
   bool PeelEnabled = true;
   bool Distributed = false;
   bool DistributedSaid = false;
+  bool DistributedPickSaid = false;
 };
 
 #endif

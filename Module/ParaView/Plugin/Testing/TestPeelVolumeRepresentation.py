@@ -4,7 +4,10 @@ its properties (Peel, PeelEnabled, ...). It is offered for image data; with
 the peel closed (angle 0) it draws what it draws with the peel off, up to
 rounding; opened, it changes the image where the peel is, follows the
 view's camera, keeps a large flap in the frame when the camera is reset,
-and matches the baseline image (needs an X display). On several ranks
+and matches the baseline image (needs an X display). A pick on the view
+(peelaway_paraview, run where the data is) finds the first visible surface
+under the pixel, through the opening where the view shows one, and places
+the peel there: the opening then lies under the pixel. On several ranks
 (mpiexec -n 2 pvbatch) each rank holds a piece, which no flap can be drawn
 from: the representation says so once and draws the volume without the
 peel.
@@ -22,6 +25,7 @@ import paraview.simple as pvs
 from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkFileOutputWindow, vtkOutputWindow
 import peelaway_plugin_scene as scene
+from peelaway_pick_checks import Volume, check_surface, display_position
 from peelaway_plugin_helpers import png
 
 SIZE = [300, 300]
@@ -47,6 +51,8 @@ def distributed(view, display, output, ranks):
     display.PeelEnabled = 1
     opened, _ = shot(view, output, "ranks-peel")
     shot(view, output, "ranks-peel-again")
+    import peelaway_paraview
+    missed = peelaway_paraview.PickPeelSurface(display, view, SIZE[0] // 2, SIZE[1] // 2) is None
     vtkOutputWindow.SetInstance(None)
     with open(os.path.join(output, "messages.txt")) as f:
         text = f.read()
@@ -60,8 +66,89 @@ def distributed(view, display, output, ranks):
     if most != 0:
         print(f"FAILED: on {ranks} ranks the volume is drawn without the peel")
         failures += 1
+    picks_said = text.count("picks its surface only when one rank holds the whole volume")
+    print(f"{ranks} ranks: a surface pick misses: {missed}, said {picks_said} time(s)")
+    if not missed or picks_said != 1:
+        print(f"FAILED: on {ranks} ranks a surface pick picks nothing and says why once")
+        failures += 1
     pvs.Delete(view)
     return failures
+
+
+def distance_to(mask, row, col):
+    """Pixels from (row, col) to the nearest pixel of the mask."""
+    where = numpy.argwhere(mask)
+    return numpy.hypot(*(where - (row, col)).T).min() if len(where) else 1e9
+
+
+def pick_pixels(plain, opened, background):
+    """Display (x, y), the images' column and row (png gives the rows bottom
+    up, as VTK's display y counts), of two pixels: on the intact surface,
+    the farthest from both the background and what the peel changes; and in
+    the opening, the darkest of what the peel changes clearly (its floor)."""
+    plain, opened = (image.reshape(SIZE[1], SIZE[0], 3) for image in (plain, opened))
+    background_mask = numpy.abs(plain - background).max(axis=-1) <= 8
+    changed = numpy.abs(opened - plain).max(axis=-1) > 0
+    best, intact = -1.0, None
+    for row in range(10, SIZE[1] - 10, 5):
+        for col in range(10, SIZE[0] - 10, 5):
+            if background_mask[row, col] or changed[row, col]:
+                continue
+            score = min(distance_to(background_mask, row, col), distance_to(changed, row, col))
+            if score > best:
+                best, intact = score, (col, row)
+    # 5 x 5 means, so that one dark pixel does not decide.
+    brightness = opened.sum(axis=-1)
+    kernel = numpy.ones(5) / 5.0
+    for axis in (0, 1):
+        brightness = numpy.apply_along_axis(numpy.convolve, axis, brightness, kernel, "same")
+    inner = (numpy.abs(opened - plain).max(axis=-1) > 40) & ~background_mask
+    inner[:5], inner[-5:], inner[:, :5], inner[:, -5:] = False, False, False, False
+    row, col = numpy.unravel_index(numpy.where(inner, brightness, numpy.inf).argmin(), inner.shape)
+    return intact, best, (int(col), int(row))
+
+
+def surface_picks(view, display, phantom, plain, opened, output, check):
+    """Picks of the open peel's view: on the intact surface, in the opening
+    (through it), and a placement that moves the opening under the pixel."""
+    import peelaway_paraview
+    volume = Volume(phantom, "Density", pvs.GetOpacityTransferFunction("Density").Points)
+    background = numpy.array(view.Background) * 255.0
+    (x, y), distance, (ox, oy) = pick_pixels(plain, opened, background)
+    print(f"intact surface pixel ({x}, {y}), {distance:.0f} px from the background and the "
+          f"peel's pixels; opening pixel ({ox}, {oy})")
+    picked = peelaway_paraview.PickPeelSurface(display, view, x, y)
+    check_surface(view, volume, picked, x, y, "pick on the intact surface", check)
+    # In the opening the pick goes through it, deeper than the unpeeled
+    # surface there.
+    through = peelaway_paraview.PickPeelSurface(display, view, ox, oy)
+    display.PeelEnabled = 0
+    shot(view, output, "pick-plain")
+    unpeeled = peelaway_paraview.PickPeelSurface(display, view, ox, oy)
+    display.PeelEnabled = 1
+    check_surface(view, volume, unpeeled, ox, oy, "pick there with the peel off", check)
+    eye = numpy.array(view.GetActiveCamera().GetPosition())
+    if check(through is not None and unpeeled is not None, "picks in the opening hit"):
+        deeper = (numpy.linalg.norm(numpy.array(through[0]) - eye) -
+                  numpy.linalg.norm(numpy.array(unpeeled[0]) - eye))
+        print(f"pick in the opening: {deeper:.2f} units deeper than the unpeeled surface "
+              f"(the peel's depth is {scene.PEEL['Depth']})")
+        check(deeper > 0.5 * scene.PEEL["Depth"], "the pick in the opening goes through it")
+    # A miss leaves the peel as it was.
+    check(peelaway_paraview.PickPeelSurface(display, view, 2, 2) is None,
+          "a pick on the background misses")
+    # Placing the peel at the intact pixel opens the surface there.
+    shot(view, output, "pick-before")
+    check(peelaway_paraview.PlacePeelOnSurface(display, view, x, y), "the placement hits")
+    placed, path = shot(view, output, "pick-placed")
+    row, col = y, x
+    window = numpy.abs(placed - plain).reshape(SIZE[1], SIZE[0], 3)[row - 3:row + 4, col - 3:col + 4].max(axis=-1)
+    print(f"after the placement the pixels around the click differ from the unpeeled "
+          f"image by {window.mean():.1f} levels on average")
+    check(numpy.allclose(list(display.Peel.SurfacePoint), picked[0]) and window.mean() > 10,
+          f"the placed peel opens the surface under the pixel; the image is {path}")
+    display.Peel.SurfacePoint = scene.PEEL["SurfacePoint"]
+    display.Peel.Normal = scene.PEEL["Normal"]
 
 
 def main(plugin, output, baseline, server=None):
@@ -90,6 +177,7 @@ def main(plugin, output, baseline, server=None):
         if not ok:
             print(f"FAILED: {what}")
             failures += 1
+        return ok
 
     phantom = globals()["PeelPhantom"](Dimensions=scene.DIMENSIONS)
     view = pvs.CreateRenderView()
@@ -145,6 +233,8 @@ def main(plugin, output, baseline, server=None):
                   f"{100 * differing:.2f}% of the pixels differ (bound 1%)")
             check(rmse <= 0.5 and differing <= 0.01,
                   f"the open peel matches the baseline; the image is {path}")
+
+    surface_picks(view, display, phantom, plain, opened, output, check)
 
     # A second peel (More Peels), on the other side of the top: it opens
     # the surface there too; without it the image is the one peel's again.
