@@ -159,6 +159,10 @@ def main(plugin, output, baseline, server=None):
         host, port = server.rsplit(":", 1)
         pvs.Connect(host, int(port))
         pvs.LoadPlugin(plugin, remote=True, ns=globals())
+        # Rendered on the server whatever the data's size (small data is
+        # otherwise delivered to the client and drawn there): the client
+        # then holds no data, only the images and the bounds it is given.
+        pvs.GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0
     # The plugin's proxies are added to the namespace given (the module's).
     pvs.LoadPlugin(plugin, remote=False, ns=globals())
     failures = 0
@@ -298,22 +302,34 @@ def main(plugin, output, baseline, server=None):
     most, fraction = difference(turned, turned_plain)
     check(fraction > 0.02, "after the camera turns, the peel is still drawn")
 
-    # A large flap folded right over: the bounds the representation gives
-    # the view hold it, so that a camera reset keeps all of it in the frame.
+    # A wide flap folded right over, out beyond the volume's -x face (a
+    # Fixed box whose hinge runs along that face's top: the flap, the top
+    # 11 units, all of x in [0, 39], lands on x in [-39, 0]), far outside the
+    # data's bounding sphere: the bounds the representation gives the view
+    # hold it, so that a camera reset keeps all of it in the frame. (With
+    # a pvserver the client's props hold no data, so only those bounds can.)
     display.PeelEnabled = 1
-    display.Peel.HalfExtents = [14.0, 12.0, 14.0]
+    display.Peel.OrientationMode = "Fixed (box)"
+    display.Peel.BoxPosition = [-45.0, 0.0, 8.0]
+    display.Peel.BoxRotation = [0.0, 0.0, 0.0]
+    display.Peel.BoxScale = [90.0, 36.0, 24.0]
     display.Peel.Angle = 175.0
-    view.ResetCamera()
-    reset, path = shot(view, output, "reset")
     background = numpy.array(view.Background) * 255.0
-    foreground = numpy.abs(reset - background).max(axis=-1) > 8
-    foreground = foreground.reshape(SIZE[1], SIZE[0])
-    border = numpy.concatenate([foreground[:2].ravel(), foreground[-2:].ravel(),
-                                foreground[:, :2].ravel(), foreground[:, -2:].ravel()])
-    print(f"camera reset with a large flap: {int(border.sum())} foreground pixels on the "
-          f"border, {int(foreground.sum())} in all")
-    check(foreground.sum() > 5000 and border.sum() == 0,
-          f"after a camera reset the flap is in the frame; the image is {path}")
+    # The camera reset frames every visible prop's bounds (the mapper's too);
+    # Zoom to Data frames only the bounds the representation gives the view.
+    for name, frame in (("reset", view.ResetCamera),
+                        ("zoom-to-data", lambda: view.SMProxy.ZoomTo(display.SMProxy))):
+        view.CameraPosition = [48.0, -30.0, 62.0]
+        view.CameraFocalPoint = [19.5, 17.5, 22.0]
+        frame()
+        image, path = shot(view, output, name)
+        foreground = (numpy.abs(image - background).max(axis=-1) > 8).reshape(SIZE[1], SIZE[0])
+        border = numpy.concatenate([foreground[:2].ravel(), foreground[-2:].ravel(),
+                                    foreground[:, :2].ravel(), foreground[:, -2:].ravel()])
+        print(f"{name} with a large flap: {int(border.sum())} foreground pixels on the "
+              f"border, {int(foreground.sum())} in all")
+        check(foreground.sum() > 5000 and border.sum() == 0,
+              f"after {name} the flap is in the frame; the image is {path}")
     # The view's window is closed before Python exits: left to pvpython's
     # exit, it ends in an X error (GLXBadContext) and exit status 1.
     pvs.Delete(view)
