@@ -93,6 +93,38 @@
           template texture, or (rigid peels only) from the peel's formulas.
         </Documentation>
       </IntVectorProperty>
+      <InputProperty name="PeelFeatureMask" command="SetInputConnection" port_index="1"
+        label="Peel Feature Mask">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <Documentation short_help="A label image on the volume's grid, for Feature alignment.">
+          A label image on the volume's grid (integer labels). With Peel
+          Alignment set to Feature, the feature with Peel Feature Label is
+          never cut or displaced: the peel follows its surface.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="PeelFeatureLabel" command="SetFeatureLabel" number_of_elements="1"
+        default_values="1">
+        <Documentation short_help="The feature's label in the feature mask.">
+          The label of the feature in the Peel Feature Mask.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PeelAlignment" command="SetAlignment" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Axis" />
+          <Entry value="1" text="Feature" />
+        </EnumerationDomain>
+        <Documentation short_help="Axis: the template alone decides; Feature: the peel follows the feature's surface.">
+          Axis: the peel's template regions alone decide what is cut. Feature:
+          the peel is aligned with the feature in the Peel Feature Mask.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PeelSmoothRegions" command="SetSmoothRegions"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />
@@ -120,6 +152,9 @@
             <Property name="PeelEnabled" />
             <Property name="PeelSamplingMode" />
             <Property name="PeelSmoothRegions" />
+            <Property name="PeelFeatureMask" />
+            <Property name="PeelFeatureLabel" />
+            <Property name="PeelAlignment" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

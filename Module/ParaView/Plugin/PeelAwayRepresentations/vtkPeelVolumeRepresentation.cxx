@@ -1,6 +1,8 @@
 #include "vtkPeelVolumeRepresentation.h"
 
+#include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
@@ -25,6 +27,8 @@ vtkPeelVolumeRepresentation::vtkPeelVolumeRepresentation()
   // (ProcessViewRequest).
   mapper->LockSampleDistanceToInputSpacingOn();
   this->VolumeMapper = mapper;
+  // Port 1: the feature mask for feature-aligned peels.
+  this->SetNumberOfInputPorts(2);
 }
 
 //------------------------------------------------------------------------------
@@ -107,6 +111,30 @@ void vtkPeelVolumeRepresentation::SetSmoothRegions(bool smooth)
 }
 
 //------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetAlignment(int alignment)
+{
+  this->GetPeelMapper()->SetAlignment(alignment);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelVolumeRepresentation::SetFeatureLabel(int label)
+{
+  this->GetPeelMapper()->SetFeatureLabel(label);
+}
+
+//------------------------------------------------------------------------------
+int vtkPeelVolumeRepresentation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
+  return this->Superclass::FillInputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
 int vtkPeelVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -124,6 +152,19 @@ int vtkPeelVolumeRepresentation::RequestData(
     this->DistributedSaid = true;
   }
   this->SetPeelEnabled(this->PeelEnabled);
+  // The mask stays where the volume is drawn (ParaView never delivers the
+  // volume to a client), so the mapper reads it from this port. A copy, so
+  // that the mapper holds this update's mask and never the pipeline's.
+  vtkImageData* mask = inputVector[1]->GetNumberOfInformationObjects()
+    ? vtkImageData::GetData(inputVector[1], 0)
+    : nullptr;
+  vtkSmartPointer<vtkImageData> copy;
+  if (mask)
+  {
+    copy = vtkSmartPointer<vtkImageData>::New();
+    copy->ShallowCopy(mask);
+  }
+  this->GetPeelMapper()->SetFeatureMask(copy);
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 

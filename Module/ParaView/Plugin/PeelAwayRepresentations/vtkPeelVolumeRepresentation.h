@@ -11,7 +11,8 @@
  * each applied to what the ones before it show (vtkPeelStack), with
  * AddMorePeel; the mapper's
  * own settings (whether the peel is drawn, the sampling mode, smooth
- * regions) are forwarded. The bounds the representation reports to the
+ * regions, feature alignment with the feature mask on the second input
+ * port) are forwarded. The bounds the representation reports to the
  * view hold the flap from every view (vtkPeel::GetViewIndependentPeeledBounds),
  * so that resetting the camera and its clipping range keep it in sight.
  *
@@ -66,10 +67,16 @@ public:
 
   ///@{
   /// vtkPeelVolumeMapper's settings: whether the peel is drawn (default on),
-  /// the sampling mode (default Template) and smooth regions (default on).
+  /// the sampling mode (default Template), smooth regions (default on), and
+  /// for feature-aligned peels the alignment (default Axis) and the
+  /// feature's label (default 1) in the feature mask, the image on the
+  /// representation's second input port (optional; a label image on the
+  /// volume's grid, never modified).
   void SetPeelEnabled(bool enabled);
   void SetSamplingMode(int mode);
   void SetSmoothRegions(bool smooth);
+  void SetAlignment(int alignment);
+  void SetFeatureLabel(int label);
   ///@}
 
   /**
@@ -97,6 +104,7 @@ protected:
   ~vtkPeelVolumeRepresentation() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
 private:
   vtkPeelVolumeRepresentation(const vtkPeelVolumeRepresentation&) = delete;

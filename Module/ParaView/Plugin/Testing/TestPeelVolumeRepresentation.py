@@ -267,6 +267,22 @@ def main(plugin, output, baseline, server=None):
     check(fraction > 0.02, "a curling flap changes the image")
     display.Peel.TemplateType = "Rigid"
 
+    # Aligned with the phantom's bone shell (its label image, the source's
+    # second output, as the Peel Feature Mask): the peel follows the
+    # feature, which changes the image; back to Axis, the open peel's image.
+    display.PeelFeatureMask = servermanager.OutputPort(phantom, 1)
+    display.PeelFeatureLabel = scene.FEATURE_LABEL
+    display.PeelAlignment = "Feature"
+    aligned, path = shot(view, output, "feature-aligned")
+    most, fraction = difference(aligned, opened)
+    print(f"feature-aligned against the axis-aligned peel: {100 * fraction:.1f}% of the "
+          f"pixels differ")
+    check(fraction > 0.01, f"feature alignment changes the image; the image is {path}")
+    display.PeelAlignment = "Axis"
+    axis, _ = shot(view, output, "axis-again")
+    most, fraction = difference(axis, opened)
+    check(most == 0, "back to Axis alignment: the open peel's image again")
+
     # The Angle animated as ParaView's animation view animates it: a
     # key-frame track on the Peel's property, from closed to open.
     track = pvs.GetAnimationTrack("Angle", proxy=display.Peel)
