@@ -217,6 +217,20 @@ std::string vtkPeelInputCheck::DrawProblem(
     return "The input has cell scalars on a 2D image (" + DimensionsText(dims) +
       " points), whose cells give VTK's ray caster no 3D texture; nothing is drawn.";
   }
+  // A zero step along an axis with samples: the stock ray caster's frame
+  // never finishes.
+  const double* spacing = image->GetSpacing();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (spacing[axis] == 0.0 && dims[axis] > 1)
+    {
+      std::ostringstream text;
+      text << "The input's spacing is (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+           << "): VTK's ray caster never finishes a frame with a zero spacing; "
+              "nothing is drawn.";
+      return text.str();
+    }
+  }
   return FlatViewProblem(image, ren, vol);
 }
 

@@ -3,7 +3,8 @@
 // frame, or never finishes the frame):
 //  - no input (no pipeline error either), an empty image, an image without
 //    scalars, VTK_CHAR scalars, three dependent components, fewer values than
-//    points, cell scalars on a 2D image;
+//    points, cell scalars on a 2D image, a zero spacing (the stock frame
+//    never finishes);
 //  - a 2D image seen exactly along its flat axis by a parallel camera (the
 //    frame the stock ray caster never finishes): refused, and rendered as
 //    the stock mapper renders it as soon as the camera turns by a
@@ -238,6 +239,10 @@ int TestPeelVolumeMapperDrawProblems(int, char*[])
   cells->GetCellData()->SetScalars(cellValues);
   Case(capture, "cell scalars on a 2D image", cells, "cell scalars on a 2D image (1x8x12 points)");
   Check(capture->Count("Capabilities check") == 0, "cell scalars on a 2D image: no texture error");
+
+  auto flatStep = Ball(8, 8, 8);
+  flatStep->SetSpacing(1.0, 1.0, 0.0);
+  Case(capture, "a zero spacing", flatStep, "spacing is (1, 1, 0)");
 
   FlatParallel(capture);
 
