@@ -320,10 +320,13 @@ int RandomRun(const Options& o)
       for (long long i = next; Since(childStart) < left; ++i)
       {
         Say(fds[1], "S " + std::to_string(i));
-        alarm(HangSeconds);
+        const std::vector<std::string> sequence = Sequence(SequenceSeed(o.Seed, i), o.Steps);
+        // The replay's bound (RunChild), so that a slow sequence that is
+        // called a hang here is one there too.
+        alarm(HangSeconds + static_cast<unsigned>(sequence.size() / 5));
         try
         {
-          runner.Run(Sequence(SequenceSeed(o.Seed, i), o.Steps));
+          runner.Run(sequence);
         }
         catch (const Failure& f)
         {
