@@ -218,7 +218,7 @@ std::string vtkPeelInputCheck::DrawProblem(
       " points), whose cells give VTK's ray caster no 3D texture; nothing is drawn.";
   }
   // A zero step along an axis with samples: the stock ray caster's frame
-  // never finishes.
+  // can then never finish (it does for some views, not for others).
   const double* spacing = image->GetSpacing();
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -226,8 +226,8 @@ std::string vtkPeelInputCheck::DrawProblem(
     {
       std::ostringstream text;
       text << "The input's spacing is (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
-           << "): VTK's ray caster never finishes a frame with a zero spacing; "
-              "nothing is drawn.";
+           << "): a zero spacing can keep VTK's ray caster from ever finishing a "
+              "frame; nothing is drawn.";
       return text.str();
     }
   }

@@ -91,7 +91,8 @@ int TestPeelVolumeMapperBadInput(int, char*[])
 
   Case("a 2D image (17x17x1)", MakeImage(17, 17, 1, 1.0, 1.0, 1.0), "2D image (17x17x1)",
     "2D image (17x17x1)");
-  Case("zero spacing", MakeImage(17, 17, 17, 0.0, 1.0, 1.0), "spacing must be positive",
+  // The mapper draws nothing for a zero spacing (a frame that can hang).
+  Case("zero spacing", MakeImage(17, 17, 17, 0.0, 1.0, 1.0), "spacing is (0, 1, 1)",
     "spacing must be positive");
   Case("negative spacing", MakeImage(17, 17, 17, -1.0, 1.0, 1.0), "spacing must be positive",
     "spacing must be positive");
