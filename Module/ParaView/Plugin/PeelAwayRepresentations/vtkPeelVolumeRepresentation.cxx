@@ -154,17 +154,24 @@ int vtkPeelVolumeRepresentation::RequestData(
   this->SetPeelEnabled(this->PeelEnabled);
   // The mask stays where the volume is drawn (ParaView never delivers the
   // volume to a client), so the mapper reads it from this port. A copy, so
-  // that the mapper holds this update's mask and never the pipeline's.
+  // that the mapper holds this update's mask and never the pipeline's; made
+  // anew only when the mask changed, since a new mask rebuilds the mapper's
+  // feature field.
   vtkImageData* mask = inputVector[1]->GetNumberOfInformationObjects()
     ? vtkImageData::GetData(inputVector[1], 0)
     : nullptr;
-  vtkSmartPointer<vtkImageData> copy;
-  if (mask)
+  if (!mask)
   {
-    copy = vtkSmartPointer<vtkImageData>::New();
-    copy->ShallowCopy(mask);
+    this->FeatureMask = nullptr;
   }
-  this->GetPeelMapper()->SetFeatureMask(copy);
+  else if (mask != this->FeatureMaskSource || mask->GetMTime() != this->FeatureMaskTime)
+  {
+    this->FeatureMask = vtkSmartPointer<vtkImageData>::New();
+    this->FeatureMask->ShallowCopy(mask);
+  }
+  this->FeatureMaskSource = mask;
+  this->FeatureMaskTime = mask ? mask->GetMTime() : 0;
+  this->GetPeelMapper()->SetFeatureMask(this->FeatureMask);
   return this->Superclass::RequestData(request, inputVector, outputVector);
 }
 

@@ -35,9 +35,11 @@
 #include "PeelAwayRepresentationsModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
+#include "vtkWeakPointer.h"  // For vtkWeakPointer
 
 #include <vector> // For std::vector
 
+class vtkImageData;
 class vtkPeel;
 class vtkPeelVolumeMapper;
 
@@ -119,6 +121,9 @@ private:
   bool Distributed = false;
   bool DistributedSaid = false;
   bool DistributedPickSaid = false;
+  vtkSmartPointer<vtkImageData> FeatureMask;
+  vtkWeakPointer<vtkImageData> FeatureMaskSource;
+  vtkMTimeType FeatureMaskTime = 0;
 };
 
 #endif
