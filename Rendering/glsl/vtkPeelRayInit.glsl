@@ -32,15 +32,21 @@
     else
     {
       // Sample where the stock ray caster would, so that an untouched
-      // region renders as without the peel: when the ray meets a template
-      // box a step or more before the volume (volumeSpan.x > 0), on the
-      // lattice that starts at the volume's entry; otherwise from the
-      // rasterised start, as the stock ray does. Where the volume's entry
-      // lies less than a step before the start (volumeSpan.x in (-1, 0)),
-      // the rasterised start is kept too: re-anchoring on the entry there
-      // moves samples further from the stock ray's (docs/ACCURACY.md,
-      // "Sample lattice").
-      float lattice = (hitsVolume && volumeSpan.x > 0.0) ? fract(volumeSpan.x) : 0.0;
+      // region renders as without the peel. The stock ray starts where it
+      // enters the volume box (or at the near plane), advanced by
+      // g_rayJitter: a whole step without jittering, the noise texture's
+      // fraction of one with it. This ray started where it entered the
+      // grown proxy box, advanced by the same. Where the volume box's entry
+      // lies behind the grown box's (both computed here, so that a face
+      // they share gives the same value to the last bit, whatever the
+      // rasteriser's rounding of the start) and behind the start, samples
+      // go on the stock ray's lattice; elsewhere the two rays start at one
+      // point, and the rasterised start is kept.
+      vec2 proxySpan = peelRayBox(g_dataPos, g_dirStep, in_peelRayBoxMin, in_peelRayBoxMax);
+      float jitter = dot(g_rayJitter, g_dirStep) / dot(g_dirStep, g_dirStep);
+      float entry = volumeSpan.x + jitter;
+      bool behind = hitsVolume && volumeSpan.x > proxySpan.x && entry > 0.0;
+      float lattice = behind ? fract(entry) : 0.0;
       float jump = lattice + max(floor(first - lattice), 0.0);
       g_dataPos += jump * g_dirStep;
       g_currentT += jump;
