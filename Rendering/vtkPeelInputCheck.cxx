@@ -129,14 +129,6 @@ std::string vtkPeelInputCheck::PropertyProblem(vtkVolumeProperty* property)
   {
     return "only 1D transfer functions are supported";
   }
-  if (property->HasGradientOpacity())
-  {
-    // vtkVolumeProperty::GetGradientOpacity and DeepCopy create a default
-    // function where there was none: say how to remove it.
-    return "gradient opacity is not supported (the volume property has a gradient opacity "
-           "function, which vtkVolumeProperty::GetGradientOpacity and DeepCopy create; "
-           "SetGradientOpacity(nullptr) removes it)";
-  }
   return std::string();
 }
 

@@ -31,7 +31,7 @@ std::string InputProblem(vtkDataSet* input, vtkDataArray* scalars);
 /// input; the message says how many they hold, and that nothing is drawn.
 std::string ScalarCountProblem(vtkDataSet* input, vtkDataArray* scalars, bool cellFlag);
 
-/// The property must use 1D transfer functions and no gradient opacity.
+/// The property must use 1D transfer functions.
 std::string PropertyProblem(vtkVolumeProperty* property);
 
 /// Why the peel cannot render this volume (the first problem found): the

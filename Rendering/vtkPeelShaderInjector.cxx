@@ -208,6 +208,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   {
     defines += "#define PEEL_SHADE\n";
   }
+  if (c.GradientOpacity)
+  {
+    defines += "#define PEEL_GRADIENT_OPACITY\n";
+  }
   if (c.Analytic)
   {
     defines += "#define PEEL_ANALYTIC\n";
@@ -244,11 +248,13 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   // defines for each copy: every volume fetch of the template-aware copy
   // goes through the template-aware sampling function, and so do the
   // central differences of the lighting gradient (one function for both
-  // copies: away from the templates it is the stock gradient).
+  // copies: away from the templates it is the stock gradient). Lighting
+  // and gradient opacity call it with the same text.
   r.push_back({ "the volume fetch", "texture3D(in_volume[0], g_dataPos)", false,
     "PEEL_SAMPLE(g_dataPos)", true });
   r.push_back({ "the lighting gradient", "computeGradient(g_dataPos, component, in_volume[0], 0)",
-    false, "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true, c.Shade });
+    false, "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true,
+    c.Shade || c.GradientOpacity });
   r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
     "g_srcColor.a = PEEL_OPACITY(scalar);", true });
   if (c.SeparateTransferFunction)
@@ -460,6 +466,7 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Installed: " << (this->Installed ? "yes" : "no") << "\n";
   os << indent << "SeparateTransferFunction: " << this->Current.SeparateTransferFunction << "\n";
   os << indent << "Shade: " << this->Current.Shade << "\n";
+  os << indent << "GradientOpacity: " << this->Current.GradientOpacity << "\n";
   os << indent << "Analytic: " << this->Current.Analytic << "\n";
   os << indent << "SmoothRegions: " << this->Current.SmoothRegions << "\n";
   os << indent << "Feature: " << this->Current.Feature << "\n";

@@ -40,6 +40,9 @@ public:
   {
     bool SeparateTransferFunction = false;
     bool Shade = false;
+    /// Whether the volume property's gradient opacity applies (the gradient's
+    /// magnitude is then needed, and the gradient also without shading).
+    bool GradientOpacity = false;
     bool Analytic = false;
     bool SmoothRegions = false;
     bool Feature = false;
@@ -50,9 +53,9 @@ public:
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
-        this->Shade == o.Shade && this->Analytic == o.Analytic &&
-        this->SmoothRegions == o.SmoothRegions && this->Feature == o.Feature &&
-        this->PeelCount == o.PeelCount && this->Curl == o.Curl;
+        this->Shade == o.Shade && this->GradientOpacity == o.GradientOpacity &&
+        this->Analytic == o.Analytic && this->SmoothRegions == o.SmoothRegions &&
+        this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl;
     }
   };
 

@@ -350,7 +350,12 @@ bool vtkPeelVolumeMapper::Configure(
 
   configuration.Analytic = analytic;
   configuration.SmoothRegions = this->SmoothRegions && !analytic;
-  configuration.Shade = vol->GetProperty()->GetShade(0) != 0;
+  vtkVolumeProperty* property = vol->GetProperty();
+  configuration.Shade = property->GetShade(0) != 0;
+  // As the ray caster decides whether its gradient carries a magnitude.
+  configuration.GradientOpacity =
+    (property->HasGradientOpacity(0) || property->HasLabelGradientOpacity()) &&
+    !property->GetDisableGradientOpacity(0);
   configuration.SeparateTransferFunction =
     this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
   configuration.Feature = this->UseFeature(window);
@@ -360,10 +365,9 @@ bool vtkPeelVolumeMapper::Configure(
   {
     const double range[2] = { state.Texture->ScalarRange[0][0], state.Texture->ScalarRange[0][1] };
     vtkColorTransferFunction* color =
-      this->PeeledColor ? this->PeeledColor : vol->GetProperty()->GetRGBTransferFunction(0);
-    vtkPiecewiseFunction* opacity = this->PeeledScalarOpacity
-      ? this->PeeledScalarOpacity
-      : vol->GetProperty()->GetScalarOpacity(0);
+      this->PeeledColor ? this->PeeledColor : property->GetRGBTransferFunction(0);
+    vtkPiecewiseFunction* opacity =
+      this->PeeledScalarOpacity ? this->PeeledScalarOpacity : property->GetScalarOpacity(0);
     if (!this->Textures->UpdateTransferFunction(window, color, opacity, range))
     {
       return false;

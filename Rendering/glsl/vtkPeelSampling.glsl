@@ -433,7 +433,8 @@ vec2 peelNextStretch(float t)
 #endif
 }
 
-// Replaces computeLighting's computeGradient(g_dataPos, ...). Away from the
+// Replaces computeLighting's computeGradient(g_dataPos, ...), which both
+// lighting and gradient opacity use. Away from the
 // templates it is the stock gradient. Inside one region of every peel away
 // from its boundaries it needs no template lookups: untouched material has
 // the stock gradient; displaced material is f(S(p)) with S the composition
@@ -441,8 +442,11 @@ vec2 peelNextStretch(float t)
 // J^T grad f(S(p)) (J = dS/dp, constant for rigid peels): the stock gradient
 // at the source, transformed. Near boundaries (cut surfaces, the boxes'
 // faces) the central differences of the full rule, evaluated with the main
-// sample, so cut surfaces are shaded by their own normals. Both are computed
-// and one selected (no fetch behind a branch).
+// sample, so cut surfaces are shaded by their own normals and get their own
+// gradient opacity. Both are computed and one selected (no fetch behind a
+// branch). With gradient opacity the result is computeGradient's: the unit
+// direction and the magnitude in [0, 1]; a rigid map keeps the magnitude,
+// so the transformed gradient keeps its .w and is normalised again.
 vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int index)
 {
   bool transformed = g_peelNear && g_peelMainSource == 1;
@@ -461,7 +465,25 @@ vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int i
   // As computeGradient: scale and bias, then differences over the spacing.
   vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
   vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];
+#ifdef PEEL_GRADIENT_OPACITY
+  float len = length(gradient.xyz);
+  gradient.xyz = (transformed && len > 0.0) ? gradient.xyz / len : gradient.xyz;
+  // computeGradient's magnitude rule, step for step: differences in data
+  // values, over the spacing relative to its mean, the magnitude relative
+  // to a quarter of the scalar range.
+  float range = in_scalarsRange[4 * index + c][1] - in_scalarsRange[4 * index + c][0];
+  g1 = in_scalarsRange[4 * index + c][0] + range * g1;
+  g2 = in_scalarsRange[4 * index + c][0] + range * g2;
+  g2 = g1 - g2;
+  float avgSpacing = (in_cellSpacing[index].x + in_cellSpacing[index].y + in_cellSpacing[index].z) / 3.0;
+  g2 /= in_cellSpacing[index] * 2.0 / avgSpacing;
+  float magnitude = length(g2);
+  g2 = magnitude > 0.0 ? normalize(g2) : vec3(0.0);
+  range = range != 0.0 ? range : 1.0;
+  vec4 full = vec4(g2, clamp(magnitude / (0.25 * range), 0.0, 1.0));
+#else
   vec4 full = vec4((g1 - g2) / in_cellSpacing[index], -1.0);
+#endif
   return (g_peelNear && !g_peelFast) ? full : gradient;
 }
 

@@ -54,7 +54,8 @@ float peelComputeOpacity(vec4 scalar)
 #endif
   // Whether this iteration finished evaluating its point.
   bool evaluated = !pending && !retry;
-#ifdef PEEL_SHADE
+#if defined(PEEL_SHADE) || defined(PEEL_GRADIENT_OPACITY)
+  // Lighting and gradient opacity both need the gradient of the peeled field.
   bool neighbours = phase == 0 && evaluated && !g_peelFast && opacity > 0.0;
 #else
   bool neighbours = false;

@@ -7,6 +7,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperClipping.cxx
   TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx
+  TestPeelVolumeMapperGradientOpacity.cxx
   TestPeelVolumeMapperMultiplePeels.cxx
   TestPeelVolumeMapperOutside.cxx
   TestPeelVolumeMapperPeeledTransferFunction.cxx
@@ -28,6 +29,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperFeatureBadInput.cxx
   TestPeelVolumeMapperLights.cxx
   TestPeelVolumeMapperNoFloatTextures.cxx
+  TestPeelVolumeMapperParity.cxx
   TestPeelVolumeMapperRelease.cxx
   TestPeelVolumeMapperSamples.cxx
   TestPeelVolumeMapperShaderFeatures.cxx

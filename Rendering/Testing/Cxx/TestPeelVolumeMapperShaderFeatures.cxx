@@ -7,7 +7,8 @@
 //  - the analytic mode: no template texture; smooth regions (the
 //    default): no nearest-region fetch; binary regions: no region tests on
 //    the source position;
-//  - no shading: no gradient neighbours;
+//  - no shading and no gradient opacity: no gradient neighbours; no
+//    gradient opacity: no gradient magnitude;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
@@ -167,5 +168,24 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   text = render(1, "shading off: one build");
   Check(!Contains(text, "!g_peelFast && opacity > 0.0") && !Contains(text, "#define PEEL_SHADE"),
     "no shading: no gradient neighbours");
+
+  // Gradient opacity needs the peeled gradient, with its magnitude, also
+  // without shading; shading alone needs no magnitude.
+  Check(!Contains(defaultText, "magnitude / (0.25 * range)") &&
+      !Contains(defaultText, "#define PEEL_GRADIENT_OPACITY"),
+    "shading without gradient opacity: no gradient magnitude");
+  vtkNew<vtkPiecewiseFunction> gradientOpacity;
+  gradientOpacity->AddPoint(0.0, 0.0);
+  gradientOpacity->AddPoint(30.0, 1.0);
+  scene.Volume->GetProperty()->SetGradientOpacity(gradientOpacity);
+  text = render(1, "gradient opacity: one build");
+  Check(
+    Contains(text, "!g_peelFast && opacity > 0.0") && Contains(text, "magnitude / (0.25 * range)"),
+    "gradient opacity: the gradient's neighbours and its magnitude");
+  scene.Volume->GetProperty()->DisableGradientOpacityOn();
+  text = render(1, "gradient opacity disabled: one build");
+  Check(!Contains(text, "!g_peelFast && opacity > 0.0") &&
+      !Contains(text, "magnitude / (0.25 * range)"),
+    "gradient opacity disabled, no shading: no gradient neighbours, no magnitude");
   return peeltest::Result();
 }

@@ -53,8 +53,9 @@ std::string Describe(const Configuration& c)
 {
   return "configuration (peels " + std::to_string(c.PeelCount) + ", analytic " +
     std::to_string(c.Analytic) + ", smooth " + std::to_string(c.SmoothRegions) + ", shade " +
-    std::to_string(c.Shade) + ", separate " + std::to_string(c.SeparateTransferFunction) +
-    ", feature " + std::to_string(c.Feature) + ", curl " + std::to_string(c.Curl) + ")";
+    std::to_string(c.Shade) + ", gradient opacity " + std::to_string(c.GradientOpacity) +
+    ", separate " + std::to_string(c.SeparateTransferFunction) + ", feature " +
+    std::to_string(c.Feature) + ", curl " + std::to_string(c.Curl) + ")";
 }
 
 // Occurrences of a whole name (in_peelTemplate is not in_peelTemplateToTex).
@@ -70,7 +71,7 @@ size_t Count(const std::string& text, const std::string& name)
 std::vector<Configuration> AllConfigurations()
 {
   std::vector<Configuration> all;
-  for (int bits = 0; bits < 128; ++bits)
+  for (int bits = 0; bits < 256; ++bits)
   {
     Configuration c;
     c.Analytic = bits & 1;
@@ -80,6 +81,7 @@ std::vector<Configuration> AllConfigurations()
     c.Feature = (bits & 16) != 0;
     c.Curl = (bits & 32) != 0;
     c.PeelCount = (bits & 64) ? 3 : 1;
+    c.GradientOpacity = (bits & 128) != 0;
     if (c.Analytic && (c.SmoothRegions || c.Curl))
     {
       continue;
@@ -211,5 +213,10 @@ int TestPeelVolumeMapperUniformTable(int, char*[])
   scene.Volume->GetProperty()->ShadeOff();
   c.Shade = false;
   check("no shading", c);
+  vtkNew<vtkPiecewiseFunction> gradientOpacity;
+  gradientOpacity->AddPoint(0.0, 1.0);
+  scene.Volume->GetProperty()->SetGradientOpacity(gradientOpacity);
+  c.GradientOpacity = true;
+  check("gradient opacity", c);
   return peeltest::Result();
 }

@@ -1,0 +1,239 @@
+// The peel under the volume settings a user already has: for each feature
+// of the stock ray caster that the peel supports (a row of Features below),
+// in both sampling modes (template, analytic) and with one peel, two peels
+// and a feature-aligned peel:
+//  - no "without the peel" warning, no error;
+//  - at angle 0, the stock mapper's image with the same feature, up to
+//    rounding (one peel);
+//  - open, vtkPeelDeformFilter's output drawn by the stock mapper with the
+//    same feature, within the cell's bounds: the largest RMSE and block RMSE
+//    measured on llvmpipe plus 20% (docs/ACCURACY.md, "Image-test bounds");
+//  - the feature changes about as many pixels of the GPU image as of the
+//    CPU reference (against composite blending: jittering acts inside the
+//    peel's stretches as outside them);
+//  - a negative control per feature (the CPU peel 30 degrees off) that
+//    exceeds the one-peel template bound.
+// With PEEL_EXTREME_DUMP set to a folder, each cell's two images are
+// written there (feature-mode-setup-gpu.png, -cpu.png).
+// Composite blending with the phantom preset is the first row: the others
+// are compared with the same rules.
+#include "PeelTestCheck.h"
+#include "PeelTestExtreme.h"
+#include "PeelTestScene.h"
+
+#include "vtkPiecewiseFunction.h"
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace
+{
+using peeltest::Check;
+
+enum Setup
+{
+  OnePeel,
+  TwoPeels,
+  FeatureAligned,
+  NumberOfSetups
+};
+const char* const SetupNames[NumberOfSetups] = { "one peel", "two peels", "feature-aligned" };
+const char* const ModeNames[2] = { "template", "analytic" };
+
+struct Bound
+{
+  double RMSE;
+  double BlockRMSE;
+};
+
+struct Feature
+{
+  std::string Name;
+  // Configures the property all three mappers share, and the mappers.
+  std::function<void(peeltest::Rig&)> Apply;
+  // Per sampling mode and setup.
+  Bound Bounds[2][NumberOfSetups];
+  int AngleZeroMax;
+};
+
+// A gradient-opacity function over the phantom's scalar range, as 3D
+// Slicer's presets carry one: homogeneous tissue fades, boundaries stay.
+void AddGradientOpacity(vtkVolumeProperty* property)
+{
+  vtkNew<vtkPiecewiseFunction> gradient;
+  gradient->AddPoint(0.0, 0.0);
+  gradient->AddPoint(5.0, 0.05);
+  gradient->AddPoint(25.0, 1.0);
+  gradient->AddPoint(255.0, 1.0);
+  property->SetGradientOpacity(gradient);
+}
+
+// Bounds: the largest values measured in either sampling mode, plus 20%.
+// AngleZeroMax: the largest channel difference at angle 0 (jittering: one
+// pixel in 65536 differs by 2, where the lattice arithmetic rounds
+// differently from the stock ray's).
+std::vector<Feature> Features()
+{
+  return {
+    { "composite", [](peeltest::Rig&) {},
+      { { { 10.6, 5.3 }, { 10.5, 5.2 }, { 9.0, 3.0 } },
+        { { 10.6, 5.3 }, { 10.5, 5.2 }, { 9.0, 3.0 } } },
+      1 },
+    { "gradient opacity, shaded", [](peeltest::Rig& rig) { AddGradientOpacity(rig.Property); },
+      { { { 10.5, 5.9 }, { 10.6, 5.8 }, { 9.4, 3.4 } },
+        { { 10.5, 5.9 }, { 10.6, 5.8 }, { 9.4, 3.4 } } },
+      1 },
+    { "gradient opacity, unshaded",
+      [](peeltest::Rig& rig)
+      {
+        AddGradientOpacity(rig.Property);
+        rig.Property->ShadeOff();
+      },
+      { { { 10.0, 6.1 }, { 9.9, 5.8 }, { 9.1, 4.0 } },
+        { { 10.0, 6.1 }, { 9.9, 5.8 }, { 9.1, 4.0 } } },
+      1 },
+    { "jittering",
+      [](peeltest::Rig& rig)
+      {
+        for (vtkGPUVolumeRayCastMapper* m :
+          { static_cast<vtkGPUVolumeRayCastMapper*>(rig.Mapper.Get()),
+            static_cast<vtkGPUVolumeRayCastMapper*>(rig.StockMapper.Get()),
+            static_cast<vtkGPUVolumeRayCastMapper*>(rig.ReferenceMapper.Get()) })
+        {
+          m->UseJitteringOn();
+        }
+      },
+      { { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } },
+        { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } } },
+      2 },
+  };
+}
+
+// A rig for one cell: the feature applied, the peels of the setup placed,
+// the view set; the peels open.
+std::unique_ptr<peeltest::Rig> MakeRig(
+  vtkPeelPhantomSource* phantom, const Feature& feature, int mode, Setup setup, vtkPeel* second)
+{
+  auto rig = std::unique_ptr<peeltest::Rig>(new peeltest::Rig(phantom, 256));
+  feature.Apply(*rig);
+  if (mode == 1)
+  {
+    rig->Mapper->SetSamplingModeToAnalytic();
+  }
+  if (setup == FeatureAligned)
+  {
+    peeltest::PlaceOverFeature(rig->Peel, phantom);
+    rig->Peel->SetAngle(120.0);
+    rig->Mapper->SetFeatureMask(phantom->GetLabelOutput());
+    rig->Mapper->SetFeatureLabel(vtkPeelPhantomSource::Feature);
+    rig->Mapper->SetAlignmentToFeature();
+    rig->Deform->SetFeatureMask(phantom->GetLabelOutput());
+    rig->Deform->SetFeatureLabel(vtkPeelPhantomSource::Feature);
+    rig->Deform->SetAlignmentToFeature();
+    peeltest::LookAt(rig->Renderer, phantom, 20.0, 50.0);
+    return rig;
+  }
+  const double direction[3] = { 0.2, -0.6, 1.0 };
+  peeltest::PlaceOnSurface(rig->Peel, phantom, direction, 0.5);
+  rig->Peel->SetAngle(110.0);
+  peeltest::LookAt(rig->Renderer, phantom, 15.0, 30.0);
+  if (setup == TwoPeels)
+  {
+    rig->RenderPeel(); // orients the first peel for this view
+    peeltest::PlaceOnFloor(second, rig->Peel);
+    second->SetAngle(120.0);
+    rig->Mapper->AddPeel(second);
+    rig->Deform->AddPeel(second);
+  }
+  return rig;
+}
+
+void Report(const std::string& what, const peeltest::Difference& d)
+{
+  std::cout << what << ": RMSE " << d.RMSE << ", max " << d.Max << ", block RMSE " << d.BlockRMSE
+            << ", differing pixels " << 100.0 * d.DiffFraction << "%\n";
+}
+}
+
+int TestPeelVolumeMapperParity(int, char*[])
+{
+  auto phantom = peeltest::MakePhantom(80);
+  const std::vector<Feature> features = Features();
+  vtkSmartPointer<vtkImageData> composite[2][NumberOfSetups][2];
+  for (const Feature& feature : features)
+  {
+    for (int mode = 0; mode < 2; ++mode)
+    {
+      for (int s = 0; s < NumberOfSetups; ++s)
+      {
+        const Setup setup = static_cast<Setup>(s);
+        const std::string cell = feature.Name + ", " + ModeNames[mode] + ", " + SetupNames[setup];
+        vtkNew<vtkPeel> second;
+        auto rig = MakeRig(phantom, feature, mode, setup, second);
+
+        auto gpu = rig->RenderPeelChecked(cell);
+        auto cpu = rig->RenderReference();
+        const auto d = peeltest::Compare(gpu, cpu);
+        Report(cell + ": GPU vs CPU", d);
+        const std::string file = std::to_string(&feature - &features[0]) + "-" +
+          std::to_string(mode) + "-" + std::to_string(s);
+        peeltest::Dump(gpu, file + "-gpu");
+        peeltest::Dump(cpu, file + "-cpu");
+        const Bound& bound = feature.Bounds[mode][setup];
+        // The feature is in effect, and acts through the peel as it does
+        // on the CPU-peeled volume: it changes about as many pixels of the
+        // GPU image as of the CPU reference.
+        if (&feature == &features[0])
+        {
+          composite[mode][setup][0] = gpu;
+          composite[mode][setup][1] = cpu;
+        }
+        else
+        {
+          const auto change = peeltest::Compare(gpu, composite[mode][setup][0]);
+          const auto cpuChange = peeltest::Compare(cpu, composite[mode][setup][1]);
+          const double ratio = change.DiffFraction / std::max(cpuChange.DiffFraction, 1e-9);
+          std::cout << cell << ": pixels changed against composite " << 100.0 * change.DiffFraction
+                    << "% (CPU reference " << 100.0 * cpuChange.DiffFraction << "%, ratio " << ratio
+                    << ")\n";
+          Check(
+            change.Valid && change.DiffFraction > 0.05, cell + ": the feature changes the image");
+          Check(ratio > 0.8 && ratio < 1.25,
+            cell + ": the feature changes the GPU image as it changes the CPU reference");
+        }
+        Check(d.Valid && d.RMSE <= bound.RMSE && d.BlockRMSE <= bound.BlockRMSE,
+          cell + ": the GPU peel matches the CPU reference");
+
+        if (setup == OnePeel)
+        {
+          // Angle 0 displaces nothing: the stock image with the feature.
+          rig->Peel->SetAngle(0.0);
+          auto closed = rig->RenderPeelChecked(cell);
+          auto stock = rig->RenderStock();
+          peeltest::Dump(closed, file + "-angle0");
+          peeltest::Dump(stock, file + "-stock");
+          const auto zero = peeltest::Compare(closed, stock);
+          Report(cell + ": angle 0 vs stock", zero);
+          Check(zero.Valid && zero.Max <= feature.AngleZeroMax && zero.DiffFraction < 0.001,
+            cell + ": at angle 0, the stock image up to rounding");
+          rig->Peel->SetAngle(110.0);
+        }
+        if (setup == OnePeel && mode == 0)
+        {
+          // Negative control: the GPU at 110 degrees against the CPU at 80.
+          auto open = rig->RenderPeel();
+          rig->Peel->SetAngle(80.0);
+          const auto control = peeltest::Compare(open, rig->RenderReference());
+          rig->Peel->SetAngle(110.0);
+          Report(cell + ": control, CPU 30 degrees off", control);
+          Check(control.BlockRMSE > bound.BlockRMSE,
+            cell + ": the comparison tells a wrong peel from a right one");
+        }
+        rig->CheckNoMessages(cell);
+      }
+    }
+  }
+  return peeltest::Result();
+}
