@@ -88,7 +88,11 @@ int main(int argc, char* argv[])
   //    AddPeel): the peel of 2 and peels of half its size elsewhere on the
   //    surface (left, right, front), all at 110 degrees;
   // 11 peel mapper with the peel of 2 curling (vtkPeel::
-  //    SetTemplateTypeToCurl, curl fraction 0.5) at 110 degrees.
+  //    SetTemplateTypeToCurl, curl fraction 0.5) at 110 degrees;
+  // 12 peel mapper at 110 degrees with gradient opacity, 13 the stock
+  //    mapper with it on the original volume and 14 on the CPU-peeled one;
+  // 15 peel mapper at 110 degrees with jittering, 16 the stock mapper with
+  //    it on the original volume and 17 on the CPU-peeled one.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -136,7 +140,7 @@ int main(int argc, char* argv[])
   curlPeel->SetAngle(110.0);
   curlPeel->SetTemplateTypeToCurl();
 
-  const int count = 12;
+  const int count = 18;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -173,14 +177,43 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkPeelVolumeMapper> curlMapper;
   curlMapper->SetPeel(curlPeel);
+  // A gradient opacity that keeps boundaries, as 3D Slicer's presets carry.
+  vtkNew<vtkVolumeProperty> gradientProperty;
+  vtkPeelTransferFunctionPresets::ApplyPhantom(gradientProperty);
+  vtkNew<vtkPiecewiseFunction> gradientOpacity;
+  gradientOpacity->AddPoint(0.0, 0.0);
+  gradientOpacity->AddPoint(5.0, 0.05);
+  gradientOpacity->AddPoint(25.0, 1.0);
+  gradientOpacity->AddPoint(255.0, 1.0);
+  gradientProperty->SetGradientOpacity(gradientOpacity);
+  vtkNew<vtkPeelVolumeMapper> gradientMapper;
+  gradientMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> gradientStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> gradientDeformedMapper;
+  vtkNew<vtkPeelVolumeMapper> jitterMapper;
+  jitterMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> jitterStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> jitterDeformedMapper;
+  for (vtkOpenGLGPUVolumeRayCastMapper* m :
+    { static_cast<vtkOpenGLGPUVolumeRayCastMapper*>(jitterMapper.Get()), jitterStockMapper.Get(),
+      jitterDeformedMapper.Get() })
+  {
+    m->UseJitteringOn();
+  }
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
-    unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper };
+    unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
+    gradientStockMapper, gradientDeformedMapper, jitterMapper, jitterStockMapper,
+    jitterDeformedMapper };
+  const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
+    false, false, false, false, false, true, false, false, true };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
     "peel mapper, 110, shading off", "stock mapper, shading off", "peel mapper, 2 peels, 110",
-    "peel mapper, 4 peels, 110", "peel mapper, curling, 110" };
+    "peel mapper, 4 peels, 110", "peel mapper, curling, 110", "peel mapper, 110, gradient opacity",
+    "stock mapper, gradient opacity", "stock, CPU-peeled, gradient opacity",
+    "peel mapper, 110, jittering", "stock mapper, jittering", "stock, CPU-peeled, jittering" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -190,11 +223,14 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolume> volumes[count];
   for (int m = 0; m < count; ++m)
   {
-    mappers[m]->SetInputConnection(m == 3 ? deform->GetOutputPort() : phantom->GetOutputPort(0));
+    mappers[m]->SetInputConnection(
+      deformed[m] ? deform->GetOutputPort() : phantom->GetOutputPort(0));
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
-    volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get() : property.Get());
+    volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get()
+        : (m >= 12 && m <= 14)                 ? gradientProperty.Get()
+                                               : property.Get());
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -249,7 +285,7 @@ int main(int argc, char* argv[])
         continue;
       }
       show(m);
-      if (m == 3)
+      if (deformed[m])
       {
         // Deform outside the timed frame: only its rendering is measured.
         fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
@@ -282,6 +318,17 @@ int main(int argc, char* argv[])
   {
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
+  }
+  for (int first : { 12, 15 })
+  {
+    if (selected[first] && selected[first + 1] && selected[first + 2])
+    {
+      std::printf(
+        "%s: peel at 110 vs the stock mapper with it %.3f, vs its CPU-peeled scene %.3f\n",
+        first == 12 ? "gradient opacity" : "jittering",
+        Median(times[first]) / Median(times[first + 1]),
+        Median(times[first]) / Median(times[first + 2]));
+    }
   }
   std::printf("shader builds (peel mapper, warm-up included): %lld\n",
     static_cast<long long>(peelMapper->GetNumberOfShaderBuilds()));
