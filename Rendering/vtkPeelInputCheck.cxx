@@ -234,9 +234,11 @@ std::string vtkPeelInputCheck::PeelProblem(
   int cellFlag = 0;
   vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
-  if (problem.empty() && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  const int blend = mapper->GetBlendMode();
+  if (problem.empty() && blend != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND)
   {
-    problem = "only composite blending is supported";
+    problem = "only composite and maximum intensity blending are supported";
   }
   if (problem.empty() && partitioned)
   {

@@ -4,6 +4,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkShaderProperty.h"
 #include "vtkUniforms.h"
+#include "vtkVolumeMapper.h"
 
 #include <algorithm>
 
@@ -228,6 +229,11 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   {
     defines += "#define PEEL_CURL\n";
   }
+  const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  if (!composite)
+  {
+    defines += "#define PEEL_REDUCTION\n";
+  }
 
   std::vector<Replacement> r;
   // "First" replacements work on the raw raycasterfs.glsl, before the
@@ -255,8 +261,22 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   r.push_back({ "the lighting gradient", "computeGradient(g_dataPos, component, in_volume[0], 0)",
     false, "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true,
     c.Shade || c.GradientOpacity });
-  r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
-    "g_srcColor.a = PEEL_OPACITY(scalar);", true });
+  if (composite)
+  {
+    r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
+      "g_srcColor.a = PEEL_OPACITY(scalar);", true });
+  }
+  // Maximum intensity reduces the samples: each sample takes part only once
+  // complete and where not empty (PEEL_COUNTS, vtkPeelShading.glsl), and a
+  // ray that never meets the volume draws nothing, as the stock ray caster
+  // draws no fragment there.
+  if (c.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND)
+  {
+    r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
+      "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
+    r.push_back({ "the maximum's colour", "g_fragColor.a = g_srcColor.a;", false,
+      "g_fragColor.a = g_srcColor.a;\n  if (!g_peelInVolume)\n  {\n    discard;\n  }\n", true });
+  }
   if (c.SeparateTransferFunction)
   {
     r.push_back({ "the colour lookup", "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
@@ -472,4 +492,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Feature: " << this->Current.Feature << "\n";
   os << indent << "PeelCount: " << this->Current.PeelCount << "\n";
   os << indent << "Curl: " << this->Current.Curl << "\n";
+  os << indent << "BlendMode: " << this->Current.BlendMode << "\n";
 }

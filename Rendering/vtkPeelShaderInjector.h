@@ -50,12 +50,16 @@ public:
     int PeelCount = 1;
     /// Whether one of them curls (vtkPeel::IsRigid false).
     bool Curl = false;
+    /// The ray caster's blend mode (vtkVolumeMapper::BlendModes): composite
+    /// or maximum intensity.
+    int BlendMode = 0;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
         this->Shade == o.Shade && this->GradientOpacity == o.GradientOpacity &&
         this->Analytic == o.Analytic && this->SmoothRegions == o.SmoothRegions &&
-        this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl;
+        this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl &&
+        this->BlendMode == o.BlendMode;
     }
   };
 

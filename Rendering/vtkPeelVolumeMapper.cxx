@@ -351,13 +351,18 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.Analytic = analytic;
   configuration.SmoothRegions = this->SmoothRegions && !analytic;
   vtkVolumeProperty* property = vol->GetProperty();
-  configuration.Shade = property->GetShade(0) != 0;
+  // Lighting, gradient opacity and the flap's own transfer function are
+  // composite blending's (the ray caster shades only there); the other
+  // modes reduce scalar values.
+  const bool composite = this->GetBlendMode() == COMPOSITE_BLEND;
+  configuration.BlendMode = this->GetBlendMode();
+  configuration.Shade = composite && property->GetShade(0) != 0;
   // As the ray caster decides whether its gradient carries a magnitude.
-  configuration.GradientOpacity =
+  configuration.GradientOpacity = composite &&
     (property->HasGradientOpacity(0) || property->HasLabelGradientOpacity()) &&
     !property->GetDisableGradientOpacity(0);
   configuration.SeparateTransferFunction =
-    this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr;
+    composite && (this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr);
   configuration.Feature = this->UseFeature(window);
   configuration.PeelCount = static_cast<int>(this->ActivePeels.size());
   configuration.Curl = curl;

@@ -15,6 +15,9 @@ int g_peelSource = 0;
 // where its template can decide anything (its box widened by the
 // gradient's reach and a step; (3e38, -3e38) where the ray misses it).
 vec2 g_peelVolumeSpan = vec2(0.0);
+// Whether the ray meets the volume box before the depth buffer ends it:
+// the stock ray caster draws a fragment only there.
+bool g_peelInVolume = false;
 vec2 g_peelSpans[PEEL_COUNT];
 // What the current main sample found, for the gradient's six fetches:
 // whether it is near a template box (only there does a template decide

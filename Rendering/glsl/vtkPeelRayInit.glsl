@@ -11,6 +11,9 @@
   {
     vec2 volumeSpan = peelRayBox(g_dataPos, g_dirStep, in_texMin[0], in_texMax[0]);
     bool hitsVolume = volumeSpan.x <= volumeSpan.y && volumeSpan.y >= 0.0;
+    // How far this ray's start was advanced past the rasterised one, in
+    // steps (g_rayJitter: a whole step, or the noise's fraction of one).
+    float jitter = dot(g_rayJitter, g_dirStep) / dot(g_dirStep, g_dirStep);
     float first = hitsVolume ? volumeSpan.x : 3.0e38;
     bool hitsAny = hitsVolume;
     for (int i = 0; i < PEEL_COUNT; ++i)
@@ -25,6 +28,7 @@
       hitsAny = hitsAny || hits;
     }
     g_peelVolumeSpan = volumeSpan;
+    g_peelInVolume = hitsVolume && volumeSpan.x <= g_terminatePointMax;
     if (!hitsAny)
     {
       g_exit = true;
@@ -43,7 +47,6 @@
       // go on the stock ray's lattice; elsewhere the two rays start at one
       // point, and the rasterised start is kept.
       vec2 proxySpan = peelRayBox(g_dataPos, g_dirStep, in_peelRayBoxMin, in_peelRayBoxMax);
-      float jitter = dot(g_rayJitter, g_dirStep) / dot(g_dirStep, g_dirStep);
       float entry = volumeSpan.x + jitter;
       bool behind = hitsVolume && volumeSpan.x > proxySpan.x && entry > 0.0;
       float lattice = behind ? fract(entry) : 0.0;

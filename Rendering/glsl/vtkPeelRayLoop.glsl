@@ -12,7 +12,8 @@
 // whether or not a lane takes it, while a loop ends when all its lanes are
 // done: a sample outside every stretch then costs what a stock sample costs.
 // Which sampling function a copy of the body calls is chosen by the macros
-// PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR and PEEL_ADVANCE, which the
+// PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE and (maximum
+// intensity blending) PEEL_COUNTS, which the
 // mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
@@ -31,6 +32,7 @@
 #define PEEL_OPACITY(s) peelStockOpacity(s)
 #define PEEL_COLOR(s, a) computeColor(s, a)
 #define PEEL_ADVANCE 1.0
+#define PEEL_COUNTS(s) peelStockCounts()
     bool peelStretchOver = false;
     while (!g_exit)
     {
@@ -57,6 +59,7 @@
 #undef PEEL_OPACITY
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
+#undef PEEL_COUNTS
 #define PEEL_SAMPLE(p) peelSampleVolume(p)
 #define PEEL_OPACITY(s) peelComputeOpacity(s)
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -65,6 +68,7 @@
 #define PEEL_COLOR(s, a) computeColor(s, a)
 #endif
 #define PEEL_ADVANCE g_peelAdvance
+#define PEEL_COUNTS(s) peelSampleCounts(s)
     peelStretchOver = false;
     while (!g_exit)
     {
@@ -80,6 +84,7 @@
 #undef PEEL_OPACITY
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
+#undef PEEL_COUNTS
   }
 #ifdef PEEL_DEBUG_SAMPLES
   g_fragColor = peelDebugColor(); // test only: see vtkPeelSampling.glsl

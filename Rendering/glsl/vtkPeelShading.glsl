@@ -95,3 +95,23 @@ vec4 peelComputeColor(vec4 scalar, float opacity)
   return clamp(computeLighting(color, 0, 0.0), 0.0, 1.0);
 }
 #endif
+
+#ifdef PEEL_REDUCTION
+// Maximum intensity blending reduces the samples along the ray and calls
+// these instead of compositing: a sample takes part once it is complete,
+// and never where it is empty (the cut, the vacated region, outside the
+// volume), so empty space is never the maximum. The evaluation moves on as
+// in composite blending: a region-3
+// flap shows where the scalar opacity gives its value opacity, as
+// vtkPeelDeformFilter decides with the same function.
+bool peelSampleCounts(vec4 scalar)
+{
+  peelComputeOpacity(scalar);
+  return g_peelAdvance > 0.0 && g_peelSource != 2;
+}
+
+bool peelStockCounts()
+{
+  return g_peelSource != 2;
+}
+#endif

@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 19))
+  switch (d.Int(0, 20))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -154,6 +154,8 @@ inline std::string VolumeStep(Draw& d, int v)
       return Line({ "vol", vs, "blend", I(d.Int(0, 5)) });
     case 18:
       return Line({ "vol", vs, "preset", d.Chance(0.5) ? "phantom" : "mri" });
+    case 19:
+      return Line({ "vol", vs, "jitter", I(d.Int(0, 1)) });
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });
   }

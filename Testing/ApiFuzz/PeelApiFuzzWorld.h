@@ -379,6 +379,8 @@ private:
     }
     else if (op == "blend")
       m->SetBlendMode(t.I(3));
+    else if (op == "jitter")
+      m->SetUseJittering(t.I(3));
     else if (op == "preset")
     {
       if (t.S(3) == "mri")

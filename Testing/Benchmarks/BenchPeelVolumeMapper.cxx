@@ -92,7 +92,9 @@ int main(int argc, char* argv[])
   // 12 peel mapper at 110 degrees with gradient opacity, 13 the stock
   //    mapper with it on the original volume and 14 on the CPU-peeled one;
   // 15 peel mapper at 110 degrees with jittering, 16 the stock mapper with
-  //    it on the original volume and 17 on the CPU-peeled one.
+  //    it on the original volume and 17 on the CPU-peeled one;
+  // 18 peel mapper at 110 degrees, maximum intensity projection, 19 the
+  //    stock mapper projecting the original volume and 20 the CPU-peeled one.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -140,7 +142,7 @@ int main(int argc, char* argv[])
   curlPeel->SetAngle(110.0);
   curlPeel->SetTemplateTypeToCurl();
 
-  const int count = 18;
+  const int count = 21;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -200,20 +202,32 @@ int main(int argc, char* argv[])
   {
     m->UseJitteringOn();
   }
+  vtkNew<vtkPeelVolumeMapper> maximumMapper;
+  maximumMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumDeformedMapper;
+  for (vtkOpenGLGPUVolumeRayCastMapper* m :
+    { static_cast<vtkOpenGLGPUVolumeRayCastMapper*>(maximumMapper.Get()), maximumStockMapper.Get(),
+      maximumDeformedMapper.Get() })
+  {
+    m->SetBlendModeToMaximumIntensity();
+  }
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
     gradientStockMapper, gradientDeformedMapper, jitterMapper, jitterStockMapper,
-    jitterDeformedMapper };
+    jitterDeformedMapper, maximumMapper, maximumStockMapper, maximumDeformedMapper };
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
-    false, false, false, false, false, true, false, false, true };
+    false, false, false, false, false, true, false, false, true, false, false, true };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
     "peel mapper, 110, shading off", "stock mapper, shading off", "peel mapper, 2 peels, 110",
     "peel mapper, 4 peels, 110", "peel mapper, curling, 110", "peel mapper, 110, gradient opacity",
     "stock mapper, gradient opacity", "stock, CPU-peeled, gradient opacity",
-    "peel mapper, 110, jittering", "stock mapper, jittering", "stock, CPU-peeled, jittering" };
+    "peel mapper, 110, jittering", "stock mapper, jittering", "stock, CPU-peeled, jittering",
+    "peel mapper, 110, maximum intensity", "stock mapper, maximum intensity",
+    "stock, CPU-peeled, maximum intensity" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -319,13 +333,15 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15 })
+  for (int first : { 12, 15, 18 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
       std::printf(
         "%s: peel at 110 vs the stock mapper with it %.3f, vs its CPU-peeled scene %.3f\n",
-        first == 12 ? "gradient opacity" : "jittering",
+        first == 12     ? "gradient opacity"
+          : first == 15 ? "jittering"
+                        : "maximum intensity",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }

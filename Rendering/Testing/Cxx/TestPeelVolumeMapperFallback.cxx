@@ -1,6 +1,6 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, maximum-intensity blending, a partitioned volume.
+// two-component scalars, minimum-intensity blending, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
@@ -64,20 +64,21 @@ int TestPeelVolumeMapperFallback(int, char*[])
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
   }
 
-  // Maximum intensity projection: stock image.
+  // Minimum intensity projection: stock image.
   {
     auto phantom = peeltest::MakePhantom(32);
     peeltest::Scene scene(phantom, 96, 96);
     const double up[3] = { 0.0, 0.0, 1.0 };
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
-    scene.Mapper->SetBlendModeToMaximumIntensity();
+    scene.Mapper->SetBlendModeToMinimumIntensity();
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
     const int difference =
-      DifferenceToStock(scene, phantom, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
-    Check(warnings->CheckWarningMessage("only composite blending is supported") == 0,
-      "MIP: a clear warning");
-    Check(difference == 0, "MIP: the stock image");
+      DifferenceToStock(scene, phantom, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
+    Check(warnings->CheckWarningMessage(
+            "only composite and maximum intensity blending are supported") == 0,
+      "MinIP: a clear warning");
+    Check(difference == 0, "MinIP: the stock image");
   }
 
   // Partitioned volume: stock image.

@@ -21,9 +21,11 @@
 #include "PeelTestExtreme.h"
 #include "PeelTestScene.h"
 
+#include "vtkExtractVOI.h"
 #include "vtkPiecewiseFunction.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -56,7 +58,25 @@ struct Feature
   // Per sampling mode and setup.
   Bound Bounds[2][NumberOfSetups];
   int AngleZeroMax;
+  // Whether the scene is the phantom's upper half seen from above (a
+  // maximum intensity projection of the whole phantom shows its bone shell
+  // behind any opening: only with the lower half gone does the peel show).
+  bool UpperHalf = false;
 };
+
+// The blend mode of all three mappers.
+std::function<void(peeltest::Rig&)> Blend(int mode)
+{
+  return [mode](peeltest::Rig& rig)
+  {
+    for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
+           static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
+           static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+    {
+      m->SetBlendMode(mode);
+    }
+  };
+}
 
 // A gradient-opacity function over the phantom's scalar range, as 3D
 // Slicer's presets carry one: homogeneous tissue fades, boundaries stay.
@@ -108,15 +128,20 @@ std::vector<Feature> Features()
       { { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } },
         { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } } },
       2 },
+    { "maximum intensity", Blend(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND),
+      { { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } },
+        { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } } },
+      0, true },
   };
 }
 
 // A rig for one cell: the feature applied, the peels of the setup placed,
 // the view set; the peels open.
-std::unique_ptr<peeltest::Rig> MakeRig(
-  vtkPeelPhantomSource* phantom, const Feature& feature, int mode, Setup setup, vtkPeel* second)
+std::unique_ptr<peeltest::Rig> MakeRig(vtkPeelPhantomSource* phantom, vtkAlgorithm* source,
+  vtkImageData* labels, const Feature& feature, int mode, Setup setup, vtkPeel* second)
 {
-  auto rig = std::unique_ptr<peeltest::Rig>(new peeltest::Rig(phantom, 256));
+  auto rig = std::unique_ptr<peeltest::Rig>(new peeltest::Rig(source, 256));
+  const double above = feature.UpperHalf ? 30.0 : 0.0;
   feature.Apply(*rig);
   if (mode == 1)
   {
@@ -126,19 +151,19 @@ std::unique_ptr<peeltest::Rig> MakeRig(
   {
     peeltest::PlaceOverFeature(rig->Peel, phantom);
     rig->Peel->SetAngle(120.0);
-    rig->Mapper->SetFeatureMask(phantom->GetLabelOutput());
+    rig->Mapper->SetFeatureMask(labels);
     rig->Mapper->SetFeatureLabel(vtkPeelPhantomSource::Feature);
     rig->Mapper->SetAlignmentToFeature();
-    rig->Deform->SetFeatureMask(phantom->GetLabelOutput());
+    rig->Deform->SetFeatureMask(labels);
     rig->Deform->SetFeatureLabel(vtkPeelPhantomSource::Feature);
     rig->Deform->SetAlignmentToFeature();
-    peeltest::LookAt(rig->Renderer, phantom, 20.0, 50.0);
+    peeltest::LookAt(rig->Renderer, phantom, 20.0, 50.0 + above);
     return rig;
   }
   const double direction[3] = { 0.2, -0.6, 1.0 };
   peeltest::PlaceOnSurface(rig->Peel, phantom, direction, 0.5);
   rig->Peel->SetAngle(110.0);
-  peeltest::LookAt(rig->Renderer, phantom, 15.0, 30.0);
+  peeltest::LookAt(rig->Renderer, phantom, 15.0, 30.0 + above);
   if (setup == TwoPeels)
   {
     rig->RenderPeel(); // orients the first peel for this view
@@ -148,6 +173,26 @@ std::unique_ptr<peeltest::Rig> MakeRig(
     rig->Deform->AddPeel(second);
   }
   return rig;
+}
+
+// The fraction of pixels where two images differ by more than 16 levels in
+// some channel: what a change of the scene changes, not the rounding and
+// resampling differences between renderings.
+double Changed(vtkImageData* a, vtkImageData* b)
+{
+  auto* pa = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  auto* pb = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  vtkIdType changed = 0;
+  for (vtkIdType i = 0; i < pa->GetNumberOfTuples(); ++i)
+  {
+    int most = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      most = std::max(most, std::abs(int(pa->GetValue(3 * i + c)) - pb->GetValue(3 * i + c)));
+    }
+    changed += most > 16;
+  }
+  return double(changed) / std::max<vtkIdType>(pa->GetNumberOfTuples(), 1);
 }
 
 void Report(const std::string& what, const peeltest::Difference& d)
@@ -160,6 +205,16 @@ void Report(const std::string& what, const peeltest::Difference& d)
 int TestPeelVolumeMapperParity(int, char*[])
 {
   auto phantom = peeltest::MakePhantom(80);
+  // The phantom's upper half (z from its centre up), density and labels.
+  vtkNew<vtkExtractVOI> upper;
+  vtkNew<vtkExtractVOI> upperLabels;
+  upper->SetInputConnection(phantom->GetOutputPort(0));
+  upperLabels->SetInputConnection(phantom->GetOutputPort(1));
+  for (vtkExtractVOI* voi : { upper.Get(), upperLabels.Get() })
+  {
+    voi->SetVOI(0, 79, 0, 79, 40, 79);
+    voi->Update();
+  }
   const std::vector<Feature> features = Features();
   vtkSmartPointer<vtkImageData> composite[2][NumberOfSetups][2];
   for (const Feature& feature : features)
@@ -171,7 +226,9 @@ int TestPeelVolumeMapperParity(int, char*[])
         const Setup setup = static_cast<Setup>(s);
         const std::string cell = feature.Name + ", " + ModeNames[mode] + ", " + SetupNames[setup];
         vtkNew<vtkPeel> second;
-        auto rig = MakeRig(phantom, feature, mode, setup, second);
+        auto rig = feature.UpperHalf
+          ? MakeRig(phantom, upper, upperLabels->GetOutput(), feature, mode, setup, second)
+          : MakeRig(phantom, phantom, phantom->GetLabelOutput(), feature, mode, setup, second);
 
         auto gpu = rig->RenderPeelChecked(cell);
         auto cpu = rig->RenderReference();
@@ -185,7 +242,21 @@ int TestPeelVolumeMapperParity(int, char*[])
         // The feature is in effect, and acts through the peel as it does
         // on the CPU-peeled volume: it changes about as many pixels of the
         // GPU image as of the CPU reference.
-        if (&feature == &features[0])
+        // The peel changes about as many pixels of the GPU image as of the
+        // CPU reference (against the unpeeled stock image).
+        auto unpeeled = rig->RenderStock();
+        const double opened = Changed(gpu, unpeeled);
+        const double cpuOpened = Changed(cpu, unpeeled);
+        const double openedRatio = opened / std::max(cpuOpened, 1e-9);
+        std::cout << cell << ": pixels the peel changes " << 100.0 * opened << "% (CPU reference "
+                  << 100.0 * cpuOpened << "%, ratio " << openedRatio << ")\n";
+        Check(opened > 0.02 && openedRatio > 0.8 && openedRatio < 1.25,
+          cell + ": the peel changes the GPU image as it changes the CPU reference");
+        if (feature.UpperHalf)
+        {
+          // Another scene than composite's: nothing to compare with there.
+        }
+        else if (&feature == &features[0])
         {
           composite[mode][setup][0] = gpu;
           composite[mode][setup][1] = cpu;

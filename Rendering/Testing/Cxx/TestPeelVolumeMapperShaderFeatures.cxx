@@ -9,6 +9,8 @@
 //    the source position;
 //  - no shading and no gradient opacity: no gradient neighbours; no
 //    gradient opacity: no gradient magnitude;
+//  - composite blending: no reduction code; maximum intensity: no
+//    compositing and no gradient neighbours;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
@@ -187,5 +189,18 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   Check(!Contains(text, "!g_peelFast && opacity > 0.0") &&
       !Contains(text, "magnitude / (0.25 * range)"),
     "gradient opacity disabled, no shading: no gradient neighbours, no magnitude");
+
+  // Maximum intensity: the reduction's test, no composite opacity lookup;
+  // composite blending has no reduction code.
+  Check(!Contains(defaultText, "PEEL_COUNTS(scalar)") &&
+      !Contains(defaultText, "#define PEEL_REDUCTION"),
+    "composite: no reduction code");
+  scene.Volume->GetProperty()->ShadeOn();
+  mapper->SetBlendModeToMaximumIntensity();
+  text = render(1, "maximum intensity: one build");
+  Check(Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x") &&
+      !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
+    "maximum intensity: the reduction's test, no compositing, no gradient neighbours (the ray "
+    "caster shades composite blending only)");
   return peeltest::Result();
 }
