@@ -78,6 +78,25 @@ std::function<void(peeltest::Rig&)> Blend(int mode)
   };
 }
 
+// Cropping on all three mappers: the sub-volume left of a plane through
+// the peel's opening (x below the phantom's centre plus a fifth of its x
+// semi-axis), in the displayed space as the ray caster crops.
+void Crop(peeltest::Rig& rig)
+{
+  double bounds[6];
+  vtkImageData::SafeDownCast(rig.StockMapper->GetInputDataObject(0, 0))->GetBounds(bounds);
+  const double cut = 0.5 * (bounds[0] + bounds[1]) + 0.2 * 0.5 * (bounds[1] - bounds[0]);
+  for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
+         static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
+         static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+  {
+    m->CroppingOn();
+    m->SetCroppingRegionPlanes(
+      bounds[0] - 1.0, cut, bounds[2] - 1.0, bounds[3] + 1.0, bounds[4] - 1.0, bounds[5] + 1.0);
+    m->SetCroppingRegionFlagsToSubVolume();
+  }
+}
+
 // A gradient-opacity function over the phantom's scalar range, as 3D
 // Slicer's presets carry one: homogeneous tissue fades, boundaries stay.
 void AddGradientOpacity(vtkVolumeProperty* property)
@@ -128,6 +147,10 @@ std::vector<Feature> Features()
       { { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } },
         { { 10.6, 5.2 }, { 10.5, 5.1 }, { 8.9, 2.9 } } },
       2 },
+    { "cropping", Crop,
+      { { { 8.6, 3.9 }, { 8.6, 4.0 }, { 7.5, 1.9 } },
+        { { 8.6, 3.9 }, { 8.6, 4.0 }, { 7.5, 1.9 } } },
+      1 },
     { "maximum intensity", Blend(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND),
       { { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } },
         { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } } },
@@ -243,14 +266,16 @@ int TestPeelVolumeMapperParity(int, char*[])
         // on the CPU-peeled volume: it changes about as many pixels of the
         // GPU image as of the CPU reference.
         // The peel changes about as many pixels of the GPU image as of the
-        // CPU reference (against the unpeeled stock image).
+        // CPU reference (against the unpeeled stock image; measured: 0.83
+        // to 1.01 of them, fewer where the CPU's grid ramps across the cut
+        // surfaces; the bounds are 20% beyond).
         auto unpeeled = rig->RenderStock();
         const double opened = Changed(gpu, unpeeled);
         const double cpuOpened = Changed(cpu, unpeeled);
         const double openedRatio = opened / std::max(cpuOpened, 1e-9);
         std::cout << cell << ": pixels the peel changes " << 100.0 * opened << "% (CPU reference "
                   << 100.0 * cpuOpened << "%, ratio " << openedRatio << ")\n";
-        Check(opened > 0.02 && openedRatio > 0.8 && openedRatio < 1.25,
+        Check(opened > 0.02 && openedRatio > 0.66 && openedRatio < 1.21,
           cell + ": the peel changes the GPU image as it changes the CPU reference");
         if (feature.UpperHalf)
         {
