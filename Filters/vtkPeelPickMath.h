@@ -1,6 +1,7 @@
 /**
  * @file vtkPeelPickMath.h
- * @brief VTK-free first-hit ray casting for picking on a peeled volume
+ * @brief VTK-free ray casting for picking on a peeled volume: the first hit,
+ * or the maximum under maximum intensity projection
  * (docs/DESIGN.md §3.4.4: the clicked surface point and its outward normal), with
  * GLM.
  *
@@ -71,6 +72,47 @@ RayHit FirstHit(const glm::dvec3& a, const glm::dvec3& b, double t0, double t1, 
     }
     lastT = t;
     lastOpacity = o;
+  }
+  return hit;
+}
+
+/**
+ * Where value(p) is largest along p(t) = a + t (b - a), t in [t0, t1],
+ * sampled every dt as FirstHit samples: what a maximum intensity projection
+ * shows. value returns false for a sample that takes no part (empty space),
+ * else sets v. The first of equal maxima wins (the one nearest a). No hit
+ * where no sample takes part.
+ */
+template <typename Value>
+RayHit MaximumAlong(const glm::dvec3& a, const glm::dvec3& b, double t0, double t1, double dt,
+  const Value& value, long maxSamples = 1L << 22)
+{
+  RayHit hit;
+  if (!(dt > 0.0) || !(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
+  {
+    return hit;
+  }
+  if (!(dt <= t1 - t0))
+  {
+    dt = t1 > t0 ? t1 - t0 : 1.0;
+  }
+  maxSamples = std::max(maxSamples, 1L);
+  if ((t1 - t0) / dt > double(maxSamples))
+  {
+    dt = (t1 - t0) / double(maxSamples);
+  }
+  const long n = static_cast<long>(std::ceil((t1 - t0) / dt));
+  double best = 0.0;
+  for (long i = 0; i <= n; ++i)
+  {
+    const double t = std::min(t0 + i * dt, t1);
+    double v = 0.0;
+    if (value(a + t * (b - a), v) && std::isfinite(v) && (!hit.Hit || v > best))
+    {
+      hit.Hit = true;
+      hit.T = t;
+      best = v;
+    }
   }
   return hit;
 }

@@ -206,8 +206,12 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // template are left out there too).
   const std::vector<vtkPeelMath::PeelStage> stages =
     peelMapper ? peelMapper->GetPeels()->GetStages() : std::vector<vtkPeelMath::PeelStage>();
-  if (!peelMapper || !peelMapper->GetPeelEnabled() || stages.empty() || !scalars ||
-    scalars->GetNumberOfComponents() != 1 ||
+  // Under maximum intensity projection the pick is where the drawn ray's
+  // maximum is, with a peel or without: the peel mapper draws both.
+  const bool maximum =
+    peelMapper && peelMapper->GetBlendMode() == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty();
+  if (!peelMapper || !(peeled || maximum) || !scalars || scalars->GetNumberOfComponents() != 1 ||
     scalars->GetNumberOfTuples() != data->GetNumberOfPoints())
   {
     // Not drawn with a peel: the stock picker's rules.
@@ -266,7 +270,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   }
   auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
   {
-    const int count = static_cast<int>(stages.size());
+    const int count = peeled ? static_cast<int>(stages.size()) : 0;
     return aligned ? vtkPeelMath::SamplePeeledStack(
                        p, stages.data(), count, empty, volume, visible, &source, smooth, feature)
                    : vtkPeelMath::SamplePeeledStack(
@@ -290,8 +294,16 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   {
     return VTK_DOUBLE_MAX;
   }
-  const vtkPeelMath::RayHit hit =
-    vtkPeelMath::FirstHit(a, b, t1, t2, step / length, this->VolumeOpacityIsovalue, sampleOpacity);
+  auto sampleTakesPart = [&](const glm::dvec3& p, double& v)
+  {
+    vtkPeelMath::SampleSource source;
+    v = sample(p, source);
+    return source != vtkPeelMath::SampleSource::Empty;
+  };
+  const vtkPeelMath::RayHit hit = maximum
+    ? vtkPeelMath::MaximumAlong(a, b, t1, t2, step / length, sampleTakesPart)
+    : vtkPeelMath::FirstHit(
+        a, b, t1, t2, step / length, this->VolumeOpacityIsovalue, sampleOpacity);
   if (!hit.Hit || !(hit.T < this->GlobalTMin))
   {
     return VTK_DOUBLE_MAX;

@@ -1,7 +1,8 @@
 // Unit tests of the first-hit ray casting for picking (vtkPeelPickMath.h):
 // the threshold crossing is found and interpolated exactly for a linear
 // opacity ramp, a first sample above the threshold returns t0, misses and
-// degenerate steps return no hit, and the outward normal of a linear
+// degenerate steps return no hit, the maximum along a ray leaves empty
+// samples out and prefers the nearest of equal maxima, and the outward normal of a linear
 // function is exact (a zero gradient is refused).
 #include "PeelTestCheck.h"
 #include "vtkPeelPickMath.h"
@@ -55,6 +56,33 @@ int TestPeelPickMath(int, char*[])
   };
   FirstHit(a, b, 0.0, 1.0, 1e-12, 0.5, counting, 1000);
   Check(samples == 1001 && std::abs(last - 10.0) < 1e-9, "maxSamples steps cover the interval");
+
+  // The maximum along the ray: a peak at x = 7 (t = 0.7) found on the
+  // sample lattice; samples that take no part (x < 2, "empty") are never
+  // the maximum even where their value would be larger; the first of equal
+  // maxima wins; no part taken, no hit.
+  auto peak = [](const glm::dvec3& p, double& v)
+  {
+    v = p.x < 2.0 ? 100.0 : 10.0 - std::abs(p.x - 7.0);
+    return p.x >= 2.0;
+  };
+  hit = MaximumAlong(a, b, 0.0, 1.0, 0.01, peak);
+  Check(hit.Hit && std::abs(hit.T - 0.7) < 1e-9, "the maximum at t = 0.7, empty samples left out");
+  auto plateau = [](const glm::dvec3& p, double& v)
+  {
+    v = p.x > 3.5 && p.x < 8.5 ? 5.0 : 1.0;
+    return true;
+  };
+  hit = MaximumAlong(a, b, 0.0, 1.0, 0.1, plateau);
+  Check(hit.Hit && std::abs(hit.T - 0.4) < 1e-9, "the first of equal maxima");
+  auto none = [](const glm::dvec3&, double& v)
+  {
+    v = 1.0;
+    return false;
+  };
+  Check(!MaximumAlong(a, b, 0.0, 1.0, 0.1, none).Hit, "no sample takes part: no hit");
+  Check(!MaximumAlong(a, b, 0.0, 1.0, 0.0, peak).Hit, "zero step: no hit");
+  Check(!MaximumAlong(a, b, 1.0, 0.0, 0.1, peak).Hit, "empty interval: no hit");
 
   // The outward normal of f(p) = g . p is -g / |g|, exactly for central
   // differences; with anisotropic steps too.

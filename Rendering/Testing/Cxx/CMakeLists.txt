@@ -18,6 +18,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelFeaturePlacement.cxx
   TestPeelPickerBadInput.cxx
   TestPeelPickerDataCoordinates.cxx
+  TestPeelPickerMaximumIntensity.cxx
   TestPeelPickerSharedPeel.cxx
   TestPeelVolumeMapperAnalytic.cxx
   TestPeelVolumeMapperAnimation.cxx
