@@ -30,34 +30,49 @@ struct RayHit
 };
 
 /**
+ * The sample steps of a ray on [t0, t1] every dt, as FirstHit and
+ * MaximumAlong take them: false for an unusable interval or step; a step
+ * longer than the interval (an infinite one included) takes its ends, and
+ * where dt would take more than maxSamples steps, the steps grow so that
+ * maxSamples of them still cover [t0, t1]. Sample i (0 to n) is at
+ * min(t0 + i dt, t1).
+ */
+inline bool RaySteps(double t0, double t1, double& dt, long maxSamples, long& n)
+{
+  if (!(dt > 0.0) || !(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
+  {
+    return false;
+  }
+  if (!(dt <= t1 - t0))
+  {
+    dt = t1 > t0 ? t1 - t0 : 1.0;
+  }
+  maxSamples = std::max(maxSamples, 1L);
+  if ((t1 - t0) / dt > double(maxSamples))
+  {
+    dt = (t1 - t0) / double(maxSamples);
+  }
+  n = static_cast<long>(std::ceil((t1 - t0) / dt));
+  return true;
+}
+
+/**
  * The first crossing of threshold by opacity(p) along p(t) = a + t (b - a),
  * t in [t0, t1], sampled every dt. As vtkVolumePicker does, the crossing is
  * interpolated linearly between the last sample at or below the threshold
- * and the first above it (t0 itself when the first sample is above). Where
- * dt would take more than maxSamples steps, the steps grow so that
- * maxSamples of them still cover [t0, t1].
+ * and the first above it (t0 itself when the first sample is above).
+ * Samples as RaySteps says.
  */
 template <typename Opacity>
 RayHit FirstHit(const glm::dvec3& a, const glm::dvec3& b, double t0, double t1, double dt,
   double threshold, const Opacity& opacity, long maxSamples = 1L << 22)
 {
   RayHit hit;
-  if (!(dt > 0.0) || !(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
+  long n = 0;
+  if (!RaySteps(t0, t1, dt, maxSamples, n))
   {
     return hit;
   }
-  // A step longer than the interval (an infinite one included): its ends.
-  if (!(dt <= t1 - t0))
-  {
-    dt = t1 > t0 ? t1 - t0 : 1.0;
-  }
-  // Too many samples: coarser steps that still cover [t0, t1].
-  maxSamples = std::max(maxSamples, 1L);
-  if ((t1 - t0) / dt > double(maxSamples))
-  {
-    dt = (t1 - t0) / double(maxSamples);
-  }
-  const long n = static_cast<long>(std::ceil((t1 - t0) / dt));
   double lastT = t0;
   double lastOpacity = 0.0;
   for (long i = 0; i <= n; ++i)
@@ -88,20 +103,11 @@ RayHit MaximumAlong(const glm::dvec3& a, const glm::dvec3& b, double t0, double 
   const Value& value, long maxSamples = 1L << 22)
 {
   RayHit hit;
-  if (!(dt > 0.0) || !(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
+  long n = 0;
+  if (!RaySteps(t0, t1, dt, maxSamples, n))
   {
     return hit;
   }
-  if (!(dt <= t1 - t0))
-  {
-    dt = t1 > t0 ? t1 - t0 : 1.0;
-  }
-  maxSamples = std::max(maxSamples, 1L);
-  if ((t1 - t0) / dt > double(maxSamples))
-  {
-    dt = (t1 - t0) / double(maxSamples);
-  }
-  const long n = static_cast<long>(std::ceil((t1 - t0) / dt));
   double best = 0.0;
   for (long i = 0; i <= n; ++i)
   {

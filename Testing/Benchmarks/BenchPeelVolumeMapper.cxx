@@ -196,27 +196,23 @@ int main(int argc, char* argv[])
   jitterMapper->SetPeel(peel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> jitterStockMapper;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> jitterDeformedMapper;
-  for (vtkOpenGLGPUVolumeRayCastMapper* m :
-    { static_cast<vtkOpenGLGPUVolumeRayCastMapper*>(jitterMapper.Get()), jitterStockMapper.Get(),
-      jitterDeformedMapper.Get() })
-  {
-    m->UseJitteringOn();
-  }
   vtkNew<vtkPeelVolumeMapper> maximumMapper;
   maximumMapper->SetPeel(peel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumStockMapper;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumDeformedMapper;
-  for (vtkOpenGLGPUVolumeRayCastMapper* m :
-    { static_cast<vtkOpenGLGPUVolumeRayCastMapper*>(maximumMapper.Get()), maximumStockMapper.Get(),
-      maximumDeformedMapper.Get() })
-  {
-    m->SetBlendModeToMaximumIntensity();
-  }
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
     gradientStockMapper, gradientDeformedMapper, jitterMapper, jitterStockMapper,
     jitterDeformedMapper, maximumMapper, maximumStockMapper, maximumDeformedMapper };
+  for (int m : { 15, 16, 17 })
+  {
+    mappers[m]->UseJitteringOn();
+  }
+  for (int m : { 18, 19, 20 })
+  {
+    mappers[m]->SetBlendModeToMaximumIntensity();
+  }
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
