@@ -8,6 +8,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx
   TestPeelVolumeMapperGradientOpacity.cxx
+  TestPeelVolumeMapperJittering.cxx
   TestPeelVolumeMapperMaximumIntensity.cxx
   TestPeelVolumeMapperMultiplePeels.cxx
   TestPeelVolumeMapperOutside.cxx
