@@ -223,6 +223,18 @@ std::string vtkPeelInputCheck::DrawProblem(
       return text.str();
     }
   }
+  // A direction matrix that maps the grid onto a plane (or NaN) places the
+  // image nowhere: the ray caster draws nothing, and every matrix the peel
+  // derives from it is singular.
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  const double determinant = direction->Determinant();
+  if (!(std::abs(determinant) > 1e-12) || !std::isfinite(determinant))
+  {
+    std::ostringstream text;
+    text << "The input's direction matrix is singular (determinant " << determinant
+         << "): it maps the image onto a plane or nowhere; nothing is drawn.";
+    return text.str();
+  }
   return FlatViewProblem(image, ren, vol);
 }
 

@@ -35,17 +35,18 @@ std::string ScalarCountProblem(vtkDataSet* input, vtkDataArray* scalars, bool ce
 std::string PropertyProblem(vtkVolumeProperty* property);
 
 /// Why the peel cannot render this volume (the first problem found): the
-/// input, the blend mode (composite or maximum intensity), partitions, the depth pass and
-/// render-to-image modes, the property.
+/// input, the blend mode (composite or maximum intensity), partitions, the
+/// depth pass and render-to-image modes, the property.
 std::string PeelProblem(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned);
 
 /// Why VTK's ray caster cannot draw the mapper's input at all, after
 /// updating it: no input, and the problems its own checks report on every
 /// frame (no scalars, field scalars, an unsupported type or number of
 /// components, a scalar count that does not match the image, cell scalars
-/// on a 2D image, which give no 3D texture), and a 2D image seen exactly
-/// along its flat axis by a parallel camera, a frame the ray caster never
-/// finishes.
+/// on a 2D image, which give no 3D texture), a singular direction matrix
+/// (which places the image nowhere: the ray caster draws nothing, silently),
+/// and a 2D image seen exactly along its flat axis by a parallel camera, a
+/// frame the ray caster never finishes.
 std::string DrawProblem(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol);
 }
 

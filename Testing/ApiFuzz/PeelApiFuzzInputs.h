@@ -97,6 +97,8 @@ inline vtkSmartPointer<vtkImageData> MakeImage(
     image->SetSpacing(-spacing, spacing, spacing);
   if (defect == "hugespacing")
     image->SetSpacing(1e300, spacing, spacing);
+  if (defect == "singulardirection")
+    image->SetDirectionMatrix(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0);
   if (defect == "noscalars")
   {
     return image;

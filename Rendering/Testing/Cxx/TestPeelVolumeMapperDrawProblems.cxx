@@ -4,7 +4,8 @@
 //  - no input (no pipeline error either), an empty image, an image without
 //    scalars, VTK_CHAR scalars, three dependent components, fewer values than
 //    points, cell scalars on a 2D image, a zero spacing (the stock frame
-//    never finishes);
+//    never finishes), a singular direction matrix (the stock mapper draws
+//    nothing, and says nothing);
 //  - a 2D image seen exactly along its flat axis by a parallel camera (the
 //    frame the stock ray caster never finishes): refused, and rendered as
 //    the stock mapper renders it as soon as the camera turns by a
@@ -243,6 +244,10 @@ int TestPeelVolumeMapperDrawProblems(int, char*[])
   auto flatStep = Ball(8, 8, 8);
   flatStep->SetSpacing(1.0, 1.0, 0.0);
   Case(capture, "a zero spacing", flatStep, "spacing is (1, 1, 0)");
+
+  auto flattened = Ball(8, 8, 8);
+  flattened->SetDirectionMatrix(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0);
+  Case(capture, "a singular direction matrix", flattened, "direction matrix is singular");
 
   FlatParallel(capture);
 
