@@ -5,6 +5,7 @@
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelFeaturePlacementColin27.cxx
   TestPeelVolumeMapperClipping.cxx
+  TestPeelVolumeMapperCropping.cxx
   TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx
   TestPeelVolumeMapperGradientOpacity.cxx
