@@ -6,6 +6,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
@@ -50,6 +51,18 @@ void RequestedExtent(vtkInformation* outInfo, int extent[6])
     extent[2 * axis] = std::max(extent[2 * axis], whole[2 * axis]);
     extent[2 * axis + 1] = std::min(extent[2 * axis + 1], whole[2 * axis + 1]);
   }
+}
+
+/// Data space to the input's grid space (origin + index * spacing), from
+/// the pipeline's origin and direction (none: identity).
+void DataToGrid(vtkInformation* inInfo, const double origin[3], vtkMatrix4x4* dataToGrid)
+{
+  vtkNew<vtkMatrix3x3> direction;
+  if (inInfo->Has(vtkDataObject::DIRECTION()))
+  {
+    direction->DeepCopy(inInfo->Get(vtkDataObject::DIRECTION()));
+  }
+  vtkPeelMatrix::FromGlm(glm::inverse(vtkPeelMatrix::GridToData(origin, direction)), dataToGrid);
 }
 }
 
@@ -275,26 +288,12 @@ int vtkPeelDeformFilter::RequestInformation(
                                           << ", " << v[2] << ").");
     }
   }
-  // The template boxes of the usable peels.
-  double box[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  bool usable = false;
-  for (int i = 0; i < this->Peels->GetNumberOfPeels(); ++i)
-  {
-    vtkPeel* peel = this->Peels->GetPeel(i);
-    if (vtkPeelMath::IsUsableTemplateMatrix(ToGlm(peel->GetTemplateMatrix())))
-    {
-      double b[6];
-      peel->GetTemplateBounds(b);
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        box[2 * axis] = std::min(box[2 * axis], b[2 * axis]);
-        box[2 * axis + 1] = std::max(box[2 * axis + 1], b[2 * axis + 1]);
-      }
-      usable = true;
-    }
-  }
-  if (usable)
+  // The template boxes of the usable peels, in the input's grid space.
+  vtkNew<vtkMatrix4x4> dataToGrid;
+  DataToGrid(inInfo, origin, dataToGrid);
+  double box[6];
+  this->Peels->GetTemplateBounds(box, dataToGrid);
+  if (box[0] <= box[1])
   {
     // Grow the extent on the input's lattice to hold the template boxes as
     // far as the flaps can carry the input's material into them
@@ -302,7 +301,7 @@ int vtkPeelDeformFilter::RequestInformation(
     // whatever the box's size, so the output grows with the box only up to
     // that reach. Never more than 4096 points beyond the input.
     double peeled[6];
-    this->Peels->GetPeeledBounds(inputBounds, peeled);
+    this->Peels->GetPeeledBounds(inputBounds, peeled, dataToGrid);
     for (int axis = 0; axis < 3; ++axis)
     {
       const double first = std::max(box[2 * axis], peeled[2 * axis]);
@@ -392,7 +391,9 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
     pieceBounds[2 * axis] = origin[axis] + piece[2 * axis] * step;
     pieceBounds[2 * axis + 1] = origin[axis] + piece[2 * axis + 1] * step;
   }
-  this->Peels->GetSourceBounds(pieceBounds, need);
+  vtkNew<vtkMatrix4x4> dataToGrid;
+  DataToGrid(inInfo, origin, dataToGrid);
+  this->Peels->GetSourceBounds(pieceBounds, need, dataToGrid);
   int extent[6];
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -536,6 +537,7 @@ int vtkPeelDeformFilter::Deform(
   RequestedExtent(outInfo, extent);
   output->SetExtent(extent);
   output->SetOrigin(origin);
+  output->SetDirectionMatrix(input->GetDirectionMatrix());
   output->SetSpacing(
     spacing[0] / this->Subdivision, spacing[1] / this->Subdivision, spacing[2] / this->Subdivision);
   vtkNew<vtkFloatArray> values;
@@ -562,7 +564,10 @@ int vtkPeelDeformFilter::Deform(
   std::copy(extent, extent + 6, worker.Extent);
   worker.Feature = this->Alignment == vtkPeelFeatureField::Feature ? &feature : nullptr;
   std::vector<std::string> problems;
-  worker.Stages = this->Peels->GetStages(&problems);
+  // The peels are in data space; values are read and written in the grid's
+  // space (origin + index * spacing), which the direction turns into it.
+  worker.Stages = vtkPeelMath::StagesInFrame(
+    this->Peels->GetStages(&problems), glm::inverse(vtkPeelMatrix::GridToData(input)));
   for (const std::string& problem : problems)
   {
     vtkErrorMacro(<< problem << "; it is left out.");

@@ -29,6 +29,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace vtkPeelMath
@@ -437,6 +439,90 @@ inline bool CurlCarryBounds(
   carriedLo = glm::dvec3(-r, flapLo.y, -r);
   carriedHi = glm::dvec3(r, flapHi.y, r);
   return true;
+}
+
+/// Unites into bounds the axis-aligned box around box [lo, hi]'s corners
+/// moved by m.
+inline void UniteMovedBox(
+  const glm::dmat4& m, const glm::dvec3& lo, const glm::dvec3& hi, double bounds[6])
+{
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p(
+      (corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z, 1.0);
+    const glm::dvec4 q = m * p;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      bounds[2 * axis] = std::min(bounds[2 * axis], q[axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], q[axis]);
+    }
+  }
+}
+
+/**
+ * vtkPeel::GetPeeledBounds for template matrix m (template -> the frame the
+ * volume bounds are given in): the volume's bounds united with the part of
+ * the template box the flap can carry the volume's material into. A
+ * curling flap carries material no farther from the hinge than it lies
+ * (CurlCarryBounds); a rigid one moves the volume by FlapMotion, and the
+ * box's part outside the moved volume stays empty. Without a usable
+ * matrix: the volume's bounds.
+ */
+inline void PeeledBounds(const glm::dmat4& m, bool rigid, const PeelAngle<double>& angle,
+  const double volumeBounds[6], double bounds[6])
+{
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  if (!IsUsableTemplateMatrix(m))
+  {
+    return;
+  }
+  const glm::dvec3 volumeLo(volumeBounds[0], volumeBounds[2], volumeBounds[4]);
+  const glm::dvec3 volumeHi(volumeBounds[1], volumeBounds[3], volumeBounds[5]);
+  const double none[6] = { DBL_MAX, -DBL_MAX, DBL_MAX, -DBL_MAX, DBL_MAX, -DBL_MAX };
+  double box[6];
+  std::copy(none, none + 6, box);
+  if (!rigid)
+  {
+    double lo[6];
+    std::copy(none, none + 6, lo);
+    UniteMovedBox(glm::inverse(m), volumeLo, volumeHi, lo);
+    glm::dvec3 carriedLo, carriedHi;
+    if (!CurlCarryBounds(
+          glm::dvec3(lo[0], lo[2], lo[4]), glm::dvec3(lo[1], lo[3], lo[5]), carriedLo, carriedHi))
+    {
+      return;
+    }
+    UniteMovedBox(m, carriedLo, carriedHi, box);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (std::isfinite(box[2 * axis]) && std::isfinite(box[2 * axis + 1]))
+      {
+        bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+        bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
+      }
+    }
+    return;
+  }
+  UniteMovedBox(m, glm::dvec3(-1.0), glm::dvec3(1.0), box);
+  double moved[6];
+  std::copy(none, none + 6, moved);
+  UniteMovedBox(FlapMotion(m, angle), volumeLo, volumeHi, moved);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double lo = std::max(box[2 * axis], moved[2 * axis]);
+    const double hi = std::min(box[2 * axis + 1], moved[2 * axis + 1]);
+    if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi))
+    {
+      return; // the flap moves nothing of the volume into the box
+    }
+    box[2 * axis] = lo;
+    box[2 * axis + 1] = hi;
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = std::min(bounds[2 * axis], box[2 * axis]);
+    bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], box[2 * axis + 1]);
+  }
 }
 
 /**

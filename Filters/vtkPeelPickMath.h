@@ -30,6 +30,36 @@ struct RayHit
 };
 
 /**
+ * Clips the line a + t (b - a), t in [t1, t2], to the axis-aligned box
+ * bounds (xmin, xmax, ymin, ymax, zmin, zmax); false when it misses.
+ */
+inline bool ClipToBox(
+  const glm::dvec3& a, const glm::dvec3& b, const double bounds[6], double& t1, double& t2)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double d = b[axis] - a[axis];
+    const double lo = bounds[2 * axis], hi = bounds[2 * axis + 1];
+    if (d == 0.0)
+    {
+      if (a[axis] < lo || a[axis] > hi)
+      {
+        return false;
+      }
+      continue;
+    }
+    double s1 = (lo - a[axis]) / d, s2 = (hi - a[axis]) / d;
+    if (s1 > s2)
+    {
+      std::swap(s1, s2);
+    }
+    t1 = std::max(t1, s1);
+    t2 = std::min(t2, s2);
+  }
+  return t1 <= t2;
+}
+
+/**
  * The sample steps of a ray on [t0, t1] every dt, as FirstHit and
  * MaximumAlong take them: false for an unusable interval or step; a step
  * longer than the interval (an infinite one included) takes its ends, and

@@ -51,6 +51,8 @@
 
 #include <glm/glm.hpp>
 
+#include <vector>
+
 #include <type_traits>
 
 namespace vtkPeelMath
@@ -166,6 +168,23 @@ struct PeelStage
   TemplateGrid Grid;
   bool ThesisRegions = false;
 };
+
+/**
+ * The stages moved into another frame of the same points, dataToFrame
+ * taking data space there (for an image with a direction matrix, its grid
+ * space, where its values are read): each M becomes dataToFrame * M.
+ */
+inline std::vector<PeelStage> StagesInFrame(
+  std::vector<PeelStage> stages, const glm::dmat4& dataToFrame)
+{
+  const glm::dmat4 frameToData = glm::inverse(dataToFrame);
+  for (PeelStage& stage : stages)
+  {
+    stage.TemplateToData = dataToFrame * stage.TemplateToData;
+    stage.DataToTemplate = stage.DataToTemplate * frameToData;
+  }
+  return stages;
+}
 
 /**
  * The region of data point p at one stage, inside its box (u = M^-1 p, in

@@ -146,8 +146,8 @@ vtkMTimeType vtkPeelStack::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-void vtkPeelStack::GrowBounds(const double volumeBounds[6], double bounds[6],
-  void (vtkPeel::*grow)(const double[6], double[6]))
+void vtkPeelStack::GrowBounds(
+  const double volumeBounds[6], double bounds[6], void (vtkPeel::*grow)(const double[6], double[6]))
 {
   // Each peel shows what the peels below it show: grow in their order.
   double below[6];
@@ -163,7 +163,42 @@ void vtkPeelStack::GrowBounds(const double volumeBounds[6], double bounds[6],
 //------------------------------------------------------------------------------
 void vtkPeelStack::GetPeeledBounds(const double volumeBounds[6], double bounds[6])
 {
-  this->GrowBounds(volumeBounds, bounds, &vtkPeel::GetPeeledBounds);
+  this->GetPeeledBounds(volumeBounds, bounds, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetPeeledBounds(
+  const double volumeBounds[6], double bounds[6], vtkMatrix4x4* dataToFrame)
+{
+  const glm::dmat4 frame = dataToFrame ? vtkPeelMatrix::ToGlm(dataToFrame) : glm::dmat4(1.0);
+  // Each peel shows what the peels below it show: grow in their order.
+  std::copy(volumeBounds, volumeBounds + 6, bounds);
+  for (const auto& peel : this->Peels)
+  {
+    double below[6];
+    std::copy(bounds, bounds + 6, below);
+    vtkPeelMath::PeeledBounds(frame * vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()),
+      peel->IsRigid(), vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle()), below, bounds);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetTemplateBounds(double bounds[6], vtkMatrix4x4* dataToFrame)
+{
+  const glm::dmat4 frame = dataToFrame ? vtkPeelMatrix::ToGlm(dataToFrame) : glm::dmat4(1.0);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    bounds[2 * axis] = VTK_DOUBLE_MAX;
+    bounds[2 * axis + 1] = -VTK_DOUBLE_MAX;
+  }
+  for (const auto& peel : this->Peels)
+  {
+    const glm::dmat4 m = vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix());
+    if (vtkPeelMath::IsUsableTemplateMatrix(m))
+    {
+      vtkPeelMath::UniteMovedBox(frame * m, glm::dvec3(-1.0), glm::dvec3(1.0), bounds);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -175,17 +210,29 @@ void vtkPeelStack::GetViewIndependentPeeledBounds(const double volumeBounds[6], 
 //------------------------------------------------------------------------------
 void vtkPeelStack::GetSourceBounds(const double box[6], double need[6])
 {
+  this->GetSourceBounds(box, need, nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelStack::GetSourceBounds(const double box[6], double need[6], vtkMatrix4x4* dataToFrame)
+{
+  const glm::dmat4 frame = dataToFrame ? vtkPeelMatrix::ToGlm(dataToFrame) : glm::dmat4(1.0);
   std::copy(box, box + 6, need);
   for (int i = this->GetNumberOfPeels() - 1; i >= 0; --i)
   {
     vtkPeel* peel = this->Peels[i];
-    const glm::dmat4 m = vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix());
+    const glm::dmat4 m = frame * vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix());
     if (!vtkPeelMath::IsUsableTemplateMatrix(m))
     {
       continue;
     }
+    const double none[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    double templateBox[6];
+    std::copy(none, none + 6, templateBox);
+    vtkPeelMath::UniteMovedBox(m, glm::dvec3(-1.0), glm::dvec3(1.0), templateBox);
     double inside[6];
-    peel->GetTemplateBounds(inside);
+    std::copy(templateBox, templateBox + 6, inside);
     bool overlaps = true;
     for (int axis = 0; axis < 3; ++axis)
     {
@@ -200,7 +247,7 @@ void vtkPeelStack::GetSourceBounds(const double box[6], double need[6])
     if (!peel->IsRigid())
     {
       // A curling flap's sources lie in its box: all of the box.
-      peel->GetTemplateBounds(inside);
+      std::copy(templateBox, templateBox + 6, inside);
       for (int axis = 0; axis < 3; ++axis)
       {
         need[2 * axis] = std::min(need[2 * axis], inside[2 * axis]);

@@ -40,6 +40,7 @@
 #include "vtkPeelSamplingRules.h" // For vtkPeelMath::PeelStage
 #endif
 
+class vtkMatrix4x4;
 class vtkPeel;
 
 class PEELAWAYFILTERS_EXPORT vtkPeelStack : public vtkObject
@@ -121,6 +122,20 @@ public:
    * leaves them out.
    */
   void GetSourceBounds(const double box[6], double bounds[6]);
+
+  ///@{
+  /**
+   * GetPeeledBounds, GetSourceBounds and the union of the usable peels'
+   * template boxes (empty bounds, min > max, without one) in another frame
+   * of data space: the bounds given and returned are axis-aligned there,
+   * and dataToFrame takes data space, where the peels are, to it. For an
+   * image with a direction matrix that frame is its grid space (origin +
+   * index * spacing), where its extent is axis-aligned.
+   */
+  void GetPeeledBounds(const double volumeBounds[6], double bounds[6], vtkMatrix4x4* dataToFrame);
+  void GetSourceBounds(const double box[6], double bounds[6], vtkMatrix4x4* dataToFrame);
+  void GetTemplateBounds(double bounds[6], vtkMatrix4x4* dataToFrame);
+  ///@}
 
 #ifndef __VTK_WRAP__
   /**

@@ -9,6 +9,7 @@ set(peelaway_rendering_classes
   vtkPeelVolumeMapper)
 set(peelaway_rendering_private_classes
   vtkPeelContexts
+  vtkPeelDirectionFold
   vtkPeelHookCheck
   vtkPeelProxyGeometry
   vtkPeelShaderInjector

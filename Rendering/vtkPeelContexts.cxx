@@ -1,17 +1,39 @@
 #include "vtkPeelContexts.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
 #include "vtkPeelShaderInjector.h"
 #include "vtkPeelTextures.h"
 #include "vtkShaderProperty.h"
 #include "vtkTextureObject.h"
 #include "vtkWindow.h"
 
+#include <string>
+
 //------------------------------------------------------------------------------
-vtkPeelContexts::vtkPeelContexts(vtkCommand* textureErrors)
-  : TextureErrors(textureErrors)
-  , Prototype(vtkSmartPointer<vtkPeelTextures>::New())
+vtkPeelContexts::vtkPeelContexts(vtkObject* owner)
+  : Prototype(vtkSmartPointer<vtkPeelTextures>::New())
 {
+  vtkNew<vtkCallbackCommand> onTextureError;
+  onTextureError->SetClientData(owner);
+  onTextureError->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void* message)
+    {
+      // The event carries VTK's whole report ("ERROR: In file, line ...\n
+      // class (address): text"): keep the text.
+      std::string text = message ? static_cast<const char*>(message) : "";
+      const std::size_t at = text.find("): ");
+      text = at == std::string::npos ? text : text.substr(at + 3);
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      vtkErrorWithObjectMacro(
+        static_cast<vtkObject*>(self), "Rendering without the peel: " << text);
+    });
+  this->TextureErrors = onTextureError;
 }
 
 //------------------------------------------------------------------------------

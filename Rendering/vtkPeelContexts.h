@@ -27,6 +27,7 @@
 #include <map> // For std::map
 
 class vtkCommand;
+class vtkObject;
 class vtkPeelShaderInjector;
 class vtkPeelTextures;
 class vtkShaderProperty;
@@ -35,8 +36,9 @@ class vtkWindow;
 class vtkPeelContexts
 {
 public:
-  /// textureErrors observes the ErrorEvent of every window's textures.
-  explicit vtkPeelContexts(vtkCommand* textureErrors);
+  /// The ErrorEvent of every window's textures is said as owner's error,
+  /// "Rendering without the peel: ...".
+  explicit vtkPeelContexts(vtkObject* owner);
   ~vtkPeelContexts();
 
   /// The textures of a window (made on first use).

@@ -10,6 +10,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
+#include "vtkPeelMath.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPeelPickMath.h"
 #include "vtkPeelPlacementMath.h"
@@ -38,30 +39,12 @@ using vtkPeelImageInterpolator::ArrayComponent;
 using vtkPeelImageInterpolator::FeatureDistance;
 using vtkPeelImageInterpolator::Interpolator;
 
-/// Entry and exit parameters of the segment a + t (b - a) in the box.
+/// Entry and exit parameters of the segment a + t (b - a) in the box
+/// (empty: entry > exit).
 glm::dvec2 SegmentBox(const glm::dvec3& a, const glm::dvec3& b, const double bounds[6])
 {
   glm::dvec2 span(0.0, 1.0);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double d = b[axis] - a[axis];
-    const double lo = bounds[2 * axis], hi = bounds[2 * axis + 1];
-    if (d == 0.0)
-    {
-      if (a[axis] < lo || a[axis] > hi)
-      {
-        return glm::dvec2(1.0, 0.0);
-      }
-      continue;
-    }
-    double t0 = (lo - a[axis]) / d, t1 = (hi - a[axis]) / d;
-    if (t0 > t1)
-    {
-      std::swap(t0, t1);
-    }
-    span = glm::dvec2(std::max(span.x, t0), std::min(span.y, t1));
-  }
-  return span;
+  return vtkPeelMath::ClipToBox(a, b, bounds, span.x, span.y) ? span : glm::dvec2(1.0, 0.0);
 }
 
 glm::dvec3 Project(const glm::dmat4& m, const glm::dvec3& p)
@@ -287,10 +270,13 @@ bool vtkPeelFeaturePlacement::UpdateFeatureGeometry()
   }
   const int index[3] = { static_cast<int>(best % cd[0]), static_cast<int>((best / cd[0]) % cd[1]),
     static_cast<int>(best / (cd[0] * cd[1])) };
+  glm::dvec4 centre(1.0);
   for (int axis = 0; axis < 3; ++axis)
   {
-    this->DistanceCenter[axis] = origin[axis] + (lo[axis] + index[axis] - 1) * spacing[axis];
+    centre[axis] = origin[axis] + (lo[axis] + index[axis] - 1) * spacing[axis];
   }
+  const glm::dvec4 inData = vtkPeelMatrix::GridToData(field) * centre;
+  std::copy(&inData[0], &inData[0] + 3, this->DistanceCenter);
   this->GeometryTime = this->Feature->GetMTime();
   return true;
 }
@@ -300,7 +286,14 @@ void vtkPeelFeaturePlacement::GetFeatureBounds(double bounds[6])
 {
   if (this->UpdateFeatureGeometry())
   {
-    std::copy(this->FeatureBounds, this->FeatureBounds + 6, bounds);
+    // FeatureBounds are in the field's grid space, data space without the
+    // direction matrix.
+    const double* b = this->FeatureBounds;
+    const double none[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+      VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    std::copy(none, none + 6, bounds);
+    vtkPeelMath::UniteMovedBox(vtkPeelMatrix::GridToData(this->Feature->GetField()),
+      glm::dvec3(b[0], b[2], b[4]), glm::dvec3(b[1], b[3], b[5]), bounds);
     return;
   }
   const double empty[6] = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
@@ -365,7 +358,8 @@ bool vtkPeelFeaturePlacement::Update()
     }
   }
 
-  // data -> NDC and back.
+  // data -> NDC and back. Rays are cast in the field's grid space (data
+  // space without the direction matrix), where its voxels are read.
   vtkCamera* camera = renderer->GetActiveCamera();
   const glm::dmat4 dataToWorld =
     this->Prop ? vtkPeelMatrix::ToGlm(this->Prop->GetMatrix()) : glm::dmat4(1.0);
@@ -373,6 +367,9 @@ bool vtkPeelFeaturePlacement::Update()
     camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1));
   const glm::dmat4 dataToNDC = worldToNDC * dataToWorld;
   const glm::dmat4 ndcToData = glm::inverse(dataToNDC);
+  const glm::dmat4 gridToData = vtkPeelMatrix::GridToData(field);
+  const glm::dmat4 gridToNDC = dataToNDC * gridToData;
+  const glm::dmat4 ndcToGrid = glm::inverse(gridToNDC);
 
   // The feature's screen bounds (its voxel bounds grown by a voxel).
   const double* spacing = field->GetSpacing();
@@ -388,7 +385,7 @@ bool vtkPeelFeaturePlacement::Update()
   {
     const glm::dvec3 p(
       grown[(corner & 1) ? 1 : 0], grown[(corner & 2) ? 3 : 2], grown[(corner & 4) ? 5 : 4]);
-    const glm::dvec4 q = dataToNDC * glm::dvec4(p, 1.0);
+    const glm::dvec4 q = gridToNDC * glm::dvec4(p, 1.0);
     behind = behind || !(q.w > 0.0);
     const glm::dvec2 s = glm::dvec2(q) / q.w;
     lo = glm::min(lo, s);
@@ -422,8 +419,16 @@ bool vtkPeelFeaturePlacement::Update()
   Interpolator<ArrayComponent> surface;
   surface.SetGeometry(surfaceImage);
   surface.Data.Array = surfaceScalars;
-  double surfaceBounds[6];
-  surfaceImage->GetBounds(surfaceBounds);
+  // The surface image's grid, and its box, seen from the field's grid.
+  const glm::dmat4 gridToSurface =
+    glm::inverse(vtkPeelMatrix::GridToData(surfaceImage)) * gridToData;
+  double surfaceBounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  const glm::dvec3 first = surface.Origin +
+    glm::dvec3(surface.Extent[0], surface.Extent[2], surface.Extent[4]) * surface.Spacing;
+  const glm::dvec3 last = surface.Origin +
+    glm::dvec3(surface.Extent[1], surface.Extent[3], surface.Extent[5]) * surface.Spacing;
+  vtkPeelMath::UniteMovedBox(glm::inverse(gridToSurface), first, last, surfaceBounds);
   const double step = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
   const bool labelSurface = this->SurfaceImage == nullptr;
   std::vector<std::vector<vtkPeelMath::ProjectionHit>> rows(ny);
@@ -434,7 +439,7 @@ bool vtkPeelFeaturePlacement::Update()
       auto atSurface = [&](const glm::dvec3& p)
       {
         double v;
-        if (!surface(p, v))
+        if (!surface(glm::dvec3(gridToSurface * glm::dvec4(p, 1.0)), v))
         {
           return 0.0;
         }
@@ -446,8 +451,8 @@ bool vtkPeelFeaturePlacement::Update()
         {
           const glm::dvec2 s(
             lo.x + (i + 0.5) * (hi.x - lo.x) / nx, lo.y + (j + 0.5) * (hi.y - lo.y) / ny);
-          const glm::dvec3 a = Project(ndcToData, glm::dvec3(s, -1.0));
-          const glm::dvec3 b = Project(ndcToData, glm::dvec3(s, 1.0));
+          const glm::dvec3 a = Project(ndcToGrid, glm::dvec3(s, -1.0));
+          const glm::dvec3 b = Project(ndcToGrid, glm::dvec3(s, 1.0));
           const double length = glm::length(b - a);
           const glm::dvec2 span = SegmentBox(a, b, grown);
           if (!(span.x <= span.y) || !(length > 0.0))
@@ -472,6 +477,8 @@ bool vtkPeelFeaturePlacement::Update()
               vtkPeelMath::FirstHit(a, b, outer.x, std::min(outer.y, hit.T), dt, 0.5, atSurface);
             h.Surface = top.Hit ? a + top.T * (b - a) : h.Feature;
           }
+          h.Feature = glm::dvec3(gridToData * glm::dvec4(h.Feature, 1.0));
+          h.Surface = glm::dvec3(gridToData * glm::dvec4(h.Surface, 1.0));
           rows[j].push_back(h);
         }
       }
@@ -508,8 +515,9 @@ bool vtkPeelFeaturePlacement::Update()
     return (parallel || !(glm::length(d) > 0.0)) ? towardEye : glm::normalize(d);
   };
   // The margin: the requested voxels plus one ray spacing at the feature.
-  const glm::dvec3 centre(
-    0.5 * (grown[0] + grown[1]), 0.5 * (grown[2] + grown[3]), 0.5 * (grown[4] + grown[5]));
+  const glm::dvec3 centre(gridToData *
+    glm::dvec4(
+      0.5 * (grown[0] + grown[1]), 0.5 * (grown[2] + grown[3]), 0.5 * (grown[4] + grown[5]), 1.0));
   const double depthNDC = Project(dataToNDC, centre).z;
   const glm::dvec3 o = Project(ndcToData, glm::dvec3(lo, depthNDC));
   const double raySpacing = std::max(

@@ -32,34 +32,6 @@ vtkStandardNewMacro(vtkPeelPicker);
 
 namespace
 {
-// Clips the line a + t (b - a), t in [t1, t2], to an axis-aligned box;
-// false when it misses.
-bool ClipToBox(
-  const glm::dvec3& a, const glm::dvec3& b, const double bounds[6], double& t1, double& t2)
-{
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const double d = b[axis] - a[axis];
-    const double lo = bounds[2 * axis], hi = bounds[2 * axis + 1];
-    if (d == 0.0)
-    {
-      if (a[axis] < lo || a[axis] > hi)
-      {
-        return false;
-      }
-      continue;
-    }
-    double s1 = (lo - a[axis]) / d, s2 = (hi - a[axis]) / d;
-    if (s1 > s2)
-    {
-      std::swap(s1, s2);
-    }
-    t1 = std::max(t1, s1);
-    t2 = std::min(t2, s2);
-  }
-  return t1 <= t2;
-}
-
 bool IsFinite(const double p[3])
 {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
@@ -67,6 +39,22 @@ bool IsFinite(const double p[3])
 
 // Why VTK's volume picker cannot sample the image (it reads scalars past
 // their end, or divides by the spacing), or an empty string.
+// A pick found in grid space, as the picker's data-space position and
+// normal (normals go through the inverse transpose of the direction).
+void SetMapperPick(const glm::dmat4& gridToData, const glm::dvec3& point, const glm::dvec3& normal,
+  double position[3], double mapperNormal[3])
+{
+  const glm::dvec3 p(gridToData * glm::dvec4(point, 1.0));
+  glm::dvec3 n = glm::transpose(glm::inverse(glm::dmat3(gridToData))) * normal;
+  const double length = glm::length(n);
+  n = length > 0.0 ? n / length : normal;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    position[axis] = p[axis];
+    mapperNormal[axis] = n[axis];
+  }
+}
+
 std::string UnusableImage(vtkImageData* data)
 {
   int dims[3];
@@ -211,11 +199,29 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   const bool maximum =
     peelMapper && peelMapper->GetBlendMode() == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
   const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty();
+  // Values are read in the image's grid space (origin + index * spacing);
+  // p1, p2, the pick and the peels are in data space, which an image's
+  // direction matrix turns about the origin. A parameter along the ray is
+  // the same in both.
+  const glm::dmat4 gridToData = data ? vtkPeelMatrix::GridToData(data) : glm::dmat4(1.0);
+  const glm::dmat4 dataToGrid = glm::inverse(gridToData);
+  const glm::dvec3 a(dataToGrid * glm::dvec4(p1[0], p1[1], p1[2], 1.0));
+  const glm::dvec3 b(dataToGrid * glm::dvec4(p2[0], p2[1], p2[2], 1.0));
   if (!peelMapper || !(peeled || maximum) || !scalars || scalars->GetNumberOfComponents() != 1 ||
     scalars->GetNumberOfTuples() != data->GetNumberOfPoints())
   {
-    // Not drawn with a peel: the stock picker's rules.
-    return this->Superclass::IntersectVolumeWithLine(p1, p2, t1, t2, prop, mapper);
+    // Not drawn with a peel: the stock picker's rules. It reads the grid as
+    // if it had no direction, and turns its gradient normals by it: only the
+    // position is taken to data space.
+    const double g1[3] = { a.x, a.y, a.z }, g2[3] = { b.x, b.y, b.z };
+    const double t = this->Superclass::IntersectVolumeWithLine(g1, g2, t1, t2, prop, mapper);
+    if (t < this->GlobalTMin)
+    {
+      const glm::dvec4 p = gridToData *
+        glm::dvec4(this->MapperPosition[0], this->MapperPosition[1], this->MapperPosition[2], 1.0);
+      std::copy(&p[0], &p[0] + 3, this->MapperPosition);
+    }
+    return t;
   }
   auto* volumeProp = vtkVolume::SafeDownCast(prop);
   vtkVolumeProperty* property = volumeProp ? volumeProp->GetProperty() : nullptr;
@@ -227,30 +233,32 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     return VTK_DOUBLE_MAX;
   }
 
-  // The rays of the renderer cover the volume's box and the templates'.
-  const glm::dvec3 a(p1[0], p1[1], p1[2]), b(p2[0], p2[1], p2[2]);
+  // The rays of the renderer cover the volume's box and the templates', in
+  // grid space.
+  const std::vector<vtkPeelMath::PeelStage> gridStages =
+    vtkPeelMath::StagesInFrame(stages, dataToGrid);
+  vtkPeelImageInterpolator::Interpolator<vtkPeelImageInterpolator::ArrayComponent> volume;
+  volume.Data.Array = scalars;
+  volume.SetGeometry(data);
+  const glm::dvec3 origin = volume.Origin, spacing = volume.Spacing;
   double bounds[6];
-  data->GetBounds(bounds);
-  for (int i = 0; i < peelMapper->GetNumberOfPeels(); ++i)
+  for (int axis = 0; axis < 3; ++axis)
   {
-    double templateBounds[6];
-    peelMapper->GetPeel(i)->GetTemplateBounds(templateBounds);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      bounds[2 * axis] = std::min(bounds[2 * axis], templateBounds[2 * axis]);
-      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], templateBounds[2 * axis + 1]);
-    }
+    const double lo = origin[axis] + volume.Extent[2 * axis] * spacing[axis];
+    const double hi = origin[axis] + volume.Extent[2 * axis + 1] * spacing[axis];
+    bounds[2 * axis] = std::min(lo, hi);
+    bounds[2 * axis + 1] = std::max(lo, hi);
   }
-  if (!ClipToBox(a, b, bounds, t1, t2))
+  for (const vtkPeelMath::PeelStage& stage : gridStages)
+  {
+    vtkPeelMath::UniteMovedBox(stage.TemplateToData, glm::dvec3(-1.0), glm::dvec3(1.0), bounds);
+  }
+  if (!vtkPeelMath::ClipToBox(a, b, bounds, t1, t2))
   {
     return VTK_DOUBLE_MAX;
   }
 
   // f'(p) with the renderer's rules.
-  vtkPeelImageInterpolator::Interpolator<vtkPeelImageInterpolator::ArrayComponent> volume;
-  volume.Data.Array = scalars;
-  volume.SetGeometry(data);
-  const glm::dvec3 origin = volume.Origin, spacing = volume.Spacing;
   const double empty =
     std::isnan(peelMapper->GetEmptyValue()) ? scalars->GetRange(0)[0] : peelMapper->GetEmptyValue();
   const bool smooth = peelMapper->GetSmoothRegions() ||
@@ -270,11 +278,11 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   }
   auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
   {
-    const int count = peeled ? static_cast<int>(stages.size()) : 0;
-    return aligned ? vtkPeelMath::SamplePeeledStack(
-                       p, stages.data(), count, empty, volume, visible, &source, smooth, feature)
+    const int count = peeled ? static_cast<int>(gridStages.size()) : 0;
+    return aligned ? vtkPeelMath::SamplePeeledStack(p, gridStages.data(), count, empty, volume,
+                       visible, &source, smooth, feature)
                    : vtkPeelMath::SamplePeeledStack(
-                       p, stages.data(), count, empty, volume, visible, &source, smooth);
+                       p, gridStages.data(), count, empty, volume, visible, &source, smooth);
   };
   auto sampleOpacity = [&](const glm::dvec3& p)
   {
@@ -317,10 +325,6 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   const glm::dvec3 index = (x - origin) / spacing;
   const double structured[3] = { index.x, index.y, index.z };
   this->SetImageDataPickInfo(structured, volume.Extent);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    this->MapperPosition[axis] = x[axis];
-  }
   // The outward normal of the peeled function; facing the eye where it has
   // no gradient.
   glm::dvec3 normal = glm::normalize(a - b);
@@ -330,10 +334,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     return sample(p, source);
   };
   vtkPeelMath::OutwardNormal(x, glm::abs(volume.Spacing), sampleValue, normal);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    this->MapperNormal[axis] = normal[axis];
-  }
+  SetMapperPick(gridToData, x, normal, this->MapperPosition, this->MapperNormal);
   return hit.T;
 }
 

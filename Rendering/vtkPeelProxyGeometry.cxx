@@ -2,6 +2,8 @@
 
 #include "vtkMatrix4x4.h"
 #include "vtkPeel.h"
+#include "vtkPeelMath.h"
+#include "vtkPeelMatrix.h"
 
 #include <algorithm>
 
@@ -44,18 +46,22 @@ void vtkPeelProxyGeometry::Capture(vtkVolumeTexture::VolumeBlock* block)
 
 //------------------------------------------------------------------------------
 void vtkPeelProxyGeometry::Install(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
-  const std::vector<vtkPeel*>& peels, vtkMatrix4x4* dataToTex, float rayBoxMin[3],
-  float rayBoxMax[3])
+  const std::vector<vtkPeel*>& peels, const glm::dmat4& gridToData, vtkMatrix4x4* dataToTex,
+  float rayBoxMin[3], float rayBoxMax[3])
 {
   // A template box far larger than the volume must not make rays march
   // through all of it: only what the flaps can carry material into.
+  // In the ray caster's dataset space, the grid's, where the box is
+  // axis-aligned: each peel's matrix is taken there.
+  const glm::dmat4 dataToGrid = glm::inverse(gridToData);
   double unionBounds[6];
   CornerBounds(this->Original, unionBounds);
   for (vtkPeel* peel : peels)
   {
     double below[6];
     std::copy(unionBounds, unionBounds + 6, below);
-    peel->GetPeeledBounds(below, unionBounds);
+    vtkPeelMath::PeeledBounds(dataToGrid * vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()),
+      peel->IsRigid(), vtkPeelMath::AngleFromDegrees<double>(peel->GetAngle()), below, unionBounds);
   }
   double corners[24];
   BoxCorners(unionBounds, corners);
@@ -70,7 +76,9 @@ void vtkPeelProxyGeometry::Install(vtkVolumeTexture* texture, vtkVolumeTexture::
   std::fill(rayBoxMax, rayBoxMax + 3, -VTK_FLOAT_MAX);
   for (int i = 0; i < 8; ++i)
   {
-    const double p[4] = { corners[3 * i], corners[3 * i + 1], corners[3 * i + 2], 1.0 };
+    const glm::dvec4 q =
+      gridToData * glm::dvec4(corners[3 * i], corners[3 * i + 1], corners[3 * i + 2], 1.0);
+    const double p[4] = { q.x, q.y, q.z, 1.0 };
     double t[4];
     dataToTex->MultiplyPoint(p, t);
     for (int axis = 0; axis < 3; ++axis)

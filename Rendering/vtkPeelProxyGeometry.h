@@ -22,6 +22,8 @@
 
 #include "vtkVolumeTexture.h" // For vtkVolumeTexture::VolumeBlock
 
+#include <glm/glm.hpp> // For glm::dmat4
+
 #include <vector> // For std::vector
 
 class vtkMatrix4x4;
@@ -37,11 +39,13 @@ public:
   /**
    * Installs the union box for the peels on the block (marking the texture
    * uploaded when it changed, so that the ray caster rebuilds its proxy)
-   * and returns it in texture coordinates (dataToTex) as the ray box.
+   * and returns it in texture coordinates (dataToTex) as the ray box. The
+   * block's geometry is in the ray caster's dataset space; gridToData takes
+   * it to data space, where the peels are.
    */
   void Install(vtkVolumeTexture* texture, vtkVolumeTexture::VolumeBlock* block,
-    const std::vector<vtkPeel*>& peels, vtkMatrix4x4* dataToTex, float rayBoxMin[3],
-    float rayBoxMax[3]);
+    const std::vector<vtkPeel*>& peels, const glm::dmat4& gridToData, vtkMatrix4x4* dataToTex,
+    float rayBoxMin[3], float rayBoxMax[3]);
 
   /// Puts the volume's own box back where the installed one still is.
   void Restore(vtkVolumeTexture* texture);

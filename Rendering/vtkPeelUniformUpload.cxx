@@ -4,6 +4,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPeel.h"
+#include "vtkPeelMatrix.h"
 #include "vtkPeelReachMath.h"
 #include "vtkPeelShaderInjector.h"
 
@@ -33,16 +34,20 @@ void vtkPeelUniformUpload::PackMatrix(vtkMatrix4x4* m, float values[16])
 
 //------------------------------------------------------------------------------
 void vtkPeelUniformUpload::GradientRule(vtkPeelShaderInjector* shader,
-  const std::vector<vtkPeel*>& peels, const double spacing[3], bool binaryTemplate, bool feature)
+  const std::vector<vtkPeel*>& peels, const glm::dmat4& dataToGrid, const double spacing[3],
+  bool binaryTemplate, bool feature)
 {
   std::vector<vtkPeelMath::ReachInput> inputs;
   for (vtkPeel* peel : peels)
   {
     vtkPeelMath::ReachInput input;
-    vtkNew<vtkMatrix4x4> dataToTemplate;
-    vtkMatrix4x4::Invert(peel->GetTemplateMatrix(), dataToTemplate);
-    input.TemplateToData = vtkPeelMath::LinearPart(peel->GetTemplateMatrix()->Element);
-    input.DataToTemplate = vtkPeelMath::LinearPart(dataToTemplate->Element);
+    vtkNew<vtkMatrix4x4> templateToGrid;
+    vtkPeelMatrix::FromGlm(
+      dataToGrid * vtkPeelMatrix::ToGlm(peel->GetTemplateMatrix()), templateToGrid);
+    vtkNew<vtkMatrix4x4> gridToTemplate;
+    vtkMatrix4x4::Invert(templateToGrid, gridToTemplate);
+    input.TemplateToData = vtkPeelMath::LinearPart(templateToGrid->Element);
+    input.DataToTemplate = vtkPeelMath::LinearPart(gridToTemplate->Element);
     input.AngleDegrees = peel->GetAngle();
     input.Rigid = peel->IsRigid();
     const int* res = peel->GetTemplateResolution();

@@ -11,6 +11,8 @@
 #ifndef vtkPeelUniformUpload_h
 #define vtkPeelUniformUpload_h
 
+#include <glm/glm.hpp> // For glm::dmat4
+
 #include <vector>
 
 class vtkImageData;
@@ -39,10 +41,11 @@ std::vector<float> PerPeel(const std::vector<vtkPeel*>& peels, Value value)
  * The gradient rule's per-peel reach, R^-1 and J^T (vtkPeelReachMath.h) for
  * peels applied in order on a volume of the given spacing; binaryTemplate:
  * regions from the template's nearest grid point; feature: the feature
- * reaches too.
+ * reaches too. The ray caster's gradients live in its dataset space, the
+ * image's grid space: dataToGrid takes the peels' matrices there.
  */
 void GradientRule(vtkPeelShaderInjector* shader, const std::vector<vtkPeel*>& peels,
-  const double spacing[3], bool binaryTemplate, bool feature);
+  const glm::dmat4& dataToGrid, const double spacing[3], bool binaryTemplate, bool feature);
 
 /// Volume texture coordinates -> the feature texture's coordinates, for a
 /// mask on the volume's grid.

@@ -11,8 +11,10 @@
 #include "vtkPeel.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelContexts.h"
+#include "vtkPeelDirectionFold.h"
 #include "vtkPeelHookCheck.h"
 #include "vtkPeelInputCheck.h"
+#include "vtkPeelMatrix.h"
 #include "vtkPeelProxyGeometry.h"
 #include "vtkPeelShaderInjector.h"
 #include "vtkPeelStack.h"
@@ -83,6 +85,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , NumberOfShaderBuilds(0)
   , PeelBounds{ 0, 0, 0, 0, 0, 0 }
   , ProxyGeometry(new vtkPeelProxyGeometry)
+  , DirectionFold(new vtkPeelDirectionFold)
   , ShaderUpdated(false)
   , Partitioned(false)
   , TemplateActive(false)
@@ -96,24 +99,7 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
     { static_cast<vtkPeelVolumeMapper*>(self)->ShaderUpdated = true; });
   this->ShaderObserver = this->AddObserver(vtkCommand::UpdateShaderEvent, onShaderUpdate);
   // The textures' errors (a template the GPU cannot hold) are the mapper's.
-  vtkNew<vtkCallbackCommand> onTextureError;
-  onTextureError->SetClientData(this);
-  onTextureError->SetCallback(
-    [](vtkObject*, unsigned long, void* self, void* message)
-    {
-      // The event carries VTK's whole report ("ERROR: In file, line ...\n
-      // class (address): text"): keep the text.
-      std::string text = message ? static_cast<const char*>(message) : "";
-      const std::size_t at = text.find("): ");
-      text = at == std::string::npos ? text : text.substr(at + 3);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      vtkErrorWithObjectMacro(
-        static_cast<vtkPeelVolumeMapper*>(self), "Rendering without the peel: " << text);
-    });
-  this->Contexts = new vtkPeelContexts(onTextureError);
+  this->Contexts = new vtkPeelContexts(this);
   this->SteadyLights = new vtkPeelSteadyLights;
   this->HookCheck = new vtkPeelHookCheck;
   this->SetPeels(nullptr);
@@ -124,6 +110,7 @@ vtkPeelVolumeMapper::~vtkPeelVolumeMapper()
 {
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   delete this->ProxyGeometry;
+  delete this->DirectionFold;
   delete this->Contexts;
   delete this->SteadyLights;
   delete this->HookCheck;
@@ -187,6 +174,14 @@ vtkIdType vtkPeelVolumeMapper::GetNumberOfTemplateUploads()
 double* vtkPeelVolumeMapper::GetBounds()
 {
   double* bounds = this->Superclass::GetBounds();
+  // The ray caster's copy of a turned image has no direction (see
+  // vtkPeelDirectionFold): the input's own bounds are the volume's.
+  auto* image = vtkImageData::SafeDownCast(this->GetInput());
+  if (bounds && image && !image->GetDirectionMatrix()->IsIdentity())
+  {
+    image->GetBounds(this->Bounds);
+    bounds = this->Bounds;
+  }
   if (this->Peels->GetNumberOfPeels() == 0 || !this->PeelEnabled || !bounds)
   {
     return bounds;
@@ -231,8 +226,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
   {
     return false;
   }
-  this->ProxyGeometry->Install(state.Texture, state.Block, this->ActivePeels, state.DataToTex,
-    state.RayBoxMin, state.RayBoxMax);
+  this->ProxyGeometry->Install(state.Texture, state.Block, this->ActivePeels,
+    this->DirectionFold->GetGridToData(), state.DataToTex, state.RayBoxMin, state.RayBoxMax);
   this->Injector->Install(vol->GetShaderProperty(), state.Configuration);
   this->UploadUniforms(vol, state);
   this->ActivateTextures(state);
@@ -260,7 +255,11 @@ bool vtkPeelVolumeMapper::PrepareFrames(vtkRenderer* ren, vtkVolume* vol, Render
   this->ProxyGeometry->Capture(state.Block);
   vtkNew<vtkMatrix4x4> pointToCell;
   vtkMatrix4x4::Invert(state.Texture->CellToPointMatrix, pointToCell);
-  vtkMatrix4x4::Multiply4x4(state.Block->TextureToDataset, pointToCell, state.TexToData);
+  vtkNew<vtkMatrix4x4> texToGrid;
+  vtkMatrix4x4::Multiply4x4(state.Block->TextureToDataset, pointToCell, texToGrid);
+  vtkNew<vtkMatrix4x4> gridToData;
+  vtkPeelMatrix::FromGlm(this->DirectionFold->GetGridToData(), gridToData);
+  vtkMatrix4x4::Multiply4x4(gridToData, texToGrid, state.TexToData);
   vtkMatrix4x4::Invert(state.TexToData, state.DataToTex);
   return true;
 }
@@ -281,7 +280,7 @@ bool vtkPeelVolumeMapper::CollectPeels(vtkRenderer* ren, vtkVolume* vol, RenderS
     const std::string which = several ? "peel " + std::to_string(i) : std::string("its");
     const std::string leaving =
       several ? "Leaving out " + which + ": its" : std::string("Rendering without the peel: its");
-    if (!vtkPeelCameraOrientation::OrientPeel(peel, ren, vol))
+    if (!vtkPeelCameraOrientation::OrientPeel(peel, ren, this->DirectionFold->User(vol)))
     {
       problem += leaving +
         " template matrix is not finite and invertible (check the normal, half extents and "
@@ -399,7 +398,8 @@ void vtkPeelVolumeMapper::UploadUniforms(vtkVolume* vol, RenderState& state)
   shader->SetUniform(vtkPeelShaderInjector::EmptyRaw, &emptyRaw);
   double spacing[3];
   vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
-  vtkPeelUniformUpload::GradientRule(shader, this->ActivePeels, spacing,
+  vtkPeelUniformUpload::GradientRule(shader, this->ActivePeels,
+    glm::inverse(this->DirectionFold->GetGridToData()), spacing,
     this->SamplingMode == Template && !this->SmoothRegions, configuration.Feature);
   shader->SetUniform(vtkPeelShaderInjector::RayBoxMin, state.RayBoxMin);
   shader->SetUniform(vtkPeelShaderInjector::RayBoxMax, state.RayBoxMax);
@@ -499,7 +499,8 @@ void vtkPeelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // has points would be read past their end, by the stock ray caster too.
   if (!this->SayDrawProblem(vtkPeelInputCheck::DrawProblem(this, ren, vol)))
   {
-    this->Superclass::Render(ren, vol);
+    this->Superclass::Render(
+      ren, this->DirectionFold->Stand(vol, vtkImageData::SafeDownCast(this->GetInput())));
   }
 }
 
@@ -518,6 +519,7 @@ bool vtkPeelVolumeMapper::SayDrawProblem(const std::string& problem)
 void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
   this->InRender = true;
+  this->DirectionFold->Align(this->GetTransformedInput(0));
   this->Injector = this->Contexts->GetInjector(vol->GetShaderProperty());
   const bool peel = this->Peels->GetNumberOfPeels() > 0 && this->PeelEnabled &&
     this->CanPeel(vol) && this->PreparePeel(ren, vol);

@@ -42,6 +42,7 @@
 class vtkColorTransferFunction;
 class vtkPeel;
 class vtkPeelContexts;
+class vtkPeelDirectionFold;
 class vtkPeelHookCheck;
 class vtkPeelProxyGeometry;
 class vtkPeelShaderInjector;
@@ -315,6 +316,9 @@ private:
   std::string FeatureProblem;
   double PeelBounds[6];
   vtkPeelProxyGeometry* ProxyGeometry;
+  // Draws an image with a direction matrix as the volume matrix places the
+  // axis-aligned image.
+  vtkPeelDirectionFold* DirectionFold;
   bool ShaderUpdated;
   bool Partitioned;
   bool TemplateActive;

@@ -8,6 +8,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkPNGWriter.h"
 #include "vtkPeel.h"
 #include "vtkPeelDeformFilter.h"
 #include "vtkPeelPhantomSource.h"
@@ -25,7 +26,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 namespace peeltest
 {
@@ -309,6 +312,20 @@ inline Difference Compare(vtkImageData* a, vtkImageData* b)
   d.BlockRMSE = blocks ? std::sqrt(blockSum / blocks) : 0.0;
   d.Valid = true;
   return d;
+}
+
+/// Writes an image as PNG into $PEEL_EXTREME_DUMP (for looking at a case).
+inline void Dump(vtkImageData* image, const std::string& name)
+{
+  const char* folder = std::getenv("PEEL_EXTREME_DUMP");
+  if (!folder)
+  {
+    return;
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName((std::string(folder) + "/" + name + ".png").c_str());
+  writer->Write();
 }
 
 /// Counts pixels that differ from the background colour (8-bit RGB).

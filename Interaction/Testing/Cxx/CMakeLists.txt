@@ -8,6 +8,7 @@ vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
 # Checks of state only, no image.
 vtk_add_test_cxx(PeelAwayInteractionCxxTests tests
   NO_VALID
+  TestPeelPatientSpace.cxx
   TestPeelSharedStack.cxx)
 vtk_test_cxx_executable(PeelAwayInteractionCxxTests tests RENDERING_FACTORY)
 # Shared test helpers (Testing/Cxx: PeelTestCheck.h, PeelTestScene.h,

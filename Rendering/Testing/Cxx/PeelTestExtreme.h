@@ -12,7 +12,6 @@
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
-#include "vtkPNGWriter.h"
 #include "vtkPeelDeformFilter.h"
 #include "vtkPeelTemplateSource.h"
 #include "vtkTestErrorObserver.h"
@@ -224,20 +223,6 @@ struct Rig
     }
   }
 };
-
-/// Writes an image as PNG into $PEEL_EXTREME_DUMP (for looking at a case).
-inline void Dump(vtkImageData* image, const std::string& name)
-{
-  const char* folder = std::getenv("PEEL_EXTREME_DUMP");
-  if (!folder)
-  {
-    return;
-  }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName((std::string(folder) + "/" + name + ".png").c_str());
-  writer->Write();
-}
 
 /// "RMSE r, max m, block b" for a report line.
 inline std::string Describe(const Difference& d)
