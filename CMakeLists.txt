@@ -194,6 +194,15 @@ if (BUILD_TESTING)
         "${CMAKE_SOURCE_DIR}/Examples/Python/RenderPeel.py"
         "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/RenderPeelBadInput")
     set_tests_properties(PeelAway-ExampleRenderPeelBadInput PROPERTIES TIMEOUT 300)
+    # NIfTI files with turned, mirrored and oblique sforms, placed as the
+    # examples place them: the same world object as a direction matrix.
+    add_test(NAME PeelAway-ExampleScannerSpace
+      COMMAND "${CMAKE_COMMAND}" -E env
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/${peelaway_python_destination}"
+        "${PEELAWAY_PYTHON_EXECUTABLE}"
+        "${CMAKE_SOURCE_DIR}/Examples/Testing/TestExampleScannerSpace.py"
+        "${CMAKE_SOURCE_DIR}/Examples/Python"
+        "${PEELAWAY_TEST_OUTPUT_DIRECTORY}/ExampleScannerSpace")
     # The automatic peel of an atlas region of Colin27 (mricron-data).
     add_test(NAME PeelAway-ExampleRenderFeaturePeel
       COMMAND "${CMAKE_COMMAND}" -E env

@@ -59,7 +59,7 @@ def half_size(image):
 def make_volume(args):
     """The volume to peel (NIfTI or phantom) with its peel mapper and preset."""
     prop = vtkVolumeProperty()
-    image = load_volume(args.input, args.dimensions, prop)
+    image, placement = load_volume(args.input, args.dimensions, prop)
 
     mapper = peelaway.vtkPeelVolumeMapper()
     mapper.SetInputData(image)
@@ -70,13 +70,15 @@ def make_volume(args):
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
+    if placement is not None:
+        volume.SetUserMatrix(placement)  # the scanner's space, as 3D Slicer shows it
     return volume, image
 
 
-def set_up_camera(renderer, image, azimuth, elevation):
+def set_up_camera(renderer, volume, azimuth, elevation):
     """The camera of RenderPeel.py: the volume from the front, turned a little."""
     camera = renderer.GetActiveCamera()
-    center = image.GetCenter()
+    center = volume.GetCenter()
     camera.SetFocalPoint(center)
     camera.SetPosition(center[0], center[1] - 1.0, center[2])
     camera.SetViewUp(0, 0, 1)
@@ -282,7 +284,7 @@ def main(argv=None):
     renderer = vtkRenderer()
     renderer.AddVolume(volume)
     renderer.SetBackground(0.1, 0.1, 0.15)
-    set_up_camera(renderer, image, args.azimuth, args.elevation)
+    set_up_camera(renderer, volume, args.azimuth, args.elevation)
 
     window = vtkRenderWindow()
     window.SetSize(*args.size)

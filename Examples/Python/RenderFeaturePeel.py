@@ -19,7 +19,7 @@ import sys
 
 import numpy
 import peelaway  # loads VTK's OpenGL rendering modules too
-from peelaway_example_data import read_volume
+from peelaway_example_data import read_volume, same_placement
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -126,14 +126,18 @@ def main(argv=None):
             print(number, name)
         return 0
     label = resolve_label(args.label, names)
-    image = read_volume(args.volume)
-    labels = read_volume(args.atlas)
+    image, placement = read_volume(args.volume)
+    labels, label_placement = read_volume(args.atlas)
     check = peelaway.vtkPeelFeatureField()
     check.SetMask(labels)
     check.SetLabel(label)
     problem = check.Check(image)
     if problem:
         raise SystemExit(f"error: {problem}")
+    if not same_placement(placement, label_placement):
+        raise SystemExit(f"error: {args.atlas} lies on another grid in scanner space than "
+                         f"{args.volume} (their sforms differ); resample the atlas onto the "
+                         "volume's grid")
 
     marked = marked_volume(image, labels, label)
     peel = peelaway.vtkPeel()
@@ -148,6 +152,8 @@ def main(argv=None):
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(marked_property())
+    if placement is not None:
+        volume.SetUserMatrix(placement)  # the scanner's space, as 3D Slicer shows it
 
     renderer = vtkRenderer()
     renderer.SetBackground(0.1, 0.1, 0.15)
@@ -157,7 +163,7 @@ def main(argv=None):
     window.SetSize(*args.size)
     window.AddRenderer(renderer)
     camera = renderer.GetActiveCamera()
-    centre = image.GetCenter()
+    centre = volume.GetCenter()
     camera.SetFocalPoint(centre)
     camera.SetPosition(centre[0], centre[1] - 1.0, centre[2])
     camera.SetViewUp(0.0, 0.0, 1.0)

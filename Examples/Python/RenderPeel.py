@@ -19,6 +19,7 @@ import sys
 
 import peelaway  # loads VTK's OpenGL rendering modules too
 from peelaway_example_data import load_volume
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (
     vtkRenderer,
@@ -27,21 +28,25 @@ from vtkmodules.vtkRenderingCore import (
     vtkVolumeProperty,
     vtkWindowToImageFilter,
 )
-from vtkmodules.vtkRenderingVolume import vtkVolumePicker
 
 
 def place_peel_at_centre(renderer, window, volume, peel, depth_fraction, size_fraction):
-    """Places the peel on the first visible surface under the image centre."""
-    picker = vtkVolumePicker()
+    """Places the peel on the first visible surface under the image centre,
+    in the volume's data coordinates (where its UserMatrix applies)."""
+    picker = peelaway.vtkPeelPicker()
     picker.SetVolumeOpacityIsovalue(0.3)
     picker.PickFromListOn()
     picker.AddPickList(volume)
     width, height = window.GetSize()
     if not picker.Pick(width / 2.0, height / 2.0, 0.0, renderer):
         return False
-    point = picker.GetPickPosition()
-    normal = list(picker.GetPickNormal())
-    eye = renderer.GetActiveCamera().GetPosition()
+    point, normal = [0.0] * 3, [0.0] * 3
+    if not picker.GetPickInDataCoordinates(point, normal):
+        return False
+    to_data = vtkMatrix4x4()
+    vtkMatrix4x4.Invert(volume.GetMatrix(), to_data)
+    eye = to_data.MultiplyPoint(renderer.GetActiveCamera().GetPosition() + (1.0,))
+    eye = [e / eye[3] for e in eye[:3]]
     # The normal must point out of the material, toward the viewer's side.
     if sum(n * (e - p) for n, e, p in zip(normal, eye, point)) < 0:
         normal = [-n for n in normal]
@@ -78,7 +83,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     prop = vtkVolumeProperty()
-    volume_data = load_volume(args.input, args.dimensions, prop)
+    volume_data, placement = load_volume(args.input, args.dimensions, prop)
 
     mapper = peelaway.vtkPeelVolumeMapper()
     mapper.SetInputData(volume_data)
@@ -91,12 +96,14 @@ def main(argv=None):
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
+    if placement is not None:
+        volume.SetUserMatrix(placement)  # the scanner's space, as 3D Slicer shows it
 
     renderer = vtkRenderer()
     renderer.AddVolume(volume)
     renderer.SetBackground(0.1, 0.1, 0.15)
     camera = renderer.GetActiveCamera()
-    center = volume_data.GetCenter()
+    center = volume.GetCenter()
     camera.SetFocalPoint(center)
     camera.SetPosition(center[0], center[1] - 1.0, center[2])
     camera.SetViewUp(0, 0, 1)
