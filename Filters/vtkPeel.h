@@ -5,7 +5,14 @@
  * vtkPeel describes one view-dependent peel-away and is usable without
  * OpenGL. It owns a vtkPeelTemplateSource (regenerated when the angle or the
  * resolution changes) and computes the template matrix M, which maps
- * template space [-1, 1]^3 to the volume's data space.
+ * template space [-1, 1]^3 to the volume's data space: the input image's
+ * physical coordinates, origin + direction * (index * spacing), as
+ * vtkImageData::TransformIndexToPhysicalPoint gives them and
+ * vtkPeelPicker::GetPickInDataCoordinates returns picks. The volume's prop
+ * matrix (its UserMatrix included) takes data space to the world. For an
+ * image with a direction matrix the surface point, normal, half extents and
+ * a Fixed matrix are therefore given in its physical space, not along its
+ * index axes.
  *
  * In ViewDependent mode (the default) M is computed for each view from the
  * surface point p0, the outward normal n, the depth d of the cut below the

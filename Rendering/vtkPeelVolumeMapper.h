@@ -19,8 +19,16 @@
  * can be rendered at once (AddPeel), each with its own placement, angle,
  * orientation and template.
  *
- * Supported: single-component scalars on vtkImageData, composite blending.
- * Other inputs render without the peel, with a warning.
+ * An image with a direction matrix is drawn as the axis-aligned image that
+ * a vtkVolume UserMatrix holding the direction and origin places (the
+ * mapper folds the direction into the matrix it draws with; the input and
+ * the volume are not changed), which VTK 9.1's own ray caster does not do;
+ * cropping planes are then given along the image's index axes (origin +
+ * index * spacing), as VTK's ray caster reads them.
+ *
+ * Supported: single-component scalars on vtkImageData with composite or
+ * maximum intensity blending, gradient opacity, jittering, cropping and
+ * clipping planes. Other settings render without the peel, with a warning.
  *
  * @sa
  * vtkPeel vtkPeelStack vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement

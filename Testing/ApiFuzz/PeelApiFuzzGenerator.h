@@ -57,7 +57,7 @@ inline std::string ImageStep(Draw& d, int slot)
     "double" };
   static const char* defects[] = { "none", "none", "none", "none", "noscalars", "cellscalars",
     "toofew", "comp2", "comp3", "empty", "flat", "zerospacing", "negspacing", "nanvalues",
-    "hugespacing", "singulardirection" };
+    "hugespacing", "singulardirection", "turned", "mirrored" };
   static const int sizes[] = { 1, 2, 3, 8, 12, 16, 20 };
   return Line({ "image", I(slot), d.Pick(types), I(d.Pick(sizes)), I(d.Pick(sizes)),
     I(d.Pick(sizes)), D(d.Chance(0.8) ? 1.0 : d.Real(0.1, 3.0)), d.Pick(defects) });

@@ -99,6 +99,18 @@ inline vtkSmartPointer<vtkImageData> MakeImage(
     image->SetSpacing(1e300, spacing, spacing);
   if (defect == "singulardirection")
     image->SetDirectionMatrix(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0);
+  // Patient space, not defects: a turned and an oblique mirrored direction
+  // with an origin, which every part must treat as their UserMatrix.
+  if (defect == "turned")
+  {
+    image->SetDirectionMatrix(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+    image->SetOrigin(5.0, -3.0, 2.0);
+  }
+  if (defect == "mirrored")
+  {
+    image->SetDirectionMatrix(0.6, 0.0, 0.8, 0.0, 1.0, 0.0, 0.8, 0.0, -0.6);
+    image->SetOrigin(-4.0, 1.0, 7.0);
+  }
   if (defect == "noscalars")
   {
     return image;
