@@ -241,6 +241,37 @@ void CompareSides(const std::string& name, const Matrix3& direction, vtkMatrix4x
   peeltest::Dump(afterAligned, "PatientSpace " + name + " clicked, UserMatrix");
   Check(opened.DiffFraction > 0.02, name + ": the peel opens the volume");
 
+  // The analytic mode, and a second peel on the floor of the first, agree.
+  for (Side* side : { &turned, &aligned })
+  {
+    side->Mapper->SetSamplingModeToAnalytic();
+  }
+  auto analyticImage = peeltest::Grab(turned.Window);
+  const peeltest::Difference analytic =
+    peeltest::Compare(analyticImage, peeltest::Grab(aligned.Window));
+  std::cout << name << ": the analytic mode changes "
+            << 100.0 * peeltest::Compare(analyticImage, after).DiffFraction << "% of the pixels\n";
+  vtkNew<vtkPeel> secondTurned, secondAligned;
+  vtkPeel* seconds[2] = { secondTurned, secondAligned };
+  int k = 0;
+  for (Side* side : { &turned, &aligned })
+  {
+    side->Mapper->SetSamplingModeToTemplate();
+    peeltest::PlaceOnFloor(seconds[k], side->Peel);
+    seconds[k]->SetAngle(120.0);
+    side->Mapper->AddPeel(seconds[k++]);
+  }
+  const peeltest::Difference two =
+    peeltest::Compare(peeltest::Grab(turned.Window), peeltest::Grab(aligned.Window));
+  std::cout << name << ": analytic RMSE " << analytic.RMSE << ", two peels RMSE " << two.RMSE
+            << "\n";
+  Check(analytic.Valid && analytic.RMSE <= 2.0, name + ": the analytic images agree");
+  Check(two.Valid && two.RMSE <= 2.0, name + ": the two-peel images agree");
+  for (int i = 0; i < 2; ++i)
+  {
+    (i ? aligned : turned).Mapper->RemovePeel(seconds[i]);
+  }
+
   // A pick on the peeled volume lands on the same world point.
   double wt[3], wa[3];
   const bool hitTurned = PickWorld(turned, x, y, wt);
