@@ -15,6 +15,7 @@
 // Needs an X display (run it under xvfb-run where there is none).
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
@@ -94,7 +95,13 @@ int main(int argc, char* argv[])
   // 15 peel mapper at 110 degrees with jittering, 16 the stock mapper with
   //    it on the original volume and 17 on the CPU-peeled one;
   // 18 peel mapper at 110 degrees, maximum intensity projection, 19 the
-  //    stock mapper projecting the original volume and 20 the CPU-peeled one.
+  //    stock mapper projecting the original volume and 20 the CPU-peeled one;
+  // 21 peel mapper at 110 degrees on the phantom turned 90 degrees about z
+  //    by its direction matrix (patient space: the peel given in its
+  //    physical coordinates), 22 the stock mapper on the axis-aligned
+  //    phantom placed by a UserMatrix holding that direction and origin (the
+  //    same world object; VTK 9.1's stock mapper misplaces the turned image
+  //    itself) and 23 on the CPU-peeled axis-aligned phantom placed so.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -142,7 +149,49 @@ int main(int argc, char* argv[])
   curlPeel->SetAngle(110.0);
   curlPeel->SetTemplateTypeToCurl();
 
-  const int count = 21;
+  // Patient space: the direction R turns the phantom about its centre c,
+  // so that its world box stays the original one; G = [R | c - R c].
+  vtkNew<vtkImageData> turnedImage;
+  turnedImage->ShallowCopy(phantom->GetOutput());
+  turnedImage->SetDirectionMatrix(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+  turnedImage->SetOrigin(c[0] + c[1], c[1] - c[0], 0.0);
+  // G, as the phantom's origin is 0: grid space is index * spacing.
+  const double turnRows[16] = { 0.0, -1.0, 0.0, c[0] + c[1], 1.0, 0.0, 0.0, c[1] - c[0], 0.0, 0.0,
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0 };
+  vtkNew<vtkMatrix4x4> turn;
+  turn->DeepCopy(turnRows);
+  vtkNew<vtkPeel> turnedPeel;
+  {
+    const double* p = peel->GetSurfacePoint();
+    const double* n = peel->GetNormal();
+    const double p4[4] = { p[0], p[1], p[2], 1.0 };
+    const double n4[4] = { n[0], n[1], n[2], 0.0 };
+    double tp[4], tn[4];
+    turn->MultiplyPoint(p4, tp);
+    turn->MultiplyPoint(n4, tn);
+    turnedPeel->SetSurfacePoint(tp);
+    turnedPeel->SetNormal(tn);
+  }
+  turnedPeel->SetHalfExtents(peel->GetHalfExtents());
+  turnedPeel->SetDepth(peel->GetDepth());
+  turnedPeel->SetAngle(110.0);
+  vtkNew<vtkPeel> turnedFixedPeel; // the turned peel in the phantom's own space
+  vtkNew<vtkPeelDeformFilter> turnedDeform;
+  turnedDeform->SetInputConnection(phantom->GetOutputPort(0));
+  turnedDeform->SetPeel(turnedFixedPeel);
+  turnedDeform->SetScalarOpacity(property->GetScalarOpacity());
+  vtkNew<vtkMatrix4x4> unturn;
+  vtkMatrix4x4::Invert(turn, unturn);
+  auto followTurnedPeel = [&]()
+  {
+    vtkNew<vtkMatrix4x4> m;
+    vtkMatrix4x4::Multiply4x4(unturn, turnedPeel->GetTemplateMatrix(), m);
+    turnedFixedPeel->SetTemplateMatrix(m);
+    turnedFixedPeel->SetOrientationModeToFixed();
+    turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
+  };
+
+  const int count = 24;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -200,11 +249,16 @@ int main(int argc, char* argv[])
   maximumMapper->SetPeel(peel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumStockMapper;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maximumDeformedMapper;
+  vtkNew<vtkPeelVolumeMapper> turnedMapper;
+  turnedMapper->SetPeel(turnedPeel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> turnedStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> turnedDeformedMapper;
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
     gradientStockMapper, gradientDeformedMapper, jitterMapper, jitterStockMapper,
-    jitterDeformedMapper, maximumMapper, maximumStockMapper, maximumDeformedMapper };
+    jitterDeformedMapper, maximumMapper, maximumStockMapper, maximumDeformedMapper, turnedMapper,
+    turnedStockMapper, turnedDeformedMapper };
   for (int m : { 15, 16, 17 })
   {
     mappers[m]->UseJitteringOn();
@@ -214,7 +268,8 @@ int main(int argc, char* argv[])
     mappers[m]->SetBlendModeToMaximumIntensity();
   }
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
-    false, false, false, false, false, true, false, false, true, false, false, true };
+    false, false, false, false, false, true, false, false, true, false, false, true, false, false,
+    false };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
@@ -223,7 +278,8 @@ int main(int argc, char* argv[])
     "stock mapper, gradient opacity", "stock, CPU-peeled, gradient opacity",
     "peel mapper, 110, jittering", "stock mapper, jittering", "stock, CPU-peeled, jittering",
     "peel mapper, 110, maximum intensity", "stock mapper, maximum intensity",
-    "stock, CPU-peeled, maximum intensity" };
+    "stock, CPU-peeled, maximum intensity", "peel mapper, 110, turned image",
+    "stock mapper, UserMatrix-placed", "stock, CPU-peeled, UserMatrix-placed" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -235,9 +291,21 @@ int main(int argc, char* argv[])
   {
     mappers[m]->SetInputConnection(
       deformed[m] ? deform->GetOutputPort() : phantom->GetOutputPort(0));
+    if (m == 21)
+    {
+      mappers[m]->SetInputData(turnedImage);
+    }
+    if (m == 23)
+    {
+      mappers[m]->SetInputConnection(turnedDeform->GetOutputPort());
+    }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
+    if (m >= 22)
+    {
+      volumes[m]->SetUserMatrix(turn);
+    }
     volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get()
         : (m >= 12 && m <= 14)                 ? gradientProperty.Get()
                                                : property.Get());
@@ -275,6 +343,9 @@ int main(int argc, char* argv[])
   fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
   fixedPeel->SetOrientationModeToFixed();
   fixedPeel->SetAngle(peel->GetAngle());
+  show(21);
+  window->Render();
+  followTurnedPeel();
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -300,6 +371,11 @@ int main(int argc, char* argv[])
         // Deform outside the timed frame: only its rendering is measured.
         fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
         deform->Update();
+      }
+      if (m == 23)
+      {
+        followTurnedPeel();
+        turnedDeform->Update();
       }
       const double start = vtkTimerLog::GetUniversalTime();
       window->Render();
@@ -329,7 +405,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18 })
+  for (int first : { 12, 15, 18, 21 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -337,7 +413,8 @@ int main(int argc, char* argv[])
         "%s: peel at 110 vs the stock mapper with it %.3f, vs its CPU-peeled scene %.3f\n",
         first == 12     ? "gradient opacity"
           : first == 15 ? "jittering"
-                        : "maximum intensity",
+          : first == 18 ? "maximum intensity"
+                        : "turned image",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }
