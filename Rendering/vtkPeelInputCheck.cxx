@@ -256,6 +256,12 @@ std::string vtkPeelInputCheck::PeelProblem(
   {
     problem = "partitioned volumes are not supported";
   }
+  if (problem.empty() && mapper->GetMaskInput())
+  {
+    // The mask must be read where each sample's value comes from, which the
+    // peel's sampling does not do yet.
+    problem = "the mask input (SetMaskInput) is not supported yet";
+  }
   if (problem.empty() && (mapper->GetUseDepthPass() || mapper->GetRenderToImage()))
   {
     problem = "the depth pass and render-to-image modes are not supported";

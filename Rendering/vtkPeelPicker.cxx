@@ -12,6 +12,7 @@
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
+#include "vtkPeelInputCheck.h"
 #include "vtkPeelMatrix.h"
 #include "vtkPeelPickMath.h"
 #include "vtkPeelSamplingRules.h"
@@ -198,7 +199,11 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // maximum is, with a peel or without: the peel mapper draws both.
   const bool maximum =
     peelMapper && peelMapper->GetBlendMode() == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
-  const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty();
+  // What the mapper draws without the peel (vtkPeelInputCheck::PeelProblem)
+  // is picked without it.
+  auto* drawn = vtkVolume::SafeDownCast(prop);
+  const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty() && drawn &&
+    vtkPeelInputCheck::PeelProblem(peelMapper, drawn, false).empty();
   // Values are read in the image's grid space (origin + index * spacing);
   // p1, p2, the pick and the peels are in data space, which an image's
   // direction matrix turns about the origin. A parameter along the ray is

@@ -1,6 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, minimum-intensity blending, a partitioned volume.
+// two-component scalars, minimum-intensity blending, a mask input, a
+// partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
@@ -9,7 +10,10 @@
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
+#include "vtkPeelCameraOrientation.h"
+#include "vtkPeelPicker.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkVolumePicker.h"
 
 #include <cmath>
 
@@ -79,6 +83,69 @@ int TestPeelVolumeMapperFallback(int, char*[])
             "only composite and maximum intensity blending are supported") == 0,
       "MinIP: a clear warning");
     Check(difference == 0, "MinIP: the stock image");
+  }
+
+  // A binary mask input: stock image.
+  {
+    auto phantom = peeltest::MakePhantom(32);
+    peeltest::Scene scene(phantom, 96, 96);
+    const double up[3] = { 0.0, 0.0, 1.0 };
+    peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
+    peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
+    scene.Mapper->SetMaskInput(phantom->GetLabelOutput());
+    scene.Mapper->SetMaskTypeToBinary();
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    auto peeled = peeltest::Grab(scene.Window);
+    Check(warnings->CheckWarningMessage("the mask input (SetMaskInput) is not supported yet") == 0,
+      "mask input: a clear warning");
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+    peeltest::ConfigureMapper(stock, phantom);
+    stock->SetMaskInput(phantom->GetLabelOutput());
+    stock->SetMaskTypeToBinary();
+    scene.Volume->SetMapper(stock);
+    auto reference = peeltest::Grab(scene.Window);
+    scene.Volume->SetMapper(scene.Mapper);
+    Check(peeltest::Compare(peeled, reference).Max == 0, "mask input: the stock image");
+    scene.Window->Render();
+    Check(!warnings->GetWarning(), "mask input: the warning is not repeated every frame");
+
+    // vtkPeelPicker picks what is drawn: above the middle of the opening
+    // (template point (0.5, 0) at the surface's height), the stock picker's
+    // surface while the mask keeps the peel out, the opening's floor once
+    // it is gone.
+    vtkPeelCameraOrientation::OrientPeel(scene.Peel, scene.Renderer, scene.Volume);
+    const double* h = scene.Peel->GetHalfExtents();
+    const double u[4] = { 0.5, 0.0, scene.Peel->GetDepth() / h[2], 1.0 };
+    double p[4];
+    scene.Peel->GetTemplateMatrix()->MultiplyPoint(u, p);
+    scene.Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    scene.Renderer->WorldToDisplay();
+    // A copy: picking moves the renderer's display point.
+    double display[3];
+    scene.Renderer->GetDisplayPoint(display);
+    auto pickDepth = [&](vtkPicker* picker)
+    {
+      if (!picker->Pick(display[0], display[1], 0.0, scene.Renderer))
+      {
+        return -1.0;
+      }
+      const double* x = picker->GetPickPosition();
+      return std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) +
+        (x[2] - p[2]) * (x[2] - p[2]));
+    };
+    vtkNew<vtkPeelPicker> peelPicker;
+    vtkNew<vtkVolumePicker> stockPicker;
+    const double masked = pickDepth(peelPicker);
+    const double stockPick = pickDepth(stockPicker);
+    scene.Mapper->SetMaskInput(nullptr);
+    scene.Window->Render();
+    const double opened = pickDepth(peelPicker);
+    std::cout << "mask input: pick " << masked << " from the surface (stock " << stockPick
+              << "), without the mask " << opened << "\n";
+    Check(masked >= 0.0 && std::abs(masked - stockPick) < 1e-9,
+      "mask input: vtkPeelPicker picks as the stock picker where the peel is not drawn");
+    Check(opened > masked + 0.5 * scene.Peel->GetDepth(),
+      "mask input: without the mask the pick lands in the opening");
   }
 
   // Partitioned volume: stock image.
