@@ -203,7 +203,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // is picked without it.
   auto* drawn = vtkVolume::SafeDownCast(prop);
   const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty() && drawn &&
-    vtkPeelInputCheck::PeelProblem(peelMapper, drawn, false).empty();
+    vtkPeelInputCheck::PeelProblem(peelMapper, drawn, peelMapper->GetPartitioned()).empty();
   // Values are read in the image's grid space (origin + index * spacing);
   // p1, p2, the pick and the peels are in data space, which an image's
   // direction matrix turns about the origin. A parameter along the ray is

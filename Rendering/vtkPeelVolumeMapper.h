@@ -226,6 +226,13 @@ public:
   using vtkOpenGLGPUVolumeRayCastMapper::GetBounds;
 
   /**
+   * Whether SetPartitions split the volume into more than one block: a
+   * partitioned volume renders without the peel (and vtkPeelPicker picks it
+   * without the peel). Default false.
+   */
+  vtkGetMacro(Partitioned, bool);
+
+  /**
    * How many renders rebuilt the ray-casting shader (for tests and
    * benchmarks: animating a peel must not rebuild it).
    */

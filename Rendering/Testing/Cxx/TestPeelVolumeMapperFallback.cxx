@@ -16,6 +16,8 @@
 #include "vtkVolumePicker.h"
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 using peeltest::Check;
 
@@ -33,6 +35,50 @@ int DifferenceToStock(peeltest::Scene& scene, vtkAlgorithm* source, int blendMod
   auto reference = peeltest::Grab(scene.Window);
   scene.Volume->SetMapper(scene.Mapper);
   return peeltest::Compare(peeled, reference).Max;
+}
+
+// vtkPeelPicker picks what is drawn: above the middle of the opening
+// (template point (0.5, 0) at the surface's height), the stock picker's
+// surface while a setting keeps the peel out (setting(true)), the opening's
+// floor once it is gone (setting(false)).
+void CheckPickFollowsDrawing(
+  peeltest::Scene& scene, const std::string& what, const std::function<void(bool)>& setting)
+{
+  setting(true);
+  scene.Window->Render();
+  vtkPeelCameraOrientation::OrientPeel(scene.Peel, scene.Renderer, scene.Volume);
+  const double* h = scene.Peel->GetHalfExtents();
+  const double u[4] = { 0.5, 0.0, scene.Peel->GetDepth() / h[2], 1.0 };
+  double p[4];
+  scene.Peel->GetTemplateMatrix()->MultiplyPoint(u, p);
+  scene.Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  scene.Renderer->WorldToDisplay();
+  // A copy: picking moves the renderer's display point.
+  double display[3];
+  scene.Renderer->GetDisplayPoint(display);
+  auto pickDepth = [&](vtkPicker* picker)
+  {
+    if (!picker->Pick(display[0], display[1], 0.0, scene.Renderer))
+    {
+      return -1.0;
+    }
+    const double* x = picker->GetPickPosition();
+    return std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) +
+      (x[2] - p[2]) * (x[2] - p[2]));
+  };
+  vtkNew<vtkPeelPicker> peelPicker;
+  vtkNew<vtkVolumePicker> stockPicker;
+  const double kept = pickDepth(peelPicker);
+  const double stockPick = pickDepth(stockPicker);
+  setting(false);
+  scene.Window->Render();
+  const double opened = pickDepth(peelPicker);
+  std::cout << what << ": pick " << kept << " from the surface (stock " << stockPick
+            << "), without it " << opened << "\n";
+  Check(kept >= 0.0 && std::abs(kept - stockPick) < 1e-9,
+    what + ": vtkPeelPicker picks as the stock picker where the peel is not drawn");
+  Check(opened > kept + 0.5 * scene.Peel->GetDepth(),
+    what + ": without it the pick lands in the opening");
 }
 }
 
@@ -109,43 +155,8 @@ int TestPeelVolumeMapperFallback(int, char*[])
     scene.Window->Render();
     Check(!warnings->GetWarning(), "mask input: the warning is not repeated every frame");
 
-    // vtkPeelPicker picks what is drawn: above the middle of the opening
-    // (template point (0.5, 0) at the surface's height), the stock picker's
-    // surface while the mask keeps the peel out, the opening's floor once
-    // it is gone.
-    vtkPeelCameraOrientation::OrientPeel(scene.Peel, scene.Renderer, scene.Volume);
-    const double* h = scene.Peel->GetHalfExtents();
-    const double u[4] = { 0.5, 0.0, scene.Peel->GetDepth() / h[2], 1.0 };
-    double p[4];
-    scene.Peel->GetTemplateMatrix()->MultiplyPoint(u, p);
-    scene.Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-    scene.Renderer->WorldToDisplay();
-    // A copy: picking moves the renderer's display point.
-    double display[3];
-    scene.Renderer->GetDisplayPoint(display);
-    auto pickDepth = [&](vtkPicker* picker)
-    {
-      if (!picker->Pick(display[0], display[1], 0.0, scene.Renderer))
-      {
-        return -1.0;
-      }
-      const double* x = picker->GetPickPosition();
-      return std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) +
-        (x[2] - p[2]) * (x[2] - p[2]));
-    };
-    vtkNew<vtkPeelPicker> peelPicker;
-    vtkNew<vtkVolumePicker> stockPicker;
-    const double masked = pickDepth(peelPicker);
-    const double stockPick = pickDepth(stockPicker);
-    scene.Mapper->SetMaskInput(nullptr);
-    scene.Window->Render();
-    const double opened = pickDepth(peelPicker);
-    std::cout << "mask input: pick " << masked << " from the surface (stock " << stockPick
-              << "), without the mask " << opened << "\n";
-    Check(masked >= 0.0 && std::abs(masked - stockPick) < 1e-9,
-      "mask input: vtkPeelPicker picks as the stock picker where the peel is not drawn");
-    Check(opened > masked + 0.5 * scene.Peel->GetDepth(),
-      "mask input: without the mask the pick lands in the opening");
+    CheckPickFollowsDrawing(scene, "mask input",
+      [&](bool on) { scene.Mapper->SetMaskInput(on ? phantom->GetLabelOutput() : nullptr); });
   }
 
   // Partitioned volume: stock image.
@@ -160,6 +171,8 @@ int TestPeelVolumeMapperFallback(int, char*[])
     scene.Window->Render();
     Check(warnings->CheckWarningMessage("partitioned volumes are not supported") == 0,
       "partitions: a clear warning");
+    CheckPickFollowsDrawing(
+      scene, "partitions", [&](bool on) { scene.Mapper->SetPartitions(on ? 2 : 1, 1, 1); });
   }
 
   // The camera at the surface point: the view vector is zero, the frame
