@@ -8,6 +8,9 @@
 #                             the Peel Volume representation draws the GPU
 #                             peel (the baseline image); on 2 ranks it says
 #                             why it does not
+#   PeelAwayPlugin-RepresentationDirection  an image with a direction matrix
+#                             draws as the axis-aligned one placed by
+#                             Orientation and Position
 #   PeelAwayPlugin-GUI        the paraview GUI shows the Peel's box widget
 #   PeelAwayPlugin-RepresentationGUI  the GUI draws the Peel Volume
 #                             representation and its Peel's box widget
@@ -89,6 +92,18 @@ foreach (runner IN ITEMS pvpython pvbatch MPI pvserver)
     ENVIRONMENT "PYTHONPATH=${tests};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     TIMEOUT 660)
 endforeach ()
+
+# An image with a direction matrix under the Peel Volume representation:
+# the same world object as the axis-aligned image placed by the
+# representation's Orientation and Position (images in direction/).
+add_test(NAME PeelAwayPlugin-RepresentationDirection
+  COMMAND "${driver}" --log "${out}/direction.log"
+    --pass "TestPeelVolumeRepresentationDirection: passed" --timeout 300
+    --retry-on "bad X server connection" --ignore-status --
+    "${peelaway_pvpython}" "${tests}/TestPeelVolumeRepresentationDirection.py" "${plugin}"
+    "${out}/direction")
+set_tests_properties(PeelAwayPlugin-RepresentationDirection PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${tests}" TIMEOUT 660)
 
 # The GUI loads the plugin and shows the Peel's box widget for the active
 # Peel Deform (TestPeelAwayPluginGUI.py; screen captures in gui/). Its
