@@ -102,5 +102,22 @@ int TestPeelPickMath(int, char*[])
   auto notANumber = [](const glm::dvec3&) { return std::nan(""); };
   Check(!OutwardNormal(glm::dvec3(0.0), glm::dvec3(1.0), notANumber, normal) && normal == before,
     "a NaN gradient has no normal");
+  // ClipToBox: the box [0, 2]^3 on the line from (-1, 1, 1) to (3, 1, 1)
+  // is t in [0.25, 0.75]; a line beside it misses; one along a face's plane
+  // inside the box keeps its interval.
+  const double cube[6] = { 0, 2, 0, 2, 0, 2 };
+  double t1 = 0.0, t2 = 1.0;
+  Check(ClipToBox(glm::dvec3(-1, 1, 1), glm::dvec3(3, 1, 1), cube, t1, t2) &&
+      std::abs(t1 - 0.25) < 1e-15 && std::abs(t2 - 0.75) < 1e-15,
+    "ClipToBox: entry and exit");
+  t1 = 0.0;
+  t2 = 1.0;
+  Check(!ClipToBox(glm::dvec3(-1, 3, 1), glm::dvec3(3, 3, 1), cube, t1, t2),
+    "ClipToBox: a line beside the box misses");
+  t1 = 0.4;
+  t2 = 0.6;
+  Check(
+    ClipToBox(glm::dvec3(-1, 1, 1), glm::dvec3(3, 1, 1), cube, t1, t2) && t1 == 0.4 && t2 == 0.6,
+    "ClipToBox: an interval inside the box is kept");
   return peeltest::Result();
 }

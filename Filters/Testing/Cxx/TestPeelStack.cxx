@@ -19,7 +19,10 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+
 #include "vtkPointData.h"
+#include <algorithm>
+#include <cmath>
 
 #include <cmath>
 #include <random>
@@ -126,6 +129,74 @@ int TestPeelStack(int, char*[])
     same = same && ab[i] == thenB[i];
   }
   Check(same, "peeled bounds: A's, then B's");
+
+  {
+    // The same bounds in another frame of data space. A quarter turn about z
+    // (x' = 10 - y, y' = x - 3) takes axis-aligned boxes to axis-aligned
+    // boxes: every bound in the frame is the turned data-space bound.
+    vtkNew<vtkMatrix4x4> quarter;
+    const double rows[16] = { 0, -1, 0, 10, 1, 0, 0, -3, 0, 0, 1, 0, 0, 0, 0, 1 };
+    quarter->DeepCopy(rows);
+    auto turn = [](const double b[6], double t[6])
+    {
+      const double turned[6] = { 10 - b[3], 10 - b[2], b[0] - 3, b[1] - 3, b[4], b[5] };
+      std::copy(turned, turned + 6, t);
+    };
+    auto near = [](const double x[6], const double y[6])
+    {
+      bool close = true;
+      for (int i = 0; i < 6; ++i)
+      {
+        close = close && std::abs(x[i] - y[i]) < 1e-9;
+      }
+      return close;
+    };
+    double turnedVolume[6], inFrame[6], expected[6];
+    turn(volumeBounds, turnedVolume);
+    stack->GetPeeledBounds(turnedVolume, inFrame, quarter);
+    turn(ab, expected);
+    Check(near(inFrame, expected), "peeled bounds in a frame: the turned data-space bounds");
+    double box[6], boxA[6], boxB[6];
+    stack->GetTemplateBounds(box, quarter);
+    a->GetTemplateBounds(boxA);
+    b->GetTemplateBounds(boxB);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      boxA[2 * axis] = std::min(boxA[2 * axis], boxB[2 * axis]);
+      boxA[2 * axis + 1] = std::max(boxA[2 * axis + 1], boxB[2 * axis + 1]);
+    }
+    turn(boxA, expected);
+    Check(near(box, expected), "template bounds in a frame: the turned union of the boxes");
+    const double piece[6] = { 20, 40, 20, 40, 30, 50 };
+    double need[6], turnedPiece[6], needInFrame[6];
+    stack->GetSourceBounds(piece, need);
+    turn(piece, turnedPiece);
+    stack->GetSourceBounds(turnedPiece, needInFrame, quarter);
+    turn(need, expected);
+    Check(near(needInFrame, expected), "source bounds in a frame: the turned data-space bounds");
+    const std::vector<vtkPeelMath::PeelStage> stages = stack->GetStages();
+    const std::vector<vtkPeelMath::PeelStage> moved =
+      vtkPeelMath::StagesInFrame(stages, vtkPeelMatrix::ToGlm(quarter));
+    double worst = 0.0;
+    for (size_t i = 0; i < stages.size(); ++i)
+    {
+      const glm::dmat4 back =
+        glm::inverse(vtkPeelMatrix::ToGlm(quarter)) * moved[i].TemplateToData -
+        stages[i].TemplateToData;
+      const glm::dmat4 identity =
+        moved[i].DataToTemplate * moved[i].TemplateToData - glm::dmat4(1.0);
+      for (int c = 0; c < 4; ++c)
+      {
+        worst = std::max({ worst, glm::length(back[c]), glm::length(identity[c]) });
+      }
+    }
+    Check(
+      moved.size() == 2 && worst < 1e-9, "stages in a frame: M' = F M, and M'^-1 is their inverse");
+    double none[6];
+    vtkNew<vtkPeelStack> empty;
+    empty->GetTemplateBounds(none, quarter);
+    Check(none[0] > none[1], "no usable peel: empty template bounds");
+  }
   std::vector<std::string> problems;
   Check(stack->GetStages(&problems).size() == 2 && problems.empty(), "two usable stages");
 
