@@ -1,13 +1,15 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, minimum-intensity blending, a mask input, a
-// partitioned volume.
+// two-component scalars, minimum and average intensity, additive and
+// isosurface blending, a 2D transfer function, a mask input, a partitioned
+// volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
 #include "vtkCommand.h"
+#include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelCameraOrientation.h"
@@ -18,6 +20,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <utility>
 
 using peeltest::Check;
 
@@ -114,21 +117,59 @@ int TestPeelVolumeMapperFallback(int, char*[])
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
   }
 
-  // Minimum intensity projection: stock image.
+  // The blend modes the peel does not reduce yet: the stock image.
+  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
+                                                  "minimum intensity" },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, "average intensity" },
+    { vtkVolumeMapper::ADDITIVE_BLEND, "additive" },
+    { vtkVolumeMapper::ISOSURFACE_BLEND, "isosurface" } };
+  for (const auto& mode : modes)
   {
     auto phantom = peeltest::MakePhantom(32);
     peeltest::Scene scene(phantom, 96, 96);
     const double up[3] = { 0.0, 0.0, 1.0 };
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
-    scene.Mapper->SetBlendModeToMinimumIntensity();
+    scene.Volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 100.0);
+    scene.Mapper->SetBlendMode(mode.first);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
-    const int difference =
-      DifferenceToStock(scene, phantom, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
+    const int difference = DifferenceToStock(scene, phantom, mode.first);
+    const std::string name = mode.second;
     Check(warnings->CheckWarningMessage(
             "only composite and maximum intensity blending are supported") == 0,
-      "MinIP: a clear warning");
-    Check(difference == 0, "MinIP: the stock image");
+      name + ": a clear warning");
+    Check(difference == 0, name + ": the stock image");
+  }
+
+  // A 2D transfer function (scalar x gradient magnitude): the stock image.
+  {
+    auto phantom = peeltest::MakePhantom(32);
+    peeltest::Scene scene(phantom, 96, 96);
+    const double up[3] = { 0.0, 0.0, 1.0 };
+    peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
+    peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
+    vtkNew<vtkImageData> table;
+    table->SetDimensions(64, 64, 1);
+    table->AllocateScalars(VTK_FLOAT, 4);
+    auto* rgba = static_cast<float*>(table->GetScalarPointer());
+    for (int y = 0; y < 64; ++y)
+    {
+      for (int x = 0; x < 64; ++x)
+      {
+        float* texel = rgba + 4 * (x + 64 * y);
+        texel[0] = x / 63.0f;
+        texel[1] = 0.5f;
+        texel[2] = y / 63.0f;
+        texel[3] = x > 8 ? 0.05f + 0.5f * y / 63.0f : 0.0f;
+      }
+    }
+    scene.Volume->GetProperty()->SetTransferFunction2D(table);
+    scene.Volume->GetProperty()->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    const int difference = DifferenceToStock(scene, phantom, vtkVolumeMapper::COMPOSITE_BLEND);
+    Check(warnings->CheckWarningMessage("only 1D transfer functions are supported") == 0,
+      "2D transfer function: a clear warning");
+    Check(difference == 0, "2D transfer function: the stock image");
   }
 
   // A binary mask input: stock image.
