@@ -24,7 +24,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader, vtkXMLPImageDataReader
 
 import peelaway_plugin_scene as scene
-from peelaway_plugin_helpers import png
+from peelaway_plugin_helpers import png, render_view
 
 
 def main(plugin, folder, output, baseline):
@@ -79,11 +79,7 @@ def render(deform, baseline, output):
     ranks render, IceT composites), against the baseline image: RMSE at
     most 0.5 (8-bit units) and at most 1% of the pixels differing, as
     PeelAway's VTK image tests. Returns the number of failures."""
-    view = pvs.CreateRenderView()
-    view.ViewSize = [300, 300]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.1, 0.15]
+    view = render_view([300, 300])
     display = pvs.Show(deform, view)
     display.Representation = "Volume"
     pvs.ColorBy(display, ("POINTS", "Density"))

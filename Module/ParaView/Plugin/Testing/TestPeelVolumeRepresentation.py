@@ -26,7 +26,7 @@ from paraview import servermanager
 from vtkmodules.vtkCommonCore import vtkFileOutputWindow, vtkOutputWindow
 import peelaway_plugin_scene as scene
 from peelaway_pick_checks import Volume, check_surface, display_position
-from peelaway_plugin_helpers import png
+from peelaway_plugin_helpers import png, render_view
 
 SIZE = [300, 300]
 
@@ -184,11 +184,7 @@ def main(plugin, output, baseline, server=None):
         return ok
 
     phantom = globals()["PeelPhantom"](Dimensions=scene.DIMENSIONS)
-    view = pvs.CreateRenderView()
-    view.ViewSize = SIZE
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.1, 0.15]
+    view = render_view(SIZE)
     display = pvs.Show(phantom, view)
     check("Peel Volume" in display.Representation.Available,
           "image data offers the Peel Volume representation")

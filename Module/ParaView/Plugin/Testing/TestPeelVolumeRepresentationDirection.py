@@ -16,7 +16,7 @@ import sys
 import numpy
 import paraview.simple as pvs
 import peelaway_plugin_scene as scene
-from peelaway_plugin_helpers import png
+from peelaway_plugin_helpers import png, render_view
 
 SIZE = [300, 300]
 ORIGIN = [5.0, -3.0, 2.0]
@@ -28,11 +28,7 @@ def turned(p):
 
 
 def draw(source, output, name, placed, peel_in_physical_space):
-    view = pvs.CreateRenderView()
-    view.ViewSize = SIZE
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.1, 0.15]
+    view = render_view(SIZE)
     display = pvs.Show(source, view)
     display.Representation = "Peel Volume"
     pvs.ColorBy(display, ("POINTS", "Density"))

@@ -81,6 +81,18 @@ def view_on_screen(state, rgb):
     return rows.min(), cols.min(), height, width
 
 
+def render_view(size):
+    """A render view of the tests' look: size pixels, no orientation axes,
+    the tests' dark background (not the colour palette's)."""
+    import paraview.simple as pvs
+    view = pvs.CreateRenderView()
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.15]
+    return view
+
+
 def png(path):
     """A PNG file's RGB pixels, one row per pixel."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
