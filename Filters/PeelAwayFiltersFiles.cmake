@@ -13,4 +13,5 @@ set(peelaway_filters_nowrap_headers
   vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
   vtkPeelReachMath.h vtkPeelSamplingRules.h)
 set(peelaway_filters_private_headers
-  vtkPeelDeformWorker.h vtkPeelImageInterpolator.h vtkPeelMatrix.h)
+  vtkPeelDeformPipeline.h vtkPeelDeformWorker.h vtkPeelImageInterpolator.h
+  vtkPeelMatrix.h)

@@ -1,4 +1,5 @@
 #include "vtkPeelDeformFilter.h"
+#include "vtkPeelDeformPipeline.h"
 #include "vtkPeelDeformWorker.h"
 
 #include "vtkDataArray.h"
@@ -34,36 +35,12 @@ vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 
 namespace
 {
+using vtkPeelDeformPipeline::DataToGrid;
+using vtkPeelDeformPipeline::RequestedExtent;
 using vtkPeelDeformWorker::FeatureDistance;
 using vtkPeelDeformWorker::OutputWorker;
 using vtkPeelDeformWorker::VolumeInterpolator;
 using vtkPeelMatrix::ToGlm;
-
-/// The requested output extent within the whole extent: a request left from
-/// a failed update (the pipeline keeps it) can be larger than the output.
-void RequestedExtent(vtkInformation* outInfo, int extent[6])
-{
-  int whole[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    extent[2 * axis] = std::max(extent[2 * axis], whole[2 * axis]);
-    extent[2 * axis + 1] = std::min(extent[2 * axis + 1], whole[2 * axis + 1]);
-  }
-}
-
-/// Data space to the input's grid space (origin + index * spacing), from
-/// the pipeline's origin and direction (none: identity).
-void DataToGrid(vtkInformation* inInfo, const double origin[3], vtkMatrix4x4* dataToGrid)
-{
-  vtkNew<vtkMatrix3x3> direction;
-  if (inInfo->Has(vtkDataObject::DIRECTION()))
-  {
-    direction->DeepCopy(inInfo->Get(vtkDataObject::DIRECTION()));
-  }
-  vtkPeelMatrix::FromGlm(glm::inverse(vtkPeelMatrix::GridToData(origin, direction)), dataToGrid);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -82,6 +59,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, peels);
   // Port 1: the optional feature mask (label image).
   this->SetNumberOfInputPorts(2);
+  this->SetMaterialMaskArrayName("vtkPeelMaterialMask");
 }
 
 //------------------------------------------------------------------------------
@@ -101,6 +79,7 @@ vtkPeelDeformFilter::~vtkPeelDeformFilter()
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
   this->SetScalarOpacity(nullptr);
   this->FeatureField->Delete();
+  this->SetMaterialMaskArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -517,19 +496,8 @@ int vtkPeelDeformFilter::Deform(
   double origin[3], spacing[3];
   input->GetOrigin(origin);
   input->GetSpacing(spacing);
-  const vtkIdType count = scalars->GetNumberOfTuples();
-  volume.Data.resize(count);
-  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (vtkIdType id = 0; id < count; ++id)
-  {
-    const double v = scalars->GetComponent(id, 0);
-    volume.Data[id] = v;
-    if (std::isfinite(v))
-    {
-      range[0] = std::min(range[0], v);
-      range[1] = std::max(range[1], v);
-    }
-  }
+  double range[2];
+  vtkPeelDeformWorker::ReadComponent(scalars, 0, volume.Data, range);
   const double empty =
     std::isnan(this->EmptyValue) ? (range[0] <= range[1] ? range[0] : 0.0) : this->EmptyValue;
 
@@ -552,6 +520,13 @@ int vtkPeelDeformFilter::Deform(
   }
   values->SetArray(static_cast<float*>(buffer), points, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(values);
+  vtkNew<vtkUnsignedCharArray> mask;
+  if (this->GenerateMaterialMask)
+  {
+    mask->SetName(this->MaterialMaskArrayName ? this->MaterialMaskArrayName : "");
+    mask->SetNumberOfValues(points);
+    output->GetPointData()->AddArray(mask);
+  }
 
   OutputWorker worker;
   worker.Volume = &volume;
@@ -561,6 +536,7 @@ int vtkPeelDeformFilter::Deform(
   worker.EmptyValue = empty;
   worker.SmoothRegions = this->SmoothRegions;
   worker.Out = values->GetPointer(0);
+  worker.Mask = this->GenerateMaterialMask ? mask->GetPointer(0) : nullptr;
   std::copy(extent, extent + 6, worker.Extent);
   worker.Feature = this->Alignment == vtkPeelFeatureField::Feature ? &feature : nullptr;
   std::vector<std::string> problems;
@@ -593,6 +569,9 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";
   os << indent << "MaximumNumberOfPoints: " << this->MaximumNumberOfPoints << "\n";
   os << indent << "Alignment: " << this->GetAlignmentAsString() << "\n";
+  os << indent << "GenerateMaterialMask: " << (this->GenerateMaterialMask ? "On" : "Off") << "\n";
+  os << indent << "MaterialMaskArrayName: "
+     << (this->MaterialMaskArrayName ? this->MaterialMaskArrayName : "(none)") << "\n";
   os << indent << "ViewVector: (" << this->ViewVector[0] << ", " << this->ViewVector[1] << ", "
      << this->ViewVector[2] << ")\n";
   os << indent << "FeatureField:\n";

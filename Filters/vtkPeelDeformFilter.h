@@ -90,6 +90,26 @@ public:
 
   ///@{
   /**
+   * Whether the output also carries a material mask: an unsigned char point
+   * array named MaterialMaskArrayName (default "vtkPeelMaterialMask", as
+   * vtkProbeFilter's vtkValidPointMask), 1 where the output holds the
+   * input's material (untouched or displaced) and 0 where it is empty (the
+   * cut, the vacated region, outside the input). The scalars stay the
+   * active ones. Modes that must leave empty space out, rather than read the
+   * EmptyValue there (a minimum or average intensity projection of the
+   * output), give it to the stock ray caster as its mask input
+   * (vtkGPUVolumeRayCastMapper::SetMaskInput, after vtkAssignAttribute
+   * makes it the scalars). Default off.
+   */
+  vtkSetMacro(GenerateMaterialMask, bool);
+  vtkGetMacro(GenerateMaterialMask, bool);
+  vtkBooleanMacro(GenerateMaterialMask, bool);
+  vtkSetStringMacro(MaterialMaskArrayName);
+  vtkGetStringMacro(MaterialMaskArrayName);
+  ///@}
+
+  ///@{
+  /**
    * Optional scalar opacity function that decides region 3: the flap wins
    * where it gives the displaced value opacity > 0. Default none (the flap
    * always wins).
@@ -212,6 +232,8 @@ protected:
   int Alignment;
   vtkPeelFeatureField* FeatureField;
   double ViewVector[3];
+  bool GenerateMaterialMask = false;
+  char* MaterialMaskArrayName = nullptr;
 
 private:
   vtkPeelDeformFilter(const vtkPeelDeformFilter&) = delete;

@@ -15,7 +15,9 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -143,6 +145,44 @@ int TestPeelDeformFilter(int, char*[])
   // u' = (0.75, 0, -0.75) -> p (21, 10, 14), below the cut and outside the
   // input: empty.
   Check(At(deform->GetOutput(), 21, 10, 14) == 0.0, "outside the volume is empty");
+
+  // The material mask: off by default; on, 1 exactly where the output holds
+  // material and 0 where it is empty, whatever the empty value (here one
+  // the material also takes: f(0, 0, 0) = 0), the scalars still active.
+  Check(!deform->GetGenerateMaterialMask() &&
+      !deform->GetOutput()->GetPointData()->GetArray("vtkPeelMaterialMask"),
+    "no material mask by default");
+  deform->SetEmptyValue(0.0);
+  deform->GenerateMaterialMaskOn();
+  deform->Update();
+  auto* mask = vtkUnsignedCharArray::SafeDownCast(
+    deform->GetOutput()->GetPointData()->GetArray("vtkPeelMaterialMask"));
+  Check(mask && mask->GetNumberOfTuples() == deform->GetOutput()->GetNumberOfPoints(),
+    "the material mask has a value per output point");
+  Check(deform->GetOutput()->GetPointData()->GetScalars()->GetName() == std::string("f"),
+    "the scalars stay the active array");
+  if (mask)
+  {
+    auto maskAt = [&](int i, int j, int k)
+    {
+      return mask->GetValue(
+        deform->GetOutput()->ComputePointId(std::array<int, 3>{ i, j, k }.data()));
+    };
+    Check(maskAt(16, 10, 18) == 1, "the mask: flap material is material");
+    Check(maskAt(21, 10, 14) == 0, "the mask: outside the volume is empty");
+    Check(maskAt(0, 0, 0) == 1 && At(deform->GetOutput(), 0, 0, 0) == 0.0,
+      "the mask: material with the empty value is material");
+    Check(maskAt(2, 3, 4) == 1, "the mask: untouched material is material");
+    // Where the flap left its place (u' = (0.5, 0, 0.25) at 90 degrees: its
+    // source (0.25, 0, -0.5) is below the cut, vacated).
+    Check(maskAt(20, 10, 18) == 0, "the mask: the vacated region is empty");
+  }
+  deform->SetMaterialMaskArrayName("material");
+  deform->Update();
+  Check(deform->GetOutput()->GetPointData()->GetArray("material") != nullptr,
+    "the mask array's name is configurable");
+  deform->GenerateMaterialMaskOff();
+  deform->SetEmptyValue(std::nan(""));
 
   // Smooth regions: on a coarse 5^3 template, u' = (0.2, 0, 0.6) is in the
   // flap and its source (0.6, 0, -0.2) is not (vacated, empty), but its
