@@ -82,14 +82,16 @@ void vtkPeelUniformUpload::FeatureFrame(
   vtkPeelShaderInjector* shader, vtkImageData* mask, vtkMatrix4x4* texToData)
 {
   // The mask's point index -> the feature texture's coordinates
-  // (point-centred texels: (i + 0.5) / n).
+  // (point-centred texels: (i - first + 0.5) / n; the extent need not start
+  // at 0, a cropped image's does not).
   int dims[3];
   mask->GetDimensions(dims);
+  const int* extent = mask->GetExtent();
   vtkNew<vtkMatrix4x4> indexToTex;
   for (int axis = 0; axis < 3; ++axis)
   {
     indexToTex->SetElement(axis, axis, 1.0 / dims[axis]);
-    indexToTex->SetElement(axis, 3, 0.5 / dims[axis]);
+    indexToTex->SetElement(axis, 3, (0.5 - extent[2 * axis]) / dims[axis]);
   }
   vtkNew<vtkMatrix4x4> dataToFeature;
   vtkMatrix4x4::Multiply4x4(indexToTex, mask->GetPhysicalToIndexMatrix(), dataToFeature);

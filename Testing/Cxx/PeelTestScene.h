@@ -4,6 +4,7 @@
 #define PeelTestScene_h
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -14,6 +15,7 @@
 #include "vtkPeelPhantomSource.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -139,6 +141,46 @@ inline void ConfigureMapper(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkAlgorith
   mapper->SetInputConnection(source->GetOutputPort(0));
   mapper->SetAutoAdjustSampleDistances(0);
   mapper->SetSampleDistance(0.5);
+}
+
+/// The transfer function of the inverted phantom (255 - density): the
+/// phantom preset's colours and opacities at 255 - value, so each layer keeps
+/// its look; air (255) is transparent.
+inline void InvertedPhantomColors(vtkVolumeProperty* property)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkPeelTransferFunctionPresets::FillPhantom(color, opacity);
+  vtkNew<vtkColorTransferFunction> invertedColor;
+  vtkNew<vtkPiecewiseFunction> invertedOpacity;
+  for (int v = 0; v <= 255; v += 5)
+  {
+    double rgb[3];
+    color->GetColor(255 - v, rgb);
+    invertedColor->AddRGBPoint(v, rgb[0], rgb[1], rgb[2]);
+    invertedOpacity->AddPoint(v, opacity->GetValue(255 - v));
+  }
+  property->SetColor(invertedColor);
+  property->SetScalarOpacity(invertedOpacity);
+}
+
+/// The same image with its extent starting at 0 (the origin moved so that
+/// every point stays where it was; images without a direction matrix).
+inline void StartExtentAtZero(vtkImageData* image)
+{
+  int extent[6];
+  double origin[3], spacing[3];
+  image->GetExtent(extent);
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    origin[axis] += extent[2 * axis] * spacing[axis];
+    extent[2 * axis + 1] -= extent[2 * axis];
+    extent[2 * axis] = 0;
+  }
+  image->SetOrigin(origin);
+  image->SetExtent(extent);
 }
 
 /// An offscreen window with one renderer on the test background.

@@ -12,6 +12,8 @@
 //    spacing and a shifted origin, a peel aligned with the bone shell
 //    agrees with the CPU as well;
 //  - vtkPeelPicker picks the feature-aligned peel as it is drawn;
+//  - a cropped volume and mask (extents not starting at 0) draw as the same
+//    images with extents from 0;
 //  - the density and the mask are not modified.
 #include "PeelRegressionTest.h"
 #include "PeelTestExtreme.h"
@@ -201,6 +203,48 @@ int TestPeelVolumeMapperFeature(int argc, char* argv[])
       rig.Mapper->SetAlignmentToFeature();
     }
     Check(rig.Errors->GetErrorMessage().empty(), "no errors");
+  }
+
+  // A cropped volume and mask (extents that do not start at 0, as
+  // vtkExtractVOI leaves them): the feature is found where it is, exactly as
+  // in the same images with their extents moved to start at 0.
+  {
+    auto source = peeltest::MakePhantom(80);
+    vtkNew<vtkExtractVOI> density;
+    vtkNew<vtkExtractVOI> labels;
+    density->SetInputConnection(source->GetOutputPort(0));
+    labels->SetInputConnection(source->GetOutputPort(1));
+    for (vtkExtractVOI* voi : { density.Get(), labels.Get() })
+    {
+      voi->SetVOI(6, 79, 4, 75, 10, 79);
+      voi->Update();
+    }
+    peeltest::Rig rig(density, 256);
+    peeltest::PlaceOverFeature(rig.Peel, source);
+    rig.Peel->SetAngle(120.0);
+    rig.Mapper->SetFeatureMask(labels->GetOutput());
+    rig.Mapper->SetFeatureLabel(vtkPeelPhantomSource::Feature);
+    rig.Mapper->SetAlignmentToFeature();
+    peeltest::LookAt(rig.Renderer, source, 20.0, 50.0);
+    auto cropped = rig.Render(0);
+    vtkNew<vtkImageData> movedDensity;
+    vtkNew<vtkImageData> movedLabels;
+    movedDensity->DeepCopy(density->GetOutput());
+    movedLabels->DeepCopy(labels->GetOutput());
+    peeltest::StartExtentAtZero(movedDensity);
+    peeltest::StartExtentAtZero(movedLabels);
+    rig.Mapper->SetInputData(movedDensity);
+    rig.Mapper->SetFeatureMask(movedLabels);
+    auto moved = rig.Render(0);
+    rig.Mapper->SetAlignmentToAxis();
+    auto axis = rig.Render(0);
+    const auto d = peeltest::Compare(cropped, moved);
+    const auto control = peeltest::Compare(cropped, axis);
+    std::cout << "cropped extents: against extents from 0 RMSE " << d.RMSE << ", max " << d.Max
+              << "; control (axis-aligned) RMSE " << control.RMSE << "\n";
+    Check(d.Valid && d.RMSE < 0.1 && control.RMSE > 2.0,
+      "a cropped volume and mask align the peel with the feature where it is");
+    Check(rig.Errors->GetErrorMessage().empty(), "cropped extents: no errors");
   }
 
   Check(peeltest::HashScalars(phantom->GetDensityOutput()) == densityHash &&
