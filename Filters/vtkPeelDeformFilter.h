@@ -98,8 +98,13 @@ public:
    * active ones. Modes that must leave empty space out, rather than read the
    * EmptyValue there (a minimum or average intensity projection of the
    * output), give it to the stock ray caster as its mask input
-   * (vtkGPUVolumeRayCastMapper::SetMaskInput, after vtkAssignAttribute
-   * makes it the scalars). Default off.
+   * (vtkGPUVolumeRayCastMapper::SetMaskInput with SetMaskTypeToBinary,
+   * after vtkAssignAttribute makes it the scalars). VTK 9.1's and 9.2's ray
+   * casters misplace a mask whose extent does not start at 0, and the
+   * output's extent starts where the input's does and grows below it with
+   * the template box: give the mapper copies of the output and the mask
+   * whose extents start at 0, the origin moved to keep every point in place.
+   * Default off.
    */
   vtkSetMacro(GenerateMaterialMask, bool);
   vtkGetMacro(GenerateMaterialMask, bool);

@@ -247,10 +247,10 @@ std::string vtkPeelInputCheck::PeelProblem(
   vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
   const int blend = mapper->GetBlendMode();
-  if (problem.empty() && blend != vtkVolumeMapper::COMPOSITE_BLEND &&
-    blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND)
+  if (problem.empty() &&
+    (blend == vtkVolumeMapper::ISOSURFACE_BLEND || blend == vtkVolumeMapper::SLICE_BLEND))
   {
-    problem = "only composite and maximum intensity blending are supported";
+    problem = "isosurface and slice blending are not supported yet";
   }
   if (problem.empty() && partitioned)
   {

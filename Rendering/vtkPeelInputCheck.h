@@ -35,7 +35,7 @@ std::string ScalarCountProblem(vtkDataSet* input, vtkDataArray* scalars, bool ce
 std::string PropertyProblem(vtkVolumeProperty* property);
 
 /// Why the peel cannot render this volume (the first problem found): the
-/// input, the blend mode (composite or maximum intensity), partitions, the
+/// input, the blend mode (not isosurface or slice), partitions, the
 /// depth pass and render-to-image modes, the property.
 std::string PeelProblem(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned);
 

@@ -266,16 +266,38 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
       "g_srcColor.a = PEEL_OPACITY(scalar);", true });
   }
-  // Maximum intensity reduces the samples: each sample takes part only once
-  // complete and where not empty (PEEL_COUNTS, vtkPeelShading.glsl), and a
-  // ray that never meets the volume draws nothing, as the stock ray caster
-  // draws no fragment there.
-  if (c.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND)
+  // The reductions (maximum, minimum, average, additive): each sample takes
+  // part only once complete and where not empty (PEEL_COUNTS,
+  // vtkPeelShading.glsl). A ray that meets the volume draws what the stock
+  // ray caster draws for it with the empty samples masked out; one beside
+  // the volume on which no sample took part draws nothing, as the stock ray
+  // caster draws no fragment there.
+  switch (c.BlendMode)
   {
-    r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
-      "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
-    r.push_back({ "the maximum's colour", "g_fragColor.a = g_srcColor.a;", false,
-      "g_fragColor.a = g_srcColor.a;\n  if (!g_peelInVolume)\n  {\n    discard;\n  }\n", true });
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
+        "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
+      break;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      r.push_back({ "the minimum's test", "if (l_minValue.w > scalar.x || l_firstValue)", false,
+        "if (PEEL_COUNTS(scalar) && (l_minValue.w > scalar.x || l_firstValue))", true });
+      break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      r.push_back({ "the average's test", "if (in_averageIPRange.x <= intensity &&", false,
+        "if (PEEL_COUNTS(scalar) && in_averageIPRange.x <= intensity &&", true });
+      break;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      r.push_back({ "the sum's term", "l_sumValue.x = l_sumValue.x + opacity * scalar.x;", false,
+        "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? opacity : 0.0) * scalar.x;", true });
+      break;
+    default:
+      break;
+  }
+  if (!composite)
+  {
+    r.push_back({ "the reduction's end", "//VTK::Shading::Exit", true,
+      "//VTK::Shading::Exit\n  if (!g_peelCounted && !g_peelInVolume)\n  {\n    discard;\n  }\n",
+      false });
   }
   if (c.SeparateTransferFunction)
   {

@@ -50,8 +50,8 @@ public:
     int PeelCount = 1;
     /// Whether one of them curls (vtkPeel::IsRigid false).
     bool Curl = false;
-    /// The ray caster's blend mode (vtkVolumeMapper::BlendModes): composite
-    /// or maximum intensity.
+    /// The ray caster's blend mode (vtkVolumeMapper::BlendModes): composite,
+    /// or a reduction (maximum, minimum, average, additive).
     int BlendMode = 0;
     bool operator==(const Configuration& o) const
     {

@@ -26,9 +26,11 @@
  * cropping planes are then given along the image's index axes (origin +
  * index * spacing), as VTK's ray caster reads them.
  *
- * Supported: single-component scalars on vtkImageData with composite or
- * maximum intensity blending, gradient opacity, jittering, cropping and
- * clipping planes. Other settings render without the peel, with a warning.
+ * Supported: single-component scalars on vtkImageData with composite
+ * blending or maximum, minimum or average intensity or additive blending
+ * (empty space takes no part in a reduction, as samples the stock mapper's
+ * mask input masks out), gradient opacity, jittering, cropping and clipping
+ * planes. Other settings render without the peel, with a warning.
  *
  * @sa
  * vtkPeel vtkPeelStack vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement

@@ -18,6 +18,15 @@ vec2 g_peelVolumeSpan = vec2(0.0);
 // Whether the ray meets the volume box before the depth buffer ends it:
 // the stock ray caster draws a fragment only there.
 bool g_peelInVolume = false;
+// The step at which the stock ray takes its first sample (-3e38: it has
+// none). The stock ray takes that sample wherever it lies, even past the
+// volume box on a ray that grazes it (its exit test comes after the
+// sample), so this one is not empty even there.
+float g_peelFirstT = -3.0e38;
+// Whether any sample of the ray has taken part in a reduction (maximum,
+// minimum, average, additive): a ray beside the volume without one draws
+// nothing.
+bool g_peelCounted = false;
 vec2 g_peelSpans[PEEL_COUNT];
 // What the current main sample found, for the gradient's six fetches:
 // whether it is near a template box (only there does a template decide

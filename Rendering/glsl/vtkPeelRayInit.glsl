@@ -10,7 +10,13 @@
 // box.
   {
     vec2 volumeSpan = peelRayBox(g_dataPos, g_dirStep, in_texMin[0], in_texMax[0]);
-    bool hitsVolume = volumeSpan.x <= volumeSpan.y && volumeSpan.y >= 0.0;
+    // A ray the rasteriser starts on the volume box's own face (where the
+    // proxy box shares it) is one the stock ray caster draws, even where
+    // it only grazes the box and the interval test, in float, misses it.
+    vec3 rasterised = g_dataPos - g_rayJitter;
+    vec3 beyond = max(in_texMin[0] - rasterised, rasterised - in_texMax[0]);
+    bool onVolumeFace = max(max(beyond.x, beyond.y), beyond.z) <= 1.0e-5;
+    bool hitsVolume = (volumeSpan.x <= volumeSpan.y && volumeSpan.y >= 0.0) || onVolumeFace;
     // How far this ray's start was advanced past the rasterised one, in
     // steps (g_rayJitter: a whole step, or the noise's fraction of one).
     float jitter = dot(g_rayJitter, g_dirStep) / dot(g_dirStep, g_dirStep);
@@ -51,6 +57,7 @@
       bool behind = hitsVolume && volumeSpan.x > proxySpan.x && entry > 0.0;
       float lattice = behind ? fract(entry) : 0.0;
       float jump = lattice + max(floor(first - lattice), 0.0);
+      g_peelFirstT = hitsVolume ? (behind ? entry : 0.0) : -3.0e38;
       g_dataPos += jump * g_dirStep;
       g_currentT += jump;
       // The depth buffer may end the ray before the first box.

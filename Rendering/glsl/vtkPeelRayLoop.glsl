@@ -26,7 +26,9 @@
     vec2 peelStretch = peelNextStretch(g_currentT);
 
     // Stock samples until the next stretch or the volume's end (empty
-    // outside the volume, decided from the ray's interval).
+    // outside the volume, decided from the ray's interval; the stock ray's
+    // first sample is taken even past that end, as the stock ray caster
+    // takes it).
     g_peelNear = false;
 #define PEEL_SAMPLE(p) peelStockSample(p)
 #define PEEL_OPACITY(s) peelStockOpacity(s)
@@ -36,7 +38,7 @@
     bool peelStretchOver = false;
     while (!g_exit)
     {
-      if (g_currentT >= peelStretch.x || g_currentT > g_peelVolumeSpan.y)
+      if (g_currentT >= peelStretch.x || (g_currentT > g_peelVolumeSpan.y && !peelIsFirstSample()))
       {
         peelStretchOver = true;
         break;

@@ -37,7 +37,9 @@
 // from the ray's interval away from the boxes here, by the volume callback
 // there; this code works in float and texture coordinates, the C++ in
 // double and data space. The analytic mode and the gradient, stretch and
-// boundary-distance functions (speed only) have no C++ twin.
+// boundary-distance functions (speed only) have no C++ twin, nor has the
+// stock ray's first sample, read even past the box (peelIsFirstSample: the
+// stock image at angle 0, which the CPU reference does not draw).
 
 // in_peelTemplate (sampler3D; template mode only: the templates of all
 // peels, stacked along z) and the per-stage arrays are custom uniforms of
@@ -46,6 +48,13 @@
 // instead of the template texture; PEEL_SMOOTH_REGIONS decides the
 // template's regions from the interpolated source position instead of the
 // nearest grid point.
+
+// Whether the ray is at the stock ray's first sample, which the stock ray
+// caster takes wherever it lies (g_peelFirstT).
+bool peelIsFirstSample()
+{
+  return abs(g_currentT - g_peelFirstT) < 0.5;
+}
 
 bool peelOutsideVolume(vec3 texPos)
 {
@@ -341,6 +350,8 @@ vec4 peelSampleVolume(vec3 texPos)
   bool near = (mainSample && g_peelNewPoint) ? nearAny : g_peelNear;
   bool outside = near ? peelOutsideVolume(next)
                       : g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
+  // The stock ray's first sample is read even past the box (undisplaced).
+  outside = outside && !(mainSample && !displaced && peelIsFirstSample());
   vec4 value = texture3D(in_volume[0], next);
   bool empty = outside || region == 2;
   int source = empty ? 2 : (displaced ? 1 : 0);
@@ -392,7 +403,8 @@ vec4 peelSampleVolume(vec3 texPos)
 // interval, as the stock ray's end is).
 vec4 peelStockSample(vec3 texPos)
 {
-  bool outside = g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
+  bool outside = (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y) &&
+    !peelIsFirstSample();
   vec4 value = texture3D(in_volume[0], texPos);
   g_peelSource = outside ? 2 : 0;
   return outside ? vec4(in_peelEmptyRaw) : value;

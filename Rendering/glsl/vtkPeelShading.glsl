@@ -97,21 +97,29 @@ vec4 peelComputeColor(vec4 scalar, float opacity)
 #endif
 
 #ifdef PEEL_REDUCTION
-// Maximum intensity blending reduces the samples along the ray and calls
-// these instead of compositing: a sample takes part once it is complete,
-// and never where it is empty (the cut, the vacated region, outside the
-// volume), so empty space is never the maximum. The evaluation moves on as
-// in composite blending: a region-3
-// flap shows where the scalar opacity gives its value opacity, as
-// vtkPeelDeformFilter decides with the same function.
+// The reductions (maximum, minimum, average, additive) call these instead
+// of compositing: a sample takes part once it is complete, and never where
+// it is empty (the cut, the vacated region, outside the volume), so empty
+// space is never the maximum or the minimum, is not counted in the average
+// and adds nothing, as the stock ray caster leaves out samples that its
+// mask input masks out. A ray beside the volume on which no sample takes
+// part draws nothing (g_peelCounted), as the stock ray caster draws nothing
+// there.
+// The evaluation moves on as in composite blending: a region-3 flap shows
+// where the scalar opacity gives its value opacity, as vtkPeelDeformFilter
+// decides with the same function.
 bool peelSampleCounts(vec4 scalar)
 {
   peelComputeOpacity(scalar);
-  return g_peelAdvance > 0.0 && g_peelSource != 2;
+  bool counts = g_peelAdvance > 0.0 && g_peelSource != 2;
+  g_peelCounted = g_peelCounted || counts;
+  return counts;
 }
 
 bool peelStockCounts()
 {
-  return g_peelSource != 2;
+  bool counts = g_peelSource != 2;
+  g_peelCounted = g_peelCounted || counts;
+  return counts;
 }
 #endif

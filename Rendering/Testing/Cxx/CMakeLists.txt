@@ -14,6 +14,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperMultiplePeels.cxx
   TestPeelVolumeMapperOutside.cxx
   TestPeelVolumeMapperPeeledTransferFunction.cxx
+  TestPeelVolumeMapperReductions.cxx
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT

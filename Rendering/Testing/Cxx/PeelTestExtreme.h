@@ -9,7 +9,9 @@
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
+#include "vtkAssignAttribute.h"
 #include "vtkCommand.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelDeformFilter.h"
@@ -156,6 +158,11 @@ struct Rig
   vtkNew<vtkVolume> PeelVolume;
   vtkNew<vtkVolume> StockVolume;
   vtkNew<vtkVolume> ReferenceVolume;
+  // The deform filter's material mask as scalars (UseMaterialMask).
+  vtkNew<vtkAssignAttribute> MaterialMask;
+  bool MaterialMaskUsed = false;
+  vtkNew<vtkImageData> MaskImage;
+  vtkNew<vtkImageData> ReferenceImage;
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkTest::ErrorObserver> Errors;
@@ -199,7 +206,36 @@ struct Rig
   }
   vtkSmartPointer<vtkImageData> RenderPeel() { return this->Render(0); }
   vtkSmartPointer<vtkImageData> RenderStock() { return this->Render(1); }
-  vtkSmartPointer<vtkImageData> RenderReference() { return this->Render(2); }
+  vtkSmartPointer<vtkImageData> RenderReference()
+  {
+    if (this->MaterialMaskUsed)
+    {
+      // VTK 9.1's ray caster misplaces a mask whose extent does not start
+      // at 0 (the deform filter's output extent grows below 0 and starts
+      // where its input's does): the volume and the mask are drawn from
+      // copies whose extents start at 0, at the same place.
+      this->MaterialMask->Update();
+      this->ReferenceImage->DeepCopy(this->Deform->GetOutput());
+      this->MaskImage->DeepCopy(this->MaterialMask->GetOutput());
+      StartExtentAtZero(this->ReferenceImage);
+      StartExtentAtZero(this->MaskImage);
+      this->ReferenceMapper->SetInputData(this->ReferenceImage);
+      this->ReferenceMapper->SetMaskInput(this->MaskImage);
+    }
+    return this->Render(2);
+  }
+
+  /// The CPU reference leaves empty space out: the stock mapper reads the
+  /// deform filter's material mask as its (binary) mask input.
+  void UseMaterialMask()
+  {
+    this->Deform->GenerateMaterialMaskOn();
+    this->MaterialMask->SetInputConnection(this->Deform->GetOutputPort());
+    this->MaterialMask->Assign(
+      "vtkPeelMaterialMask", vtkDataSetAttributes::SCALARS, vtkAssignAttribute::POINT_DATA);
+    this->ReferenceMapper->SetMaskTypeToBinary(); // the default is a label map
+    this->MaterialMaskUsed = true;
+  }
 
   /// The peel image after a render also passes the basic checks: a finite
   /// matrix, finite pixels, no unexpected errors.

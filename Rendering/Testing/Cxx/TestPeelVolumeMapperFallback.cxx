@@ -1,8 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, minimum and average intensity, additive and
-// isosurface blending, a 2D transfer function, a mask input, a partitioned
-// volume.
+// two-component scalars, isosurface blending, a 2D transfer function, a
+// mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
@@ -117,12 +116,9 @@ int TestPeelVolumeMapperFallback(int, char*[])
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
   }
 
-  // The blend modes the peel does not reduce yet: the stock image.
-  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
-                                                  "minimum intensity" },
-    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, "average intensity" },
-    { vtkVolumeMapper::ADDITIVE_BLEND, "additive" },
-    { vtkVolumeMapper::ISOSURFACE_BLEND, "isosurface" } };
+  // The blend modes the peel does not draw yet: the stock image.
+  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::ISOSURFACE_BLEND,
+    "isosurface" } };
   for (const auto& mode : modes)
   {
     auto phantom = peeltest::MakePhantom(32);
@@ -135,8 +131,7 @@ int TestPeelVolumeMapperFallback(int, char*[])
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
     const int difference = DifferenceToStock(scene, phantom, mode.first);
     const std::string name = mode.second;
-    Check(warnings->CheckWarningMessage(
-            "only composite and maximum intensity blending are supported") == 0,
+    Check(warnings->CheckWarningMessage("isosurface and slice blending are not supported yet") == 0,
       name + ": a clear warning");
     Check(difference == 0, name + ": the stock image");
   }

@@ -13,19 +13,27 @@
 //    peel's stretches as outside them);
 //  - a negative control per feature (the CPU peel 30 degrees off) that
 //    exceeds the one-peel template bound.
+// The minimum, average and additive rows' CPU reference leaves empty space
+// out as the shader does: the stock mapper reads the deform filter's
+// material mask as its binary mask input (Rig::UseMaterialMask).
 // With PEEL_EXTREME_DUMP set to a folder, each cell's two images are
-// written there (feature-mode-setup-gpu.png, -cpu.png).
+// written there (feature-mode-setup-gpu.png, -cpu.png); PEEL_PARITY_FEATURE
+// (the start of a row's name) runs only the rows it names.
 // Composite blending with the phantom preset is the first row: the others
 // are compared with the same rules.
 #include "PeelTestCheck.h"
 #include "PeelTestExtreme.h"
 #include "PeelTestScene.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkExtractVOI.h"
+#include "vtkImageShiftScale.h"
+#include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPiecewiseFunction.h"
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <memory>
 #include <string>
@@ -58,10 +66,19 @@ struct Feature
   // Per sampling mode and setup.
   Bound Bounds[2][NumberOfSetups];
   int AngleZeroMax;
-  // Whether the scene is the phantom's upper half seen from above (a
-  // maximum intensity projection of the whole phantom shows its bone shell
-  // behind any opening: only with the lower half gone does the peel show).
-  bool UpperHalf = false;
+  // The scene: the whole phantom, or its upper half seen from above (a
+  // projection of the whole phantom shows its bone shell behind any
+  // opening: only with the lower half gone does the peel show), or that
+  // half inverted (255 - density: a minimum intensity projection of the
+  // phantom shows its air, 0, wherever a ray meets it; inverted, the bone
+  // shell is the minimum and air the maximum).
+  enum Scenes
+  {
+    Whole,
+    UpperHalf,
+    InvertedUpperHalf
+  };
+  Scenes Scene = Whole;
 };
 
 // The blend mode of all three mappers.
@@ -75,6 +92,19 @@ std::function<void(peeltest::Rig&)> Blend(int mode)
     {
       m->SetBlendMode(mode);
     }
+  };
+}
+
+// A reduction that must leave empty space out rather than read the empty
+// value there (minimum, average, additive): the blend mode of all three
+// mappers, and the CPU reference reads the deform filter's material mask
+// as the stock mapper's mask input.
+std::function<void(peeltest::Rig&)> Reduce(int mode)
+{
+  return [mode](peeltest::Rig& rig)
+  {
+    Blend(mode)(rig);
+    rig.UseMaterialMask();
   };
 }
 
@@ -152,9 +182,61 @@ std::vector<Feature> Features()
         { { 8.6, 3.9 }, { 8.6, 4.0 }, { 7.5, 1.9 } } },
       1 },
     { "maximum intensity", Blend(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND),
-      { { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } },
-        { { 8.4, 3.6 }, { 8.9, 3.7 }, { 7.6, 3.4 } } },
-      0, true },
+      { { { 8.4, 3.6 }, { 8.9, 3.7 }, { 6.8, 3.1 } },
+        { { 8.4, 3.6 }, { 8.9, 3.7 }, { 6.8, 3.1 } } },
+      0, Feature::UpperHalf },
+    { "minimum intensity",
+      [](peeltest::Rig& rig)
+      {
+        Reduce(vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)(rig);
+        peeltest::InvertedPhantomColors(rig.Property);
+        // The CPU reference's empty value is air's, which a minimum never
+        // picks: where the stock mapper interpolates between material and
+        // empty points beside the mask's boundary, the empty value does not
+        // win the minimum.
+        rig.Deform->SetEmptyValue(255.0);
+      },
+      { { { 16.3, 11.0 }, { 20.6, 14.9 }, { 11.5, 7.2 } },
+        { { 16.3, 11.0 }, { 20.6, 14.9 }, { 11.5, 7.2 } } },
+      0, Feature::InvertedUpperHalf },
+    { "average intensity",
+      [](peeltest::Rig& rig)
+      {
+        Reduce(vtkVolumeMapper::AVERAGE_INTENSITY_BLEND)(rig);
+        // Air left out of the average, as a user of a CT or MRI would.
+        for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
+               static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
+               static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+        {
+          m->SetAverageIPScalarRange(20.0, 255.0);
+        }
+      },
+      { { { 1.8, 1.07 }, { 2.0, 1.16 }, { 3.5, 2.4 } },
+        { { 1.8, 1.07 }, { 2.0, 1.16 }, { 3.5, 2.4 } } },
+      1, Feature::UpperHalf },
+    { "additive",
+      [](peeltest::Rig& rig)
+      {
+        Reduce(vtkVolumeMapper::ADDITIVE_BLEND)(rig);
+        // Additive blending draws every fragment of the ray caster's box
+        // opaque (black where nothing adds up), and with the window's
+        // multisampling the stock box's silhouette pixels are partly
+        // covered; the peel's proxy box is larger and decides by the ray
+        // through the pixel's centre, so there the two differ (measured with
+        // 4 samples: up to 38 levels in 0.9% of the pixels, all on the
+        // silhouette). Without multisampling both draw the same pixels.
+        rig.Window->SetMultiSamples(0);
+        // The CPU reference's box is the deform filter's output, grown to
+        // hold the flap, and the stock mapper paints all of it (black where
+        // nothing adds up), where the peel draws nothing beside the volume
+        // and the flap. On a black background, as additive renderings are
+        // usually shown, the two agree there and the comparison sees the
+        // peel.
+        rig.Renderer->SetBackground(0.0, 0.0, 0.0);
+      },
+      { { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } },
+        { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } } },
+      0, Feature::UpperHalf },
   };
 }
 
@@ -164,7 +246,7 @@ std::unique_ptr<peeltest::Rig> MakeRig(vtkPeelPhantomSource* phantom, vtkAlgorit
   vtkImageData* labels, const Feature& feature, int mode, Setup setup, vtkPeel* second)
 {
   auto rig = std::unique_ptr<peeltest::Rig>(new peeltest::Rig(source, 256));
-  const double above = feature.UpperHalf ? 30.0 : 0.0;
+  const double above = feature.Scene != Feature::Whole ? 30.0 : 0.0;
   feature.Apply(*rig);
   if (mode == 1)
   {
@@ -238,10 +320,21 @@ int TestPeelVolumeMapperParity(int, char*[])
     voi->SetVOI(0, 79, 0, 79, 40, 79);
     voi->Update();
   }
+  vtkNew<vtkImageShiftScale> inverted; // 255 - density
+  inverted->SetInputConnection(upper->GetOutputPort());
+  inverted->SetShift(-255.0);
+  inverted->SetScale(-1.0);
+  inverted->Update();
   const std::vector<Feature> features = Features();
   vtkSmartPointer<vtkImageData> composite[2][NumberOfSetups][2];
+  // PEEL_PARITY_FEATURE (a name's start) runs only the rows it names.
+  const char* only = std::getenv("PEEL_PARITY_FEATURE");
   for (const Feature& feature : features)
   {
+    if (only && feature.Name.compare(0, std::strlen(only), only) != 0)
+    {
+      continue;
+    }
     for (int mode = 0; mode < 2; ++mode)
     {
       for (int s = 0; s < NumberOfSetups; ++s)
@@ -249,9 +342,10 @@ int TestPeelVolumeMapperParity(int, char*[])
         const Setup setup = static_cast<Setup>(s);
         const std::string cell = feature.Name + ", " + ModeNames[mode] + ", " + SetupNames[setup];
         vtkNew<vtkPeel> second;
-        auto rig = feature.UpperHalf
-          ? MakeRig(phantom, upper, upperLabels->GetOutput(), feature, mode, setup, second)
-          : MakeRig(phantom, phantom, phantom->GetLabelOutput(), feature, mode, setup, second);
+        vtkAlgorithm* sources[3] = { phantom, upper, inverted };
+        vtkImageData* labels =
+          feature.Scene == Feature::Whole ? phantom->GetLabelOutput() : upperLabels->GetOutput();
+        auto rig = MakeRig(phantom, sources[feature.Scene], labels, feature, mode, setup, second);
 
         auto gpu = rig->RenderPeelChecked(cell);
         auto cpu = rig->RenderReference();
@@ -277,9 +371,11 @@ int TestPeelVolumeMapperParity(int, char*[])
                   << 100.0 * cpuOpened << "%, ratio " << openedRatio << ")\n";
         Check(opened > 0.02 && openedRatio > 0.66 && openedRatio < 1.21,
           cell + ": the peel changes the GPU image as it changes the CPU reference");
-        if (feature.UpperHalf)
+        if (feature.Scene != Feature::Whole ||
+          (&feature != &features[0] && !composite[mode][setup][0]))
         {
-          // Another scene than composite's: nothing to compare with there.
+          // Another scene than composite's, or composite's row not run:
+          // nothing to compare with.
         }
         else if (&feature == &features[0])
         {

@@ -202,5 +202,33 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
       !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
     "maximum intensity: the reduction's test, no compositing, no gradient neighbours (the ray "
     "caster shades composite blending only)");
+  // The other reductions: each its own test, none of another's.
+  const struct
+  {
+    int Mode;
+    const char* Name;
+    const char* Test;
+  } reductions[] = {
+    { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, "minimum intensity",
+      "PEEL_COUNTS(scalar) && (l_minValue.w > scalar.x" },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, "average intensity",
+      "PEEL_COUNTS(scalar) && in_averageIPRange.x <= intensity" },
+    { vtkVolumeMapper::ADDITIVE_BLEND, "additive", "(PEEL_COUNTS(scalar) ? opacity : 0.0)" },
+  };
+  for (const auto& reduction : reductions)
+  {
+    mapper->SetBlendMode(reduction.Mode);
+    const std::string name = reduction.Name;
+    text = render(1, (name + ": one build").c_str());
+    int others = 0;
+    for (const auto& other : reductions)
+    {
+      others += &other != &reduction && Contains(text, other.Test);
+    }
+    Check(Contains(text, reduction.Test) && others == 0 &&
+        !Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w") &&
+        !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
+      name + ": its own reduction's test, no other's, no compositing, no gradient neighbours");
+  }
   return peeltest::Result();
 }
