@@ -287,9 +287,9 @@ inline std::string Step(Draw& d, const Known& k)
   }
   if (kind < 96)
   {
-    return Line(
-      { "deform", I(d.Int(0, 2)), I(d.Int(0, PeelSlots - 1)), I(d.Int(0, 9)), D(Value(d, -1, 1)),
-        D(Value(d, -1, 1)), D(Value(d, -1, 1)), I(d.Int(0, 1)), I(d.Int(-1, ImageSlots - 1)) });
+    return Line({ "deform", I(d.Int(0, 2)), I(d.Int(0, PeelSlots - 1)), I(d.Int(0, 9)),
+      D(Value(d, -1, 1)), D(Value(d, -1, 1)), D(Value(d, -1, 1)), I(d.Int(0, 1)),
+      I(d.Int(-1, ImageSlots - 1)), I(1 << 17), I(d.Int(0, 1)) });
   }
   return Line({ "place", I(w), I(d.Int(0, VolumeSlots - 1)), I(d.Int(0, PeelSlots - 1)),
     I(d.Int(-1, ImageSlots - 1)), I(d.Chance(0.8) ? 1 : d.Int(-2, 300)), I(d.Int(0, 1)),

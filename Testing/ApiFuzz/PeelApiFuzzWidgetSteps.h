@@ -149,8 +149,26 @@ inline bool World::DeformStep(const Tokens& t)
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkPeelTransferFunctionPresets::FillPhantom(color, opacity);
   deform->SetScalarOpacity(opacity);
+  // An eleventh token asks for the material mask.
+  deform->SetGenerateMaterialMask(t.Size() > 10 && t.I(10) != 0);
   deform->Update();
   this->CheckInputs();
+  vtkImageData* output = deform->GetOutput();
+  if (deform->GetGenerateMaterialMask() && output->GetNumberOfPoints() > 0)
+  {
+    // One value per output point, each 0 (empty) or 1 (material).
+    auto* mask = vtkUnsignedCharArray::SafeDownCast(
+      output->GetPointData()->GetArray(deform->GetMaterialMaskArrayName()));
+    bool valid = mask && mask->GetNumberOfTuples() == output->GetNumberOfPoints();
+    for (vtkIdType i = 0; valid && i < mask->GetNumberOfTuples(); ++i)
+    {
+      valid = mask->GetValue(i) <= 1;
+    }
+    if (!valid)
+    {
+      throw Failure{ "the deform filter's material mask is not one 0 or 1 per point" };
+    }
+  }
   return true;
 }
 
