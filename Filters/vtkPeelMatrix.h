@@ -15,8 +15,24 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
+
 namespace vtkPeelMatrix
 {
+/// Whether every entry survives the conversion to the shader's float.
+inline bool FitsFloat(vtkMatrix4x4* m)
+{
+  for (int i = 0; i < 16; ++i)
+  {
+    const double v = m->GetElement(i / 4, i % 4);
+    if (!(std::abs(v) <= 1e30))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 inline glm::dmat4 ToGlm(vtkMatrix4x4* m)
 {
   glm::dmat4 g;

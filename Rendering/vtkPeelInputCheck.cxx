@@ -12,6 +12,7 @@
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -223,6 +224,29 @@ std::string vtkPeelInputCheck::DrawProblem(
       return text.str();
     }
   }
+  // VTK's ray caster reads its mask input as a texture of the input's size:
+  // a mask on another extent, or without scalars, is read out of bounds.
+  auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper);
+  if (vtkImageData* mask = gpu ? gpu->GetMaskInput() : nullptr)
+  {
+    int maskCell = 0;
+    vtkDataArray* maskScalars = vtkAbstractMapper::GetScalars(mask, mapper->GetScalarMode(),
+      mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), maskCell);
+    const int* e = mask->GetExtent();
+    const int* f = image->GetExtent();
+    if (!std::equal(e, e + 6, f) || !maskScalars ||
+      maskScalars->GetNumberOfTuples() != mask->GetNumberOfPoints())
+    {
+      std::ostringstream text;
+      text << "The mask input (SetMaskInput) must have point scalars on the input's extent ("
+           << f[0] << " " << f[1] << " " << f[2] << " " << f[3] << " " << f[4] << " " << f[5]
+           << "); its extent is (" << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << " "
+           << e[4] << " " << e[5] << ")"
+           << (maskScalars ? "" : " and it has no scalars the mapper reads")
+           << ": VTK's ray caster would read it out of bounds; nothing is drawn.";
+      return text.str();
+    }
+  }
   // A direction matrix that maps the grid onto a plane (or NaN) places the
   // image nowhere: the ray caster draws nothing, and every matrix the peel
   // derives from it is singular.
@@ -256,11 +280,12 @@ std::string vtkPeelInputCheck::PeelProblem(
   {
     problem = "partitioned volumes are not supported";
   }
-  if (problem.empty() && mapper->GetMaskInput())
+  if (problem.empty() && mapper->GetMaskInput() &&
+    mapper->GetMaskType() != vtkGPUVolumeRayCastMapper::BinaryMaskType)
   {
-    // The mask must be read where each sample's value comes from, which the
-    // peel's sampling does not do yet.
-    problem = "the mask input (SetMaskInput) is not supported yet";
+    // A label map selects a transfer function per label in its own lookup,
+    // which the peel's sampling does not replace yet.
+    problem = "label-map mask inputs (SetMaskTypeToLabelMap) are not supported yet";
   }
   if (problem.empty() && (mapper->GetUseDepthPass() || mapper->GetRenderToImage()))
   {

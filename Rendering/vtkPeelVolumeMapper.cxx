@@ -38,23 +38,6 @@ vtkStandardNewMacro(vtkPeelVolumeMapper);
 vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledColor, vtkColorTransferFunction);
 vtkCxxSetObjectMacro(vtkPeelVolumeMapper, PeeledScalarOpacity, vtkPiecewiseFunction);
 
-namespace
-{
-// Whether every entry survives the conversion to the shader's float.
-bool FitsFloat(vtkMatrix4x4* m)
-{
-  for (int i = 0; i < 16; ++i)
-  {
-    const double v = m->GetElement(i / 4, i % 4);
-    if (!(std::abs(v) <= 1e30))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-}
-
 /// What one render's preparation steps hand on: the volume's texture and
 /// block, texture coordinates (what the shader marches in) <-> data space,
 /// the shader's configuration and the ray box.
@@ -293,7 +276,7 @@ bool vtkPeelVolumeMapper::CollectPeels(vtkRenderer* ren, vtkVolume* vol, RenderS
     vtkMatrix4x4::Multiply4x4(dataToTemplate, state.TexToData, texToTemplate);
     vtkNew<vtkMatrix4x4> templateToTex;
     vtkMatrix4x4::Multiply4x4(state.DataToTex, peel->GetTemplateMatrix(), templateToTex);
-    if (!FitsFloat(texToTemplate) || !FitsFloat(templateToTex))
+    if (!vtkPeelMatrix::FitsFloat(texToTemplate) || !vtkPeelMatrix::FitsFloat(templateToTex))
     {
       problem += leaving +
         " template matrix is too small or too large for the shader's float precision (template "
@@ -323,8 +306,7 @@ bool vtkPeelVolumeMapper::Configure(
   vtkOpenGLRenderWindow* window, vtkVolume* vol, RenderState& state)
 {
   vtkPeelShaderInjector::Configuration& configuration = state.Configuration;
-  // The analytic mode has the rigid peel only: a curling peel needs its
-  // template.
+  // The analytic mode has the rigid peel only: a curling peel needs its template.
   bool curl = false;
   for (vtkPeel* peel : this->ActivePeels)
   {
@@ -365,6 +347,7 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.Feature = this->UseFeature(window);
   configuration.PeelCount = static_cast<int>(this->ActivePeels.size());
   configuration.Curl = curl;
+  configuration.BinaryMask = this->MaskInput && this->MaskType == BinaryMaskType;
   if (configuration.SeparateTransferFunction)
   {
     const double range[2] = { state.Texture->ScalarRange[0][0], state.Texture->ScalarRange[0][1] };
@@ -497,6 +480,14 @@ void vtkPeelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // finishes): what the ray caster cannot draw is said once, until it
   // changes, and nothing is drawn. Scalars with fewer values than the image
   // has points would be read past their end, by the stock ray caster too.
+  // VTK's ray caster sets up a label map's tables only when it initialises
+  // its resources: a mask given or retyped after a frame needs them again.
+  if (ren && (this->MaskInput != this->LastMask || this->MaskType != this->LastMaskType))
+  {
+    this->ReleaseGraphicsResources(ren->GetRenderWindow());
+  }
+  this->LastMask = this->MaskInput;
+  this->LastMaskType = this->MaskType;
   if (!this->SayDrawProblem(vtkPeelInputCheck::DrawProblem(this, ren, vol)))
   {
     this->Superclass::Render(

@@ -30,7 +30,9 @@
  * blending or maximum, minimum or average intensity or additive blending
  * (empty space takes no part in a reduction, as samples the stock mapper's
  * mask input masks out), gradient opacity, jittering, cropping and clipping
- * planes. Other settings render without the peel, with a warning.
+ * planes, and a binary mask input (SetMaskTypeToBinary), read where each
+ * sample's value comes from. Other settings render without the peel, with a
+ * warning.
  *
  * @sa
  * vtkPeel vtkPeelStack vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement
@@ -45,11 +47,13 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPeelFeatureField.h" // For vtkNew<vtkPeelFeatureField>, AlignmentModes
 #include "vtkPeelStack.h"        // For the inline conveniences
+#include "vtkWeakPointer.h"      // For LastMask
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
 class vtkColorTransferFunction;
+class vtkImageData;
 class vtkPeel;
 class vtkPeelContexts;
 class vtkPeelDirectionFold;
@@ -344,6 +348,9 @@ private:
   // What the ray caster cannot draw (vtkPeelInputCheck::DrawProblem), said
   // once; whether there is one.
   std::string DrawProblem;
+  // The mask input and type of the last frame (see Render).
+  vtkWeakPointer<vtkImageData> LastMask;
+  int LastMaskType = -1;
   bool SayDrawProblem(const std::string& problem);
   // The peels of this render (those with a usable matrix), and why the
   // others were left out.

@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 20))
+  switch (d.Int(0, 21))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -156,6 +156,8 @@ inline std::string VolumeStep(Draw& d, int v)
       return Line({ "vol", vs, "preset", d.Chance(0.5) ? "phantom" : "mri" });
     case 19:
       return Line({ "vol", vs, "jitter", I(d.Int(0, 1)) });
+    case 20:
+      return Line({ "vol", vs, "mask", I(d.Int(-1, ImageSlots - 1)), I(d.Int(0, 1)) });
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });
   }

@@ -383,6 +383,14 @@ private:
       m->SetBlendMode(t.I(3));
     else if (op == "jitter")
       m->SetUseJittering(t.I(3));
+    else if (op == "mask")
+    {
+      // The mapper's mask input: an image slot (-1: none), binary (0) or a
+      // label map (1).
+      m->SetMaskInput(this->Image(t.I(3)));
+      m->SetMaskType(t.I(4) ? vtkGPUVolumeRayCastMapper::LabelMapMaskType
+                            : vtkGPUVolumeRayCastMapper::BinaryMaskType);
+    }
     else if (op == "preset")
     {
       if (t.S(3) == "mri")

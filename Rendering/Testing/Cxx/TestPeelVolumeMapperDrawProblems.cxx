@@ -9,7 +9,9 @@
 //  - a 2D image seen exactly along its flat axis by a parallel camera (the
 //    frame the stock ray caster never finishes): refused, and rendered as
 //    the stock mapper renders it as soon as the camera turns by a
-//    thousandth of a degree.
+//    thousandth of a degree;
+//  - a mask input on another extent (read out of bounds), and a label-map
+//    mask given after a frame (a crash in VTK's ray caster) draws.
 // Each case renders three times with one message, finite pixels and the
 // input unchanged; a good input afterwards draws with no message, and the
 // problem, brought back, is said again.
@@ -202,6 +204,36 @@ void FlatParallel(peeltest::MessageCapture* capture)
 }
 }
 
+// The mask input: on another extent VTK's ray caster reads it out of bounds
+// (a crash): said once, nothing drawn, the mask unchanged; a mask on the
+// input's extent then draws. A label-map mask given after a frame (whose
+// tables VTK's ray caster sets up only when it initialises its resources:
+// a crash) draws too.
+void MaskCases(peeltest::MessageCapture* capture)
+{
+  Rig rig;
+  auto volume = Ball(16, 16, 16);
+  rig.Mapper->SetInputData(volume);
+  rig.Renderer->ResetCamera();
+  rig.Render(capture, "before a mask");
+  auto wrong = Ball(19, 16, 16);
+  const uint64_t before = Hash(wrong);
+  rig.Mapper->SetMaskInput(wrong);
+  rig.Mapper->SetMaskTypeToBinary();
+  const int n = rig.Render(capture, "a mask on another extent");
+  Check(n == 1 && capture->Count("mask input (SetMaskInput) must have point scalars") == 1,
+    "a mask on another extent: one message naming the problem (" + All(capture) + ")");
+  Check(rig.Foreground() == 0 && Hash(wrong) == before,
+    "a mask on another extent: nothing drawn, the mask unchanged");
+  auto good = Ball(16, 16, 16);
+  rig.Mapper->SetMaskInput(good);
+  Check(rig.Render(capture, "a mask on the input's extent") == 0 && rig.Foreground() > 0,
+    "a mask on the input's extent: drawn with no message (" + All(capture) + ")");
+  rig.Mapper->SetMaskTypeToLabelMap();
+  rig.Render(capture, "a label map after a frame");
+  Check(rig.Foreground() > 0, "a label-map mask after a frame: drawn, no crash");
+}
+
 int TestPeelVolumeMapperDrawProblems(int, char*[])
 {
   vtkNew<peeltest::MessageCapture> capture;
@@ -250,6 +282,7 @@ int TestPeelVolumeMapperDrawProblems(int, char*[])
   Case(capture, "a singular direction matrix", flattened, "direction matrix is singular");
 
   FlatParallel(capture);
+  MaskCases(capture);
 
   vtkOutputWindow::SetInstance(nullptr);
   return peeltest::Result();
