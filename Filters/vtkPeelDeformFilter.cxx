@@ -36,7 +36,9 @@ vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 namespace
 {
 using vtkPeelDeformPipeline::DataToGrid;
+using vtkPeelDeformPipeline::GrowExtent;
 using vtkPeelDeformPipeline::RequestedExtent;
+using vtkPeelDeformWorker::BinaryMask;
 using vtkPeelDeformWorker::FeatureDistance;
 using vtkPeelDeformWorker::OutputWorker;
 using vtkPeelDeformWorker::VolumeInterpolator;
@@ -57,8 +59,8 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
 {
   vtkNew<vtkPeelStack> peels;
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, peels);
-  // Port 1: the optional feature mask (label image).
-  this->SetNumberOfInputPorts(2);
+  // Port 1: the optional feature mask (label image); 2: the binary mask.
+  this->SetNumberOfInputPorts(3);
   this->SetMaterialMaskArrayName("vtkPeelMaterialMask");
 }
 
@@ -66,7 +68,7 @@ vtkPeelDeformFilter::vtkPeelDeformFilter()
 int vtkPeelDeformFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  if (port == 1)
+  if (port >= 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
@@ -160,6 +162,20 @@ void vtkPeelDeformFilter::SetFeatureLabel(int label)
 int vtkPeelDeformFilter::GetFeatureLabel()
 {
   return this->FeatureField->GetLabel();
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetBinaryMaskData(vtkImageData* mask)
+{
+  this->SetInputData(2, mask);
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkPeelDeformFilter::GetBinaryMask()
+{
+  return this->GetNumberOfInputConnections(2) > 0
+    ? vtkImageData::SafeDownCast(this->GetInputDataObject(2, 0))
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -274,27 +290,9 @@ int vtkPeelDeformFilter::RequestInformation(
   this->Peels->GetTemplateBounds(box, dataToGrid);
   if (box[0] <= box[1])
   {
-    // Grow the extent on the input's lattice to hold the template boxes as
-    // far as the flaps can carry the input's material into them
-    // (vtkPeelStack::GetPeeledBounds): beyond that the output is empty
-    // whatever the box's size, so the output grows with the box only up to
-    // that reach. Never more than 4096 points beyond the input.
     double peeled[6];
     this->Peels->GetPeeledBounds(inputBounds, peeled, dataToGrid);
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double first = std::max(box[2 * axis], peeled[2 * axis]);
-      const double last = std::min(box[2 * axis + 1], peeled[2 * axis + 1]);
-      double lo = std::floor((first - origin[axis]) / spacing[axis]);
-      double hi = std::ceil((last - origin[axis]) / spacing[axis]);
-      // Bounds that overflow to infinities give NaN here: no growth.
-      lo = std::isnan(lo) ? extent[2 * axis] : lo;
-      hi = std::isnan(hi) ? extent[2 * axis + 1] : hi;
-      extent[2 * axis] = static_cast<int>(
-        std::max(std::min(lo, static_cast<double>(extent[2 * axis])), extent[2 * axis] - 4096.0));
-      extent[2 * axis + 1] = static_cast<int>(std::min(
-        std::max(hi, static_cast<double>(extent[2 * axis + 1])), extent[2 * axis + 1] + 4096.0));
-    }
+    GrowExtent(box, peeled, origin, spacing, extent);
   }
   // Subdivision and the boxes together, before anything is allocated. An
   // output of the input's own points is always allowed: the input holds as
@@ -336,9 +334,15 @@ int vtkPeelDeformFilter::RequestUpdateExtent(
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  // The feature mask (port 1) is read whole: the feature's field needs it.
-  if (vtkInformation* maskInfo = inputVector[1]->GetInformationObject(0))
+  // The masks (ports 1, 2) are read whole: the feature's field needs it,
+  // and a sample's source may lie anywhere.
+  for (vtkInformation* maskInfo :
+    { inputVector[1]->GetInformationObject(0), inputVector[2]->GetInformationObject(0) })
   {
+    if (!maskInfo)
+    {
+      continue;
+    }
     int maskWhole[6];
     maskInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), maskWhole);
     maskInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), maskWhole, 6);
@@ -520,23 +524,37 @@ int vtkPeelDeformFilter::Deform(
   }
   values->SetArray(static_cast<float*>(buffer), points, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   output->GetPointData()->SetScalars(values);
-  vtkNew<vtkUnsignedCharArray> mask;
+  vtkNew<vtkUnsignedCharArray> material;
   if (this->GenerateMaterialMask)
   {
-    mask->SetName(this->MaterialMaskArrayName ? this->MaterialMaskArrayName : "");
-    mask->SetNumberOfValues(points);
-    output->GetPointData()->AddArray(mask);
+    material->SetName(this->MaterialMaskArrayName ? this->MaterialMaskArrayName : "");
+    material->SetNumberOfValues(points);
+    output->GetPointData()->AddArray(material);
   }
 
+  BinaryMask mask;
+  if (vtkImageData* maskImage = vtkImageData::GetData(inputVector[2]))
+  {
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    const std::string problem = vtkPeelDeformWorker::ReadBinaryMask(maskImage, whole, input, mask);
+    if (!problem.empty())
+    {
+      vtkErrorMacro("The binary mask cannot be used: " << problem << ".");
+      return 0;
+    }
+  }
   OutputWorker worker;
-  worker.Volume = &volume;
+  worker.Volume.Volume = &volume;
+  worker.Volume.Mask = mask.Pass.empty() ? nullptr : &mask;
   worker.Origin = volume.Origin;
   worker.Spacing = volume.Spacing / static_cast<double>(this->Subdivision);
   worker.Opacity = this->ScalarOpacity;
   worker.EmptyValue = empty;
   worker.SmoothRegions = this->SmoothRegions;
   worker.Out = values->GetPointer(0);
-  worker.Mask = this->GenerateMaterialMask ? mask->GetPointer(0) : nullptr;
+  worker.Mask = this->GenerateMaterialMask ? material->GetPointer(0) : nullptr;
   std::copy(extent, extent + 6, worker.Extent);
   worker.Feature = this->Alignment == vtkPeelFeatureField::Feature ? &feature : nullptr;
   std::vector<std::string> problems;

@@ -207,6 +207,25 @@ public:
   int GetFeatureLabel();
   ///@}
 
+  ///@{
+  /**
+   * A binary mask on the input's grid (the same extent, origin and spacing),
+   * as vtkGPUVolumeRayCastMapper's binary mask input, read where each output
+   * point's value comes from (its nearest point), as vtkPeelVolumeMapper
+   * reads the same mask: masked material takes no part in the peel's
+   * decisions (a region-3 flap whose source is masked shows what lies
+   * below), and a point whose value comes from masked material is 0 in the
+   * material mask (GenerateMaterialMask) but keeps its value, as the ray
+   * caster's masked samples keep theirs for their neighbours' gradients.
+   * The output drawn with its material mask as the stock mapper's binary
+   * mask then matches the peel mapper with this mask. Optional input port
+   * 2, read whole, never modified; a mask on another grid is an error.
+   */
+  void SetBinaryMaskData(vtkImageData* mask);
+  void SetBinaryMaskConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  vtkImageData* GetBinaryMask();
+  ///@}
+
   /// The modification time includes the peels, their matrices, the opacity
   /// and the feature mask.
   vtkMTimeType GetMTime() override;

@@ -229,6 +229,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   {
     defines += "#define PEEL_CURL\n";
   }
+  if (c.BinaryMask)
+  {
+    defines += "#define PEEL_BINARY_MASK\n";
+  }
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   if (!composite)
   {
@@ -298,6 +302,17 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     r.push_back({ "the reduction's end", "//VTK::Shading::Exit", true,
       "//VTK::Shading::Exit\n  if (!g_peelCounted && !g_peelInVolume)\n  {\n    discard;\n  }\n",
       false });
+  }
+  // The binary mask is read where each sample's value comes from: the
+  // stock body's test at the unpeeled position stays in the stock copy
+  // (PEEL_MASK_VALUE), and the template-aware sampling reads the mask at the
+  // source (vtkPeelSampling.glsl). Not required by the hook check: the ray
+  // caster composes its mask's code only once it has loaded the mask, after
+  // the check (TestPeelVolumeMapperShaderFeatures checks the built shader).
+  if (c.BinaryMask)
+  {
+    r.push_back({ "the binary mask's lookup", "texture3D(in_mask, g_dataPos)", false,
+      "PEEL_MASK_VALUE", true, false });
   }
   if (c.SeparateTransferFunction)
   {
@@ -515,4 +530,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PeelCount: " << this->Current.PeelCount << "\n";
   os << indent << "Curl: " << this->Current.Curl << "\n";
   os << indent << "BlendMode: " << this->Current.BlendMode << "\n";
+  os << indent << "BinaryMask: " << this->Current.BinaryMask << "\n";
 }

@@ -53,13 +53,16 @@ public:
     /// The ray caster's blend mode (vtkVolumeMapper::BlendModes): composite,
     /// or a reduction (maximum, minimum, average, additive).
     int BlendMode = 0;
+    /// Whether the mapper's binary mask input applies: the shader reads it
+    /// where each sample's value comes from.
+    bool BinaryMask = false;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
         this->Shade == o.Shade && this->GradientOpacity == o.GradientOpacity &&
         this->Analytic == o.Analytic && this->SmoothRegions == o.SmoothRegions &&
         this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl &&
-        this->BlendMode == o.BlendMode;
+        this->BlendMode == o.BlendMode && this->BinaryMask == o.BinaryMask;
     }
   };
 

@@ -12,8 +12,8 @@
 // whether or not a lane takes it, while a loop ends when all its lanes are
 // done: a sample outside every stretch then costs what a stock sample costs.
 // Which sampling function a copy of the body calls is chosen by the macros
-// PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE and (maximum
-// intensity blending) PEEL_COUNTS, which the
+// PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE, (the reductions)
+// PEEL_COUNTS and (a binary mask) PEEL_MASK_VALUE, which the
 // mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
@@ -35,6 +35,9 @@
 #define PEEL_COLOR(s, a) computeColor(s, a)
 #define PEEL_ADVANCE 1.0
 #define PEEL_COUNTS(s) peelStockCounts()
+#ifdef PEEL_BINARY_MASK
+#define PEEL_MASK_VALUE peelMaskAt(g_dataPos)
+#endif
     bool peelStretchOver = false;
     while (!g_exit)
     {
@@ -62,6 +65,9 @@
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
 #undef PEEL_COUNTS
+#ifdef PEEL_BINARY_MASK
+#undef PEEL_MASK_VALUE
+#endif
 #define PEEL_SAMPLE(p) peelSampleVolume(p)
 #define PEEL_OPACITY(s) peelComputeOpacity(s)
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -71,6 +77,9 @@
 #endif
 #define PEEL_ADVANCE g_peelAdvance
 #define PEEL_COUNTS(s) peelSampleCounts(s)
+#ifdef PEEL_BINARY_MASK
+#define PEEL_MASK_VALUE vec4(1.0)
+#endif
     peelStretchOver = false;
     while (!g_exit)
     {
@@ -87,6 +96,9 @@
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
 #undef PEEL_COUNTS
+#ifdef PEEL_BINARY_MASK
+#undef PEEL_MASK_VALUE
+#endif
   }
 #ifdef PEEL_DEBUG_SAMPLES
   g_fragColor = peelDebugColor(); // test only: see vtkPeelSampling.glsl

@@ -22,6 +22,7 @@
 //   peelSampleVolume's descent      <-> detail::SampleStage (stage k, then k - 1 ...)
 //   peelComputeOpacity's retry      <-> SampleStage's region-3 branch (visible)
 //   peelStockSample, peelOutsideVolume <-> SampleStage at k < 0 (the volume callback)
+//   peelMaskAt at the source (binary mask) <-> vtkPeelDeformWorker::MaskedVolume
 //   PEEL_DEBUG_SAMPLES capture      <-> SampleTrace
 //
 // Where they differ by construction: this code is iterative, the C++
@@ -48,6 +49,15 @@
 // instead of the template texture; PEEL_SMOOTH_REGIONS decides the
 // template's regions from the interpolated source position instead of the
 // nearest grid point.
+
+#ifdef PEEL_BINARY_MASK
+// The mapper's binary mask at a position (the stock body's lookup, which
+// the mapper's replacement sends here in the stock copy of the loop).
+vec4 peelMaskAt(vec3 texPos)
+{
+  return texture3D(in_mask, texPos);
+}
+#endif
 
 // Whether the ray is at the stock ray's first sample, which the stock ray
 // caster takes wherever it lies (g_peelFirstT).
@@ -354,6 +364,13 @@ vec4 peelSampleVolume(vec3 texPos)
   outside = outside && !(mainSample && !displaced && peelIsFirstSample());
   vec4 value = texture3D(in_volume[0], next);
   bool empty = outside || region == 2;
+#ifdef PEEL_BINARY_MASK
+  // The mapper's binary mask, read where the sample's value comes from
+  // (nearest texel, as the stock body reads it): masked material is empty,
+  // as the stock ray caster skips it. Only the sample itself: the stock
+  // gradient's neighbours ignore the mask.
+  empty = empty || (mainSample && peelMaskAt(next).r <= 0.0);
+#endif
   int source = empty ? 2 : (displaced ? 1 : 0);
   value = empty ? vec4(in_peelEmptyRaw) : value;
 

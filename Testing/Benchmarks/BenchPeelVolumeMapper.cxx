@@ -13,6 +13,8 @@
 // alternate between the two mappers (both volumes stay in the renderer; one
 // is visible at a time) so that drifts in machine load hit both.
 // Needs an X display (run it under xvfb-run where there is none).
+#include "PeelTestScene.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
@@ -25,6 +27,7 @@
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTimerLog.h"
@@ -101,7 +104,12 @@ int main(int argc, char* argv[])
   //    physical coordinates), 22 the stock mapper on the axis-aligned
   //    phantom placed by a UserMatrix holding that direction and origin (the
   //    same world object; VTK 9.1's stock mapper misplaces the turned image
-  //    itself) and 23 on the CPU-peeled axis-aligned phantom placed so.
+  //    itself) and 23 on the CPU-peeled axis-aligned phantom placed so;
+  // 24 peel mapper at 110 degrees, minimum intensity projection, 25 the
+  //    stock mapper projecting the original volume and 26 the CPU-peeled one
+  //    with its material mask as the stock mapper's mask input (empty space
+  //    left out, as the peel leaves it out); 27 to 29 the same for average
+  //    intensity and 30 to 32 for additive blending.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -191,7 +199,7 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  const int count = 24;
+  const int count = 33;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -253,12 +261,47 @@ int main(int argc, char* argv[])
   turnedMapper->SetPeel(turnedPeel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> turnedStockMapper;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> turnedDeformedMapper;
+  // The reductions that leave empty space out: for each, the peel mapper,
+  // the stock mapper and the stock mapper on the CPU-peeled volume masked
+  // by its material mask.
+  vtkNew<vtkPeelVolumeMapper> reductionMappers[3];
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> reductionStockMappers[3];
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> reductionMaskedMappers[3];
+  deform->GenerateMaterialMaskOn();
+  // The CPU-peeled volume and its mask as the masked mappers draw them:
+  // copies whose extents start at 0 (VTK's ray caster misplaces a mask
+  // whose extent does not).
+  vtkNew<vtkImageData> maskedVolume;
+  vtkNew<vtkImageData> materialMask;
+  auto copyMasked = [&]()
+  {
+    maskedVolume->DeepCopy(deform->GetOutput());
+    materialMask->DeepCopy(deform->GetOutput());
+    materialMask->GetPointData()->SetActiveScalars("vtkPeelMaterialMask");
+    peeltest::StartExtentAtZero(maskedVolume);
+    peeltest::StartExtentAtZero(materialMask);
+  };
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
     gradientStockMapper, gradientDeformedMapper, jitterMapper, jitterStockMapper,
     jitterDeformedMapper, maximumMapper, maximumStockMapper, maximumDeformedMapper, turnedMapper,
-    turnedStockMapper, turnedDeformedMapper };
+    turnedStockMapper, turnedDeformedMapper, reductionMappers[0], reductionStockMappers[0],
+    reductionMaskedMappers[0], reductionMappers[1], reductionStockMappers[1],
+    reductionMaskedMappers[1], reductionMappers[2], reductionStockMappers[2],
+    reductionMaskedMappers[2] };
+  const int reductionModes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
+    vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
+  for (int r = 0; r < 3; ++r)
+  {
+    reductionMappers[r]->SetPeel(peel);
+    for (int m = 24 + 3 * r; m < 27 + 3 * r; ++m)
+    {
+      mappers[m]->SetBlendMode(reductionModes[r]);
+    }
+    reductionMaskedMappers[r]->SetMaskTypeToBinary();
+    reductionMaskedMappers[r]->SetMaskInput(materialMask);
+  }
   for (int m : { 15, 16, 17 })
   {
     mappers[m]->UseJitteringOn();
@@ -269,7 +312,7 @@ int main(int argc, char* argv[])
   }
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true, false, false,
-    false };
+    false, false, false, true, false, false, true, false, false, true };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
@@ -279,7 +322,11 @@ int main(int argc, char* argv[])
     "peel mapper, 110, jittering", "stock mapper, jittering", "stock, CPU-peeled, jittering",
     "peel mapper, 110, maximum intensity", "stock mapper, maximum intensity",
     "stock, CPU-peeled, maximum intensity", "peel mapper, 110, turned image",
-    "stock mapper, UserMatrix-placed", "stock, CPU-peeled, UserMatrix-placed" };
+    "stock mapper, UserMatrix-placed", "stock, CPU-peeled, UserMatrix-placed",
+    "peel mapper, 110, minimum intensity", "stock mapper, minimum intensity",
+    "stock, CPU-peeled masked, minimum", "peel mapper, 110, average intensity",
+    "stock mapper, average intensity", "stock, CPU-peeled masked, average",
+    "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -299,10 +346,14 @@ int main(int argc, char* argv[])
     {
       mappers[m]->SetInputConnection(turnedDeform->GetOutputPort());
     }
+    if (m >= 24 && (m - 24) % 3 == 2)
+    {
+      mappers[m]->SetInputData(maskedVolume);
+    }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
-    if (m >= 22)
+    if (m == 22 || m == 23)
     {
       volumes[m]->SetUserMatrix(turn);
     }
@@ -346,6 +397,8 @@ int main(int argc, char* argv[])
   show(21);
   window->Render();
   followTurnedPeel();
+  deform->Update();
+  copyMasked();
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -371,6 +424,10 @@ int main(int argc, char* argv[])
         // Deform outside the timed frame: only its rendering is measured.
         fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
         deform->Update();
+        if (m >= 24)
+        {
+          copyMasked();
+        }
       }
       if (m == 23)
       {
@@ -405,7 +462,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18, 21 })
+  for (int first : { 12, 15, 18, 21, 24, 27, 30 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -414,7 +471,10 @@ int main(int argc, char* argv[])
         first == 12     ? "gradient opacity"
           : first == 15 ? "jittering"
           : first == 18 ? "maximum intensity"
-                        : "turned image",
+          : first == 21 ? "turned image"
+          : first == 24 ? "minimum intensity"
+          : first == 27 ? "average intensity"
+                        : "additive",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }

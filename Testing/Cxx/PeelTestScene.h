@@ -164,6 +164,36 @@ inline void InvertedPhantomColors(vtkVolumeProperty* property)
   property->SetScalarOpacity(invertedOpacity);
 }
 
+/// Where two RGB images of one size differ by more than `level` in the sum
+/// of their channels: how many pixels, and how many of them are darker in
+/// `after`.
+struct Changes
+{
+  vtkIdType Changed = 0;
+  vtkIdType Darker = 0;
+};
+inline Changes CountChanges(vtkImageData* before, vtkImageData* after, int level = 48)
+{
+  auto* a = vtkUnsignedCharArray::SafeDownCast(before->GetPointData()->GetScalars());
+  auto* b = vtkUnsignedCharArray::SafeDownCast(after->GetPointData()->GetScalars());
+  Changes changes;
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    int sumBefore = 0, sumAfter = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      sumBefore += a->GetValue(3 * i + c);
+      sumAfter += b->GetValue(3 * i + c);
+    }
+    if (std::abs(sumAfter - sumBefore) > level)
+    {
+      ++changes.Changed;
+      changes.Darker += sumAfter < sumBefore;
+    }
+  }
+  return changes;
+}
+
 /// The same image with its extent starting at 0 (the origin moved so that
 /// every point stays where it was; images without a direction matrix).
 inline void StartExtentAtZero(vtkImageData* image)

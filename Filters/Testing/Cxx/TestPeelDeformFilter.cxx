@@ -107,6 +107,55 @@ int TestPeelDeformFilter(int, char*[])
     "region 3: an invisible flap leaves the material below");
   deform->SetScalarOpacity(nullptr);
 
+  // A binary mask (0 where x >= 12), read where each value comes from: the
+  // flap over untouched material at (8, 11, 12) comes from (12, 11, 12),
+  // masked, so what lies below shows; masked material keeps its value and is
+  // 0 in the material mask; a mask on another grid is an error.
+  {
+    vtkNew<vtkImageData> binary;
+    binary->CopyStructure(input);
+    binary->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    for (vtkIdType id = 0; id < binary->GetNumberOfPoints(); ++id)
+    {
+      double q[3];
+      binary->GetPoint(id, q);
+      binary->GetPointData()->GetScalars()->SetTuple1(id, q[0] >= 11.5 ? 0.0 : 1.0);
+    }
+    const uint64_t maskBefore = peeltest::HashScalars(binary);
+    deform->SetBinaryMaskData(binary);
+    deform->GenerateMaterialMaskOn();
+    deform->Update();
+    vtkImageData* masked = deform->GetOutput();
+    auto* material =
+      vtkUnsignedCharArray::SafeDownCast(masked->GetPointData()->GetArray("vtkPeelMaterialMask"));
+    auto materialAt = [&](int i, int j, int k)
+    {
+      int ijk[3] = { i, j, k };
+      return material ? material->GetValue(masked->ComputePointId(ijk)) : 255;
+    };
+    Check(std::abs(At(masked, 8, 11, 12) - F(8, 11, 12)) < 1e-4 && materialAt(8, 11, 12) == 1,
+      "binary mask: a flap whose source is masked shows what lies below");
+    Check(std::abs(At(masked, 16, 10, 10) - F(16, 10, 10)) < 1e-4 && materialAt(16, 10, 10) == 0,
+      "binary mask: masked material keeps its value and is left out of the material mask");
+    Check(std::abs(At(masked, 2, 3, 4) - F(2, 3, 4)) < 1e-4 && materialAt(2, 3, 4) == 1,
+      "binary mask: unmasked material is material");
+    Check(deform->GetBinaryMask() == binary.Get() && peeltest::HashScalars(binary) == maskBefore,
+      "binary mask: held, not modified");
+    vtkNew<vtkImageData> other;
+    other->SetDimensions(5, 5, 5);
+    other->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    vtkNew<vtkTest::ErrorObserver> maskErrors;
+    deform->AddObserver(vtkCommand::ErrorEvent, maskErrors);
+    deform->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, maskErrors);
+    deform->SetBinaryMaskData(other);
+    deform->Update();
+    Check(maskErrors->CheckErrorMessage("is not on the input's grid") == 0,
+      "binary mask: a mask on another grid is an error");
+    deform->SetBinaryMaskData(nullptr);
+    deform->GenerateMaterialMaskOff();
+    deform->Update();
+  }
+
   // A small angle keeps flap material where it was (region 1), displaced.
   peel->SetAngle(20.0);
   deform->Update();

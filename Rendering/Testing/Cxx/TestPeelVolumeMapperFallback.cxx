@@ -1,7 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
 // two-component scalars, isosurface blending, a 2D transfer function, a
-// mask input, a partitioned volume.
+// label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
@@ -167,7 +167,7 @@ int TestPeelVolumeMapperFallback(int, char*[])
     Check(difference == 0, "2D transfer function: the stock image");
   }
 
-  // A binary mask input: stock image.
+  // A label-map mask input: stock image.
   {
     auto phantom = peeltest::MakePhantom(32);
     peeltest::Scene scene(phantom, 96, 96);
@@ -175,23 +175,24 @@ int TestPeelVolumeMapperFallback(int, char*[])
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
     scene.Mapper->SetMaskInput(phantom->GetLabelOutput());
-    scene.Mapper->SetMaskTypeToBinary();
+    scene.Mapper->SetMaskTypeToLabelMap();
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
     auto peeled = peeltest::Grab(scene.Window);
-    Check(warnings->CheckWarningMessage("the mask input (SetMaskInput) is not supported yet") == 0,
-      "mask input: a clear warning");
+    Check(warnings->CheckWarningMessage(
+            "label-map mask inputs (SetMaskTypeToLabelMap) are not supported yet") == 0,
+      "label-map mask input: a clear warning");
     vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
     peeltest::ConfigureMapper(stock, phantom);
     stock->SetMaskInput(phantom->GetLabelOutput());
-    stock->SetMaskTypeToBinary();
+    stock->SetMaskTypeToLabelMap();
     scene.Volume->SetMapper(stock);
     auto reference = peeltest::Grab(scene.Window);
     scene.Volume->SetMapper(scene.Mapper);
-    Check(peeltest::Compare(peeled, reference).Max == 0, "mask input: the stock image");
+    Check(peeltest::Compare(peeled, reference).Max == 0, "label-map mask input: the stock image");
     scene.Window->Render();
-    Check(!warnings->GetWarning(), "mask input: the warning is not repeated every frame");
+    Check(!warnings->GetWarning(), "label-map mask input: the warning is not repeated every frame");
 
-    CheckPickFollowsDrawing(scene, "mask input",
+    CheckPickFollowsDrawing(scene, "label-map mask input",
       [&](bool on) { scene.Mapper->SetMaskInput(on ? phantom->GetLabelOutput() : nullptr); });
   }
 

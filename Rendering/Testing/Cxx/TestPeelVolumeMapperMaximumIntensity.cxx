@@ -31,23 +31,8 @@ int TestPeelVolumeMapperMaximumIntensity(int argc, char* argv[])
 
   // Where the peel changed the projection, it is darker: the shell (the
   // maximum) is gone from the opening.
-  auto* a = vtkUnsignedCharArray::SafeDownCast(closed->GetPointData()->GetScalars());
-  auto* b = vtkUnsignedCharArray::SafeDownCast(open->GetPointData()->GetScalars());
-  vtkIdType changed = 0, darker = 0;
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    int before = 0, after = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      before += a->GetValue(3 * i + c);
-      after += b->GetValue(3 * i + c);
-    }
-    if (std::abs(after - before) > 48)
-    {
-      ++changed;
-      darker += after < before;
-    }
-  }
+  const peeltest::Changes changes = peeltest::CountChanges(closed, open);
+  const vtkIdType changed = changes.Changed, darker = changes.Darker;
   std::cout << "pixels the peel changes " << changed << ", darker " << darker << "\n";
   peeltest::Check(changed > 2000 && darker > 0.9 * changed,
     "the opening shows what lies below the shell, darker than the shell");

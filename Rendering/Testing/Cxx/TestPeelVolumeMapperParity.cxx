@@ -108,6 +108,39 @@ std::function<void(peeltest::Rig&)> Reduce(int mode)
   };
 }
 
+// A binary mask (the mapper's SetMaskInput) that masks out the half of the
+// volume beyond a plane through the peel's opening (x above the phantom's
+// centre plus a tenth of its x semi-axis), on the peel mapper and the
+// stock mapper; the CPU reference deforms with the same mask, read where
+// each value comes from, and draws its material mask as the stock mapper's
+// binary mask.
+void MaskHalf(peeltest::Rig& rig)
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(rig.StockMapper->GetInput());
+  double bounds[6];
+  image->GetBounds(bounds);
+  const double cut = 0.5 * (bounds[0] + bounds[1]) + 0.1 * 0.5 * (bounds[1] - bounds[0]);
+  vtkNew<vtkImageData> mask;
+  mask->CopyStructure(image);
+  vtkNew<vtkUnsignedCharArray> values;
+  values->SetNumberOfValues(image->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    image->GetPoint(id, p);
+    values->SetValue(id, p[0] <= cut ? 1 : 0);
+  }
+  mask->GetPointData()->SetScalars(values);
+  for (vtkGPUVolumeRayCastMapper* m : { static_cast<vtkGPUVolumeRayCastMapper*>(rig.Mapper.Get()),
+         static_cast<vtkGPUVolumeRayCastMapper*>(rig.StockMapper.Get()) })
+  {
+    m->SetMaskInput(mask);
+    m->SetMaskTypeToBinary();
+  }
+  rig.Deform->SetBinaryMaskData(mask);
+  rig.UseMaterialMask();
+}
+
 // Cropping on all three mappers: the sub-volume left of a plane through
 // the peel's opening (x below the phantom's centre plus a fifth of its x
 // semi-axis), in the displayed space as the ray caster crops.
@@ -180,6 +213,10 @@ std::vector<Feature> Features()
     { "cropping", Crop,
       { { { 8.6, 3.9 }, { 8.6, 4.0 }, { 7.5, 1.9 } },
         { { 8.6, 3.9 }, { 8.6, 4.0 }, { 7.5, 1.9 } } },
+      1 },
+    { "binary mask", MaskHalf,
+      { { { 9.9, 3.92 }, { 9.9, 4.0 }, { 8.4, 2.13 } },
+        { { 9.9, 3.92 }, { 9.9, 4.0 }, { 8.4, 2.13 } } },
       1 },
     { "maximum intensity", Blend(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND),
       { { { 8.4, 3.6 }, { 8.9, 3.7 }, { 6.8, 3.1 } },

@@ -110,23 +110,8 @@ int TestPeelVolumeMapperReductions(int argc, char* argv[])
   {
     auto before = Third(closed, i);
     auto after = Third(open, i);
-    auto* a = vtkUnsignedCharArray::SafeDownCast(before->GetPointData()->GetScalars());
-    auto* b = vtkUnsignedCharArray::SafeDownCast(after->GetPointData()->GetScalars());
-    vtkIdType changed = 0, darker = 0;
-    for (vtkIdType k = 0; k < a->GetNumberOfTuples(); ++k)
-    {
-      int sumBefore = 0, sumAfter = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        sumBefore += a->GetValue(3 * k + c);
-        sumAfter += b->GetValue(3 * k + c);
-      }
-      if (std::abs(sumAfter - sumBefore) > 48)
-      {
-        ++changed;
-        darker += sumAfter < sumBefore;
-      }
-    }
+    const peeltest::Changes changes = peeltest::CountChanges(before, after);
+    const vtkIdType changed = changes.Changed, darker = changes.Darker;
     const vtkIdType brighter = changed - darker;
     std::cout << names[i] << ": pixels the peel changes " << changed << ", darker " << darker
               << ", brighter " << brighter << "\n";

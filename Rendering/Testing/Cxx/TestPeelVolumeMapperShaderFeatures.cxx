@@ -202,6 +202,24 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
       !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
     "maximum intensity: the reduction's test, no compositing, no gradient neighbours (the ray "
     "caster shades composite blending only)");
+  // A binary mask input: read where each sample's value comes from (the
+  // stock body's lookup at the unpeeled position replaced in both copies of
+  // the loop); composite blending without one has no mask code.
+  Check(!Contains(defaultText, "peelMaskAt") && !Contains(defaultText, "#define PEEL_BINARY_MASK"),
+    "no mask: no mask code");
+  mapper->SetBlendModeToComposite();
+  vtkNew<vtkImageData> mask;
+  mask->CopyStructure(scene.Phantom->GetOutput());
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  mask->GetPointData()->GetScalars()->Fill(1);
+  mapper->SetMaskInput(mask);
+  mapper->SetMaskTypeToBinary();
+  text = render(1, "binary mask: one build");
+  Check(Contains(text, "peelMaskAt(next).r <= 0.0") && Contains(text, "PEEL_MASK_VALUE") &&
+      !Contains(text, "texture3D(in_mask, g_dataPos)"),
+    "binary mask: read at the sample's source, not at the unpeeled position");
+  mapper->SetMaskInput(nullptr);
+
   // The other reductions: each its own test, none of another's.
   const struct
   {
