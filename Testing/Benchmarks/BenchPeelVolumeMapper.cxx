@@ -109,7 +109,12 @@ int main(int argc, char* argv[])
   //    stock mapper projecting the original volume and 26 the CPU-peeled one
   //    with its material mask as the stock mapper's mask input (empty space
   //    left out, as the peel leaves it out); 27 to 29 the same for average
-  //    intensity and 30 to 32 for additive blending.
+  //    intensity and 30 to 32 for additive blending;
+  // 33 peel mapper at 110 degrees with a binary mask input (the half of the
+  //    volume beyond a plane through the opening masked out), 34 the stock
+  //    mapper with the mask on the original volume and 35 on the CPU-peeled
+  //    one (vtkPeelDeformFilter reading the mask, its material mask as the
+  //    stock mapper's).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -199,7 +204,7 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  const int count = 33;
+  const int count = 36;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -273,14 +278,46 @@ int main(int argc, char* argv[])
   // whose extent does not).
   vtkNew<vtkImageData> maskedVolume;
   vtkNew<vtkImageData> materialMask;
-  auto copyMasked = [&]()
+  auto copy = [](vtkPeelDeformFilter* from, vtkImageData* volume, vtkImageData* material)
   {
-    maskedVolume->DeepCopy(deform->GetOutput());
-    materialMask->DeepCopy(deform->GetOutput());
-    materialMask->GetPointData()->SetActiveScalars("vtkPeelMaterialMask");
-    peeltest::StartExtentAtZero(maskedVolume);
-    peeltest::StartExtentAtZero(materialMask);
+    volume->DeepCopy(from->GetOutput());
+    material->DeepCopy(from->GetOutput());
+    material->GetPointData()->SetActiveScalars("vtkPeelMaterialMask");
+    peeltest::StartExtentAtZero(volume);
+    peeltest::StartExtentAtZero(material);
   };
+  auto copyMasked = [&]() { copy(deform, maskedVolume, materialMask); };
+  // The binary mask input of 33 to 35: 1 up to a plane through the opening
+  // (x below the phantom's centre plus a tenth of its semi-axis), 0 beyond.
+  vtkNew<vtkImageData> halfMask;
+  halfMask->CopyStructure(phantom->GetOutput());
+  halfMask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType id = 0; id < halfMask->GetNumberOfPoints(); ++id)
+  {
+    double q[3];
+    halfMask->GetPoint(id, q);
+    halfMask->GetPointData()->GetScalars()->SetTuple1(id, q[0] <= c[0] + 0.1 * a[0] ? 1.0 : 0.0);
+  }
+  vtkNew<vtkPeelVolumeMapper> maskMapper;
+  maskMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maskStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maskDeformedMapper;
+  vtkNew<vtkPeelDeformFilter> maskDeform;
+  maskDeform->SetInputConnection(phantom->GetOutputPort(0));
+  maskDeform->SetPeel(fixedPeel);
+  maskDeform->SetScalarOpacity(property->GetScalarOpacity());
+  maskDeform->SetBinaryMaskData(halfMask);
+  maskDeform->GenerateMaterialMaskOn();
+  vtkNew<vtkImageData> maskDeformedVolume;
+  vtkNew<vtkImageData> maskDeformedMaterial;
+  for (vtkGPUVolumeRayCastMapper* m : { static_cast<vtkGPUVolumeRayCastMapper*>(maskMapper),
+         static_cast<vtkGPUVolumeRayCastMapper*>(maskStockMapper) })
+  {
+    m->SetMaskInput(halfMask);
+    m->SetMaskTypeToBinary();
+  }
+  maskDeformedMapper->SetMaskInput(maskDeformedMaterial);
+  maskDeformedMapper->SetMaskTypeToBinary();
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
@@ -289,7 +326,7 @@ int main(int argc, char* argv[])
     turnedStockMapper, turnedDeformedMapper, reductionMappers[0], reductionStockMappers[0],
     reductionMaskedMappers[0], reductionMappers[1], reductionStockMappers[1],
     reductionMaskedMappers[1], reductionMappers[2], reductionStockMappers[2],
-    reductionMaskedMappers[2] };
+    reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper };
   const int reductionModes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
   for (int r = 0; r < 3; ++r)
@@ -312,7 +349,7 @@ int main(int argc, char* argv[])
   }
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true, false, false,
-    false, false, false, true, false, false, true, false, false, true };
+    false, false, false, true, false, false, true, false, false, true, false, false, false };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
@@ -326,7 +363,9 @@ int main(int argc, char* argv[])
     "peel mapper, 110, minimum intensity", "stock mapper, minimum intensity",
     "stock, CPU-peeled masked, minimum", "peel mapper, 110, average intensity",
     "stock mapper, average intensity", "stock, CPU-peeled masked, average",
-    "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive" };
+    "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive",
+    "peel mapper, 110, binary mask", "stock mapper, binary mask",
+    "stock, CPU-peeled, binary mask" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -346,9 +385,13 @@ int main(int argc, char* argv[])
     {
       mappers[m]->SetInputConnection(turnedDeform->GetOutputPort());
     }
-    if (m >= 24 && (m - 24) % 3 == 2)
+    if (m >= 24 && m < 33 && (m - 24) % 3 == 2)
     {
       mappers[m]->SetInputData(maskedVolume);
+    }
+    if (m == 35)
+    {
+      mappers[m]->SetInputData(maskDeformedVolume);
     }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
@@ -399,6 +442,8 @@ int main(int argc, char* argv[])
   followTurnedPeel();
   deform->Update();
   copyMasked();
+  maskDeform->Update();
+  copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -428,6 +473,12 @@ int main(int argc, char* argv[])
         {
           copyMasked();
         }
+      }
+      if (m == 35)
+      {
+        fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
+        maskDeform->Update();
+        copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
       }
       if (m == 23)
       {
@@ -462,7 +513,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18, 21, 24, 27, 30 })
+  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -474,7 +525,8 @@ int main(int argc, char* argv[])
           : first == 21 ? "turned image"
           : first == 24 ? "minimum intensity"
           : first == 27 ? "average intensity"
-                        : "additive",
+          : first == 30 ? "additive"
+                        : "binary mask",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }
