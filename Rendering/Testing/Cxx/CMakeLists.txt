@@ -4,6 +4,7 @@
 # 0.15) and bounds the pixels too: RMSE 0.5, at most 1% of the pixels differ.
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelFeaturePlacementColin27.cxx
+  TestPeelVolumeMapperBinaryMask.cxx
   TestPeelVolumeMapperClipping.cxx
   TestPeelVolumeMapperCropping.cxx
   TestPeelVolumeMapperCurl.cxx
