@@ -289,15 +289,7 @@ int main(int argc, char* argv[])
   auto copyMasked = [&]() { copy(deform, maskedVolume, materialMask); };
   // The binary mask input of 33 to 35: 1 up to a plane through the opening
   // (x below the phantom's centre plus a tenth of its semi-axis), 0 beyond.
-  vtkNew<vtkImageData> halfMask;
-  halfMask->CopyStructure(phantom->GetOutput());
-  halfMask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  for (vtkIdType id = 0; id < halfMask->GetNumberOfPoints(); ++id)
-  {
-    double q[3];
-    halfMask->GetPoint(id, q);
-    halfMask->GetPointData()->GetScalars()->SetTuple1(id, q[0] <= c[0] + 0.1 * a[0] ? 1.0 : 0.0);
-  }
+  auto halfMask = peeltest::MaskBeyondX(phantom->GetOutput(), c[0] + 0.1 * a[0]);
   vtkNew<vtkPeelVolumeMapper> maskMapper;
   maskMapper->SetPeel(peel);
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> maskStockMapper;

@@ -194,6 +194,21 @@ inline Changes CountChanges(vtkImageData* before, vtkImageData* after, int level
   return changes;
 }
 
+/// A binary mask on an image's grid: 1 where x <= cut, 0 beyond.
+inline vtkSmartPointer<vtkImageData> MaskBeyondX(vtkImageData* image, double cut)
+{
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->CopyStructure(image);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType id = 0; id < mask->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    mask->GetPoint(id, p);
+    mask->GetPointData()->GetScalars()->SetTuple1(id, p[0] <= cut ? 1.0 : 0.0);
+  }
+  return mask;
+}
+
 /// The same image with its extent starting at 0 (the origin moved so that
 /// every point stays where it was; images without a direction matrix).
 inline void StartExtentAtZero(vtkImageData* image)

@@ -19,15 +19,7 @@ int TestPeelVolumeMapperBinaryMask(int argc, char* argv[])
   double bounds[6];
   image->GetBounds(bounds);
   const double cut = 0.5 * (bounds[0] + bounds[1]) + 0.1 * 0.5 * (bounds[1] - bounds[0]);
-  vtkNew<vtkImageData> mask;
-  mask->CopyStructure(image);
-  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  for (vtkIdType id = 0; id < mask->GetNumberOfPoints(); ++id)
-  {
-    double p[3];
-    mask->GetPoint(id, p);
-    mask->GetPointData()->GetScalars()->SetTuple1(id, p[0] <= cut ? 1.0 : 0.0);
-  }
+  auto mask = peeltest::MaskBeyondX(image, cut);
   const uint64_t maskHash = peeltest::HashScalars(mask);
 
   vtkNew<vtkRenderWindow> window;

@@ -120,17 +120,7 @@ void MaskHalf(peeltest::Rig& rig)
   double bounds[6];
   image->GetBounds(bounds);
   const double cut = 0.5 * (bounds[0] + bounds[1]) + 0.1 * 0.5 * (bounds[1] - bounds[0]);
-  vtkNew<vtkImageData> mask;
-  mask->CopyStructure(image);
-  vtkNew<vtkUnsignedCharArray> values;
-  values->SetNumberOfValues(image->GetNumberOfPoints());
-  for (vtkIdType id = 0; id < image->GetNumberOfPoints(); ++id)
-  {
-    double p[3];
-    image->GetPoint(id, p);
-    values->SetValue(id, p[0] <= cut ? 1 : 0);
-  }
-  mask->GetPointData()->SetScalars(values);
+  auto mask = peeltest::MaskBeyondX(image, cut);
   for (vtkGPUVolumeRayCastMapper* m : { static_cast<vtkGPUVolumeRayCastMapper*>(rig.Mapper.Get()),
          static_cast<vtkGPUVolumeRayCastMapper*>(rig.StockMapper.Get()) })
   {
