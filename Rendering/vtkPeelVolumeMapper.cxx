@@ -482,7 +482,9 @@ void vtkPeelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // has points would be read past their end, by the stock ray caster too.
   // VTK's ray caster sets up a label map's tables only when it initialises
   // its resources: a mask given or retyped after a frame needs them again.
-  if (ren && (this->MaskInput != this->LastMask || this->MaskType != this->LastMaskType))
+  if (ren &&
+    (this->MaskInput != this->LastMask ||
+      (this->MaskInput && this->MaskType != this->LastMaskType)))
   {
     this->ReleaseGraphicsResources(ren->GetRenderWindow());
   }
