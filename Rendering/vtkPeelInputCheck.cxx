@@ -271,10 +271,9 @@ std::string vtkPeelInputCheck::PeelProblem(
   vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
   const int blend = mapper->GetBlendMode();
-  if (problem.empty() &&
-    (blend == vtkVolumeMapper::ISOSURFACE_BLEND || blend == vtkVolumeMapper::SLICE_BLEND))
+  if (problem.empty() && blend == vtkVolumeMapper::SLICE_BLEND)
   {
-    problem = "isosurface and slice blending are not supported yet";
+    problem = "slice blending is not supported yet";
   }
   if (problem.empty() && partitioned)
   {

@@ -234,7 +234,12 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     defines += "#define PEEL_BINARY_MASK\n";
   }
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if (!composite)
+  const bool isosurface = c.BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  if (isosurface)
+  {
+    defines += "#define PEEL_ISOSURFACE\n";
+  }
+  else if (!composite)
   {
     defines += "#define PEEL_REDUCTION\n";
   }
@@ -294,6 +299,28 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
       r.push_back({ "the sum's term", "l_sumValue.x = l_sumValue.x + opacity * scalar.x;", false,
         "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? opacity : 0.0) * scalar.x;", true });
       break;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      // The crossing test runs on complete samples that take part
+      // (vtkPeelShading.glsl), and the state starts at the first of them:
+      // the stock test for it, the first step, is not the first sample where
+      // the ray starts before the volume. Whether the sample crosses an
+      // isovalue decides whether it needs its gradient.
+      r.push_back({ "the isosurface's first step", "if (g_currentT == 0)", false,
+        "if (!PEEL_ISO_COUNTS(scalar,\n"
+        "      scalar[maxComp] < l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2)] "
+        "||\n"
+        "      scalar[maxComp] > l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2) "
+        "+ 1]))\n"
+        "    {\n    }\n    else if (g_peelIsoFirst)",
+        true });
+      if (c.SeparateTransferFunction)
+      {
+        r.push_back({ "the isosurface's opacity", "g_srcColor.a = computeOpacity(vs ", false,
+          "g_srcColor.a = PEEL_ISO_OPACITY(vs ", true });
+        r.push_back({ "the isosurface's colour", "g_srcColor = computeColor(vs, g_srcColor.a ",
+          false, "g_srcColor = PEEL_COLOR(vs, g_srcColor.a ", true });
+      }
+      break;
     default:
       break;
   }
@@ -314,7 +341,7 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     r.push_back({ "the binary mask's lookup", "texture3D(in_mask, g_dataPos)", false,
       "PEEL_MASK_VALUE", true, false });
   }
-  if (c.SeparateTransferFunction)
+  if (c.SeparateTransferFunction && composite)
   {
     r.push_back({ "the colour lookup", "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
       "g_srcColor = PEEL_COLOR(scalar, g_srcColor.a);", true });

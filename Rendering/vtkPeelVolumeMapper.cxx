@@ -333,9 +333,10 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.SmoothRegions = this->SmoothRegions && !analytic;
   vtkVolumeProperty* property = vol->GetProperty();
   // Lighting, gradient opacity and the flap's own transfer function are
-  // composite blending's (the ray caster shades only there); the other
-  // modes reduce scalar values.
-  const bool composite = this->GetBlendMode() == COMPOSITE_BLEND;
+  // composite and isosurface blending's (the ray caster shades only
+  // there); the other modes reduce scalar values.
+  const bool composite =
+    this->GetBlendMode() == COMPOSITE_BLEND || this->GetBlendMode() == ISOSURFACE_BLEND;
   configuration.BlendMode = this->GetBlendMode();
   configuration.Shade = composite && property->GetShade(0) != 0;
   // As the ray caster decides whether its gradient carries a magnitude.

@@ -24,8 +24,8 @@ bool g_peelInVolume = false;
 // sample), so this one is not empty even there.
 float g_peelFirstT = -3.0e38;
 // Whether any sample of the ray has taken part in a reduction (maximum,
-// minimum, average, additive): a ray beside the volume without one draws
-// nothing.
+// minimum, average, additive) or in isosurface blending: a ray beside the
+// volume without one draws nothing.
 bool g_peelCounted = false;
 vec2 g_peelSpans[PEEL_COUNT];
 // What the current main sample found, for the gradient's six fetches:

@@ -13,7 +13,8 @@
 // done: a sample outside every stretch then costs what a stock sample costs.
 // Which sampling function a copy of the body calls is chosen by the macros
 // PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE, (the reductions)
-// PEEL_COUNTS and (a binary mask) PEEL_MASK_VALUE, which the
+// PEEL_COUNTS, (isosurfaces) PEEL_ISO_COUNTS and PEEL_ISO_OPACITY and (a
+// binary mask) PEEL_MASK_VALUE, which the
 // mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
@@ -35,6 +36,10 @@
 #define PEEL_COLOR(s, a) computeColor(s, a)
 #define PEEL_ADVANCE 1.0
 #define PEEL_COUNTS(s) peelStockCounts()
+#ifdef PEEL_ISOSURFACE
+#define PEEL_ISO_COUNTS(s, crosses) peelIsoStockCounts()
+#define PEEL_ISO_OPACITY(v) computeOpacity(v)
+#endif
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE peelMaskAt(g_dataPos)
 #endif
@@ -65,6 +70,10 @@
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
 #undef PEEL_COUNTS
+#ifdef PEEL_ISOSURFACE
+#undef PEEL_ISO_COUNTS
+#undef PEEL_ISO_OPACITY
+#endif
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE
 #endif
@@ -77,6 +86,10 @@
 #endif
 #define PEEL_ADVANCE g_peelAdvance
 #define PEEL_COUNTS(s) peelSampleCounts(s)
+#ifdef PEEL_ISOSURFACE
+#define PEEL_ISO_COUNTS(s, crosses) peelIsoSampleCounts(s, crosses)
+#define PEEL_ISO_OPACITY(v) peelMaterialOpacity(v)
+#endif
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE vec4(1.0)
 #endif
@@ -96,6 +109,10 @@
 #undef PEEL_COLOR
 #undef PEEL_ADVANCE
 #undef PEEL_COUNTS
+#ifdef PEEL_ISOSURFACE
+#undef PEEL_ISO_COUNTS
+#undef PEEL_ISO_OPACITY
+#endif
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE
 #endif

@@ -13,13 +13,10 @@ vec4 peelTransfer(vec4 scalar)
 }
 #endif
 
-// Replaces the main loop's computeOpacity(scalar) for the value that
-// peelSampleVolume just evaluated, and moves the evaluation sequence on: the
-// opacity decides whether a region-3 flap value is visible and whether an
-// opaque sample near a boundary needs its neighbours. Returns 0 (nothing
-// composited) until the sample is complete, also while a point still
-// descends through the peels.
-float peelComputeOpacity(vec4 scalar)
+// The opacity of a value of the material of the sample that
+// peelSampleVolume just evaluated (its source): with a separate peel
+// transfer function, displaced material takes the peel's.
+float peelMaterialOpacity(vec4 scalar)
 {
   // Both lookups, then a select: no fetch behind a branch (see
   // vtkPeelSampling.glsl).
@@ -31,8 +28,23 @@ float peelComputeOpacity(vec4 scalar)
   float peeled = 1.0 - pow(1.0 - alpha, in_sampleDistance / in_peelOpacityUnitDistance);
   opacity = g_peelSource == 1 ? peeled : opacity;
 #endif
-  opacity = g_peelSource == 2 ? 0.0 : opacity;
+  return opacity;
+}
 
+// The opacity of the value that peelSampleVolume just evaluated: 0 where
+// it is empty.
+float peelLookupOpacity(vec4 scalar)
+{
+  return g_peelSource == 2 ? 0.0 : peelMaterialOpacity(scalar);
+}
+
+// Moves the evaluation sequence on after an evaluation whose value has this
+// opacity: the opacity decides whether a region-3 flap value is visible,
+// needsGradient whether a sample near a boundary needs its neighbours.
+// Returns whether the sample is complete (g_peelAdvance: the ray advances);
+// it is not while a point still descends through the peels.
+bool peelMoveOn(float opacity, bool needsGradient)
+{
   int phase = g_peelPhase;
 #if PEEL_COUNT > 1
   bool pending = g_peelContinue;
@@ -56,7 +68,7 @@ float peelComputeOpacity(vec4 scalar)
   bool evaluated = !pending && !retry;
 #if defined(PEEL_SHADE) || defined(PEEL_GRADIENT_OPACITY)
   // Lighting and gradient opacity both need the gradient of the peeled field.
-  bool neighbours = phase == 0 && evaluated && !g_peelFast && opacity > 0.0;
+  bool neighbours = phase == 0 && evaluated && !g_peelFast && needsGradient;
 #else
   bool neighbours = false;
 #endif
@@ -80,7 +92,16 @@ float peelComputeOpacity(vec4 scalar)
   g_peelContinue = pending;
 #endif
   g_peelAdvance = complete ? 1.0 : 0.0;
-  return complete ? opacity : 0.0;
+  return complete;
+}
+
+// Replaces the main loop's computeOpacity(scalar) in composite blending:
+// an opaque sample near a boundary needs its neighbours, and nothing is
+// composited (opacity 0) until the sample is complete.
+float peelComputeOpacity(vec4 scalar)
+{
+  float opacity = peelLookupOpacity(scalar);
+  return peelMoveOn(opacity, opacity > 0.0) ? opacity : 0.0;
 }
 
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -110,8 +131,8 @@ vec4 peelComputeColor(vec4 scalar, float opacity)
 // decides with the same function.
 bool peelSampleCounts(vec4 scalar)
 {
-  peelComputeOpacity(scalar);
-  bool counts = g_peelAdvance > 0.0 && g_peelSource != 2;
+  float opacity = peelLookupOpacity(scalar);
+  bool counts = peelMoveOn(opacity, opacity > 0.0) && g_peelSource != 2;
   g_peelCounted = g_peelCounted || counts;
   return counts;
 }
@@ -119,6 +140,41 @@ bool peelSampleCounts(vec4 scalar)
 bool peelStockCounts()
 {
   bool counts = g_peelSource != 2;
+  g_peelCounted = g_peelCounted || counts;
+  return counts;
+}
+#endif
+
+#ifdef PEEL_ISOSURFACE
+// Isosurface blending calls these before its crossing test: a sample takes
+// part once it is complete, and the ray's first sample that takes part
+// starts its state (g_peelIsoFirst: the stock ray's test for its first
+// step). Empty material inside the volume (the cut, the vacated region)
+// takes part with the empty value, so that a surface cut open is closed
+// by the cut's face, as a clipped solid, and as the stock ray caster draws
+// vtkPeelDeformFilter's output; empty space beyond the volume takes no
+// part, as the stock ray never samples there, so the volume's own faces
+// draw no surface. A sample that crosses an isovalue (crosses) needs its
+// gradient, for the surface's shading; a region-3 flap shows where the
+// scalar opacity gives its value opacity, as in the other modes.
+bool g_peelIsoFirst = false;
+
+bool peelIsoSampleCounts(vec4 scalar, bool crosses)
+{
+  float opacity = peelLookupOpacity(scalar);
+  bool complete = peelMoveOn(opacity, crosses);
+  bool beyond = g_peelSource == 2 &&
+    (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y) && !peelIsFirstSample();
+  bool counts = complete && !beyond;
+  g_peelIsoFirst = counts && !g_peelCounted;
+  g_peelCounted = g_peelCounted || counts;
+  return counts;
+}
+
+bool peelIsoStockCounts()
+{
+  bool counts = g_peelSource != 2;
+  g_peelIsoFirst = counts && !g_peelCounted;
   g_peelCounted = g_peelCounted || counts;
   return counts;
 }

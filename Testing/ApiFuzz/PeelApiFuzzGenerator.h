@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 21))
+  switch (d.Int(0, 22))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -158,6 +158,10 @@ inline std::string VolumeStep(Draw& d, int v)
       return Line({ "vol", vs, "jitter", I(d.Int(0, 1)) });
     case 20:
       return Line({ "vol", vs, "mask", I(d.Int(-1, ImageSlots - 1)), I(d.Int(0, 1)) });
+    case 21:
+      // Isosurface values (isosurface blending): none to three, any value.
+      return Line({ "vol", vs, "iso", I(d.Int(0, 3)), D(Value(d, -50, 300)), D(Value(d, -50, 300)),
+        D(Value(d, -50, 300)) });
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });
   }

@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
+#include "vtkContourValues.h"
 #include "vtkGenericRenderWindowInteractor.h"
 #include "vtkLight.h"
 #include "vtkMatrix4x4.h"
@@ -30,6 +31,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -383,6 +385,15 @@ private:
       m->SetBlendMode(t.I(3));
     else if (op == "jitter")
       m->SetUseJittering(t.I(3));
+    else if (op == "iso")
+    {
+      const int count = std::max(0, std::min(t.I(3), 3));
+      property->GetIsoSurfaceValues()->SetNumberOfContours(count);
+      for (int i = 0; i < count; ++i)
+      {
+        property->GetIsoSurfaceValues()->SetValue(i, t.D(4 + i));
+      }
+    }
     else if (op == "mask")
     {
       // The mapper's mask input: an image slot (-1: none), binary (0) or a

@@ -114,7 +114,10 @@ int main(int argc, char* argv[])
   //    volume beyond a plane through the opening masked out), 34 the stock
   //    mapper with the mask on the original volume and 35 on the CPU-peeled
   //    one (vtkPeelDeformFilter reading the mask, its material mask as the
-  //    stock mapper's).
+  //    stock mapper's);
+  // 36 peel mapper at 110 degrees, isosurface blending (the phantom's two
+  //    lit surfaces, peeltest::PhantomIsosurfaces), 37 the stock mapper on
+  //    the original volume and 38 on the CPU-peeled one.
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -204,7 +207,7 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  const int count = 36;
+  const int count = 39;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -310,6 +313,19 @@ int main(int argc, char* argv[])
   }
   maskDeformedMapper->SetMaskInput(maskDeformedMaterial);
   maskDeformedMapper->SetMaskTypeToBinary();
+  // Isosurfaces (36 to 38): the phantom's two lit surfaces; the CPU-peeled
+  // volume decides where the flap shows with their property's opacity.
+  vtkNew<vtkVolumeProperty> isoProperty;
+  vtkPeelTransferFunctionPresets::ApplyPhantom(isoProperty);
+  peeltest::PhantomIsosurfaces(isoProperty);
+  vtkNew<vtkPeelVolumeMapper> isoMapper;
+  isoMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> isoStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> isoDeformedMapper;
+  vtkNew<vtkPeelDeformFilter> isoDeform;
+  isoDeform->SetInputConnection(phantom->GetOutputPort(0));
+  isoDeform->SetPeel(fixedPeel);
+  isoDeform->SetScalarOpacity(isoProperty->GetScalarOpacity());
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
@@ -318,7 +334,8 @@ int main(int argc, char* argv[])
     turnedStockMapper, turnedDeformedMapper, reductionMappers[0], reductionStockMappers[0],
     reductionMaskedMappers[0], reductionMappers[1], reductionStockMappers[1],
     reductionMaskedMappers[1], reductionMappers[2], reductionStockMappers[2],
-    reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper };
+    reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper, isoMapper,
+    isoStockMapper, isoDeformedMapper };
   const int reductionModes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
   for (int r = 0; r < 3; ++r)
@@ -341,7 +358,8 @@ int main(int argc, char* argv[])
   }
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true, false, false,
-    false, false, false, true, false, false, true, false, false, true, false, false, false };
+    false, false, false, true, false, false, true, false, false, true, false, false, false, false,
+    false, false };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
@@ -356,8 +374,9 @@ int main(int argc, char* argv[])
     "stock, CPU-peeled masked, minimum", "peel mapper, 110, average intensity",
     "stock mapper, average intensity", "stock, CPU-peeled masked, average",
     "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive",
-    "peel mapper, 110, binary mask", "stock mapper, binary mask",
-    "stock, CPU-peeled, binary mask" };
+    "peel mapper, 110, binary mask", "stock mapper, binary mask", "stock, CPU-peeled, binary mask",
+    "peel mapper, 110, isosurfaces", "stock mapper, isosurfaces",
+    "stock, CPU-peeled, isosurfaces" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -385,6 +404,14 @@ int main(int argc, char* argv[])
     {
       mappers[m]->SetInputData(maskDeformedVolume);
     }
+    if (m == 38)
+    {
+      mappers[m]->SetInputConnection(isoDeform->GetOutputPort());
+    }
+    if (m >= 36)
+    {
+      mappers[m]->SetBlendModeToIsoSurface();
+    }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
     volumes[m]->SetMapper(mappers[m]);
@@ -394,6 +421,7 @@ int main(int argc, char* argv[])
     }
     volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get()
         : (m >= 12 && m <= 14)                 ? gradientProperty.Get()
+        : m >= 36                              ? isoProperty.Get()
                                                : property.Get());
   }
 
@@ -436,6 +464,7 @@ int main(int argc, char* argv[])
   copyMasked();
   maskDeform->Update();
   copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
+  isoDeform->Update();
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -472,6 +501,11 @@ int main(int argc, char* argv[])
         maskDeform->Update();
         copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
       }
+      if (m == 38)
+      {
+        fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
+        isoDeform->Update();
+      }
       if (m == 23)
       {
         followTurnedPeel();
@@ -505,7 +539,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33 })
+  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33, 36 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -518,7 +552,8 @@ int main(int argc, char* argv[])
           : first == 24 ? "minimum intensity"
           : first == 27 ? "average intensity"
           : first == 30 ? "additive"
-                        : "binary mask",
+          : first == 33 ? "binary mask"
+                        : "isosurfaces",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }

@@ -5,6 +5,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -145,14 +146,18 @@ inline void ConfigureMapper(vtkOpenGLGPUVolumeRayCastMapper* mapper, vtkAlgorith
 
 /// The transfer function of the inverted phantom (255 - density): the
 /// phantom preset's colours and opacities at 255 - value, so each layer keeps
-/// its look; air (255) is transparent.
+/// its look; air (255) is transparent. Refills the property's own functions,
+/// so that whoever shares them (a deform filter's scalar opacity, which
+/// decides where a flap shows) sees the new ones.
 inline void InvertedPhantomColors(vtkVolumeProperty* property)
 {
   vtkNew<vtkColorTransferFunction> color;
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkPeelTransferFunctionPresets::FillPhantom(color, opacity);
-  vtkNew<vtkColorTransferFunction> invertedColor;
-  vtkNew<vtkPiecewiseFunction> invertedOpacity;
+  vtkColorTransferFunction* invertedColor = property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* invertedOpacity = property->GetScalarOpacity();
+  invertedColor->RemoveAllPoints();
+  invertedOpacity->RemoveAllPoints();
   for (int v = 0; v <= 255; v += 5)
   {
     double rgb[3];
@@ -160,8 +165,52 @@ inline void InvertedPhantomColors(vtkVolumeProperty* property)
     invertedColor->AddRGBPoint(v, rgb[0], rgb[1], rgb[2]);
     invertedOpacity->AddPoint(v, opacity->GetValue(255 - v));
   }
-  property->SetColor(invertedColor);
-  property->SetScalarOpacity(invertedOpacity);
+}
+
+/// Isovalues and transfer functions for isosurface blending on the
+/// phantom: a surface between fat and muscle (100, half opaque, the
+/// skin's colour) and one inside the bone shell (225, opaque, bone white);
+/// material from 60 up is visible. Refills the property's own functions, as
+/// InvertedPhantomColors does.
+inline void PhantomIsosurfaces(vtkVolumeProperty* property)
+{
+  property->GetIsoSurfaceValues()->SetNumberOfContours(2);
+  property->GetIsoSurfaceValues()->SetValue(0, 100.0);
+  property->GetIsoSurfaceValues()->SetValue(1, 225.0);
+  vtkColorTransferFunction* color = property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  color->RemoveAllPoints();
+  opacity->RemoveAllPoints();
+  color->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(100.0, 0.9, 0.6, 0.5);
+  color->AddRGBPoint(200.0, 0.2, 0.9, 0.3);
+  color->AddRGBPoint(225.0, 1.0, 1.0, 0.9);
+  color->AddRGBPoint(255.0, 1.0, 1.0, 1.0);
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(40.0, 0.0);
+  opacity->AddPoint(60.0, 0.5);
+  opacity->AddPoint(150.0, 0.5);
+  opacity->AddPoint(220.0, 1.0);
+  opacity->AddPoint(255.0, 1.0);
+}
+
+/// Panel i of n side by side (equal widths, left to right) of an RGB image.
+inline vtkSmartPointer<vtkImageData> PanelOf(vtkImageData* image, int i, int n)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int w = dims[0] / n;
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->SetDimensions(w, dims[1], 1);
+  out->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* from = static_cast<unsigned char*>(image->GetScalarPointer());
+  auto* to = static_cast<unsigned char*>(out->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    std::copy(
+      from + 3 * (y * dims[0] + i * w), from + 3 * (y * dims[0] + (i + 1) * w), to + 3 * y * w);
+  }
+  return out;
 }
 
 /// Where two RGB images of one size differ by more than `level` in the sum

@@ -10,6 +10,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx
   TestPeelVolumeMapperGradientOpacity.cxx
+  TestPeelVolumeMapperIsosurface.cxx
   TestPeelVolumeMapperJittering.cxx
   TestPeelVolumeMapperMaximumIntensity.cxx
   TestPeelVolumeMapperMultiplePeels.cxx

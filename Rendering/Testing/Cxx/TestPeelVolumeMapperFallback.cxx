@@ -1,6 +1,6 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, isosurface blending, a 2D transfer function, a
+// two-component scalars, slice blending, a 2D transfer function, a
 // label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
@@ -8,11 +8,11 @@
 #include "PeelTestScene.h"
 
 #include "vtkCommand.h"
-#include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelPicker.h"
+#include "vtkPlane.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVolumePicker.h"
 
@@ -117,8 +117,7 @@ int TestPeelVolumeMapperFallback(int, char*[])
   }
 
   // The blend modes the peel does not draw yet: the stock image.
-  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::ISOSURFACE_BLEND,
-    "isosurface" } };
+  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::SLICE_BLEND, "slice" } };
   for (const auto& mode : modes)
   {
     auto phantom = peeltest::MakePhantom(32);
@@ -126,12 +125,15 @@ int TestPeelVolumeMapperFallback(int, char*[])
     const double up[3] = { 0.0, 0.0, 1.0 };
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
-    scene.Volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 100.0);
+    vtkNew<vtkPlane> plane; // through the phantom's centre
+    plane->SetOrigin(phantom->GetOutput()->GetCenter());
+    plane->SetNormal(0.0, 1.0, 0.0);
+    scene.Volume->GetProperty()->SetSliceFunction(plane);
     scene.Mapper->SetBlendMode(mode.first);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
     const int difference = DifferenceToStock(scene, phantom, mode.first);
     const std::string name = mode.second;
-    Check(warnings->CheckWarningMessage("isosurface and slice blending are not supported yet") == 0,
+    Check(warnings->CheckWarningMessage("slice blending is not supported yet") == 0,
       name + ": a clear warning");
     Check(difference == 0, name + ": the stock image");
   }

@@ -223,8 +223,8 @@ std::vector<Feature> Features()
         // win the minimum.
         rig.Deform->SetEmptyValue(255.0);
       },
-      { { { 16.3, 11.0 }, { 20.6, 14.9 }, { 11.5, 7.2 } },
-        { { 16.3, 11.0 }, { 20.6, 14.9 }, { 11.5, 7.2 } } },
+      { { { 8.1, 3.2 }, { 8.5, 3.3 }, { 6.4, 2.63 } },
+        { { 8.1, 3.2 }, { 8.5, 3.3 }, { 6.4, 2.63 } } },
       0, Feature::InvertedUpperHalf },
     { "average intensity",
       [](peeltest::Rig& rig)
@@ -264,6 +264,23 @@ std::vector<Feature> Features()
       { { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } },
         { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } } },
       0, Feature::UpperHalf },
+    { "isosurface, unshaded",
+      [](peeltest::Rig& rig)
+      {
+        Blend(vtkVolumeMapper::ISOSURFACE_BLEND)(rig);
+        peeltest::PhantomIsosurfaces(rig.Property);
+        // Unshaded, the comparison sees where the surfaces are. Lit, an
+        // opaque surface's colour is its normal's, and on the cut faces
+        // both renderings' normals are step and grid noise (the CPU
+        // reference's checkered grid, the shader's stripes where the cut
+        // meets the samples), which hides the peel: measured on this scene,
+        // block RMSE 4.0 against 4.8 for the control 30 degrees off.
+        // TestPeelVolumeMapperIsosurface shows the lit surfaces.
+        rig.Property->ShadeOff();
+      },
+      { { { 3.2, 0.82 }, { 3.35, 0.80 }, { 3.7, 0.98 } },
+        { { 3.2, 0.82 }, { 3.35, 0.80 }, { 3.7, 0.98 } } },
+      0 },
   };
 }
 

@@ -32,24 +32,6 @@ struct Panel
   vtkNew<vtkRenderer> Renderer;
 };
 
-// The pixels of one third of the window (panel i).
-vtkSmartPointer<vtkImageData> Third(vtkImageData* image, int i)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  const int w = dims[0] / 3;
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->SetDimensions(w, dims[1], 1);
-  out->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* from = static_cast<unsigned char*>(image->GetScalarPointer());
-  auto* to = static_cast<unsigned char*>(out->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y)
-  {
-    std::copy(
-      from + 3 * (y * dims[0] + i * w), from + 3 * (y * dims[0] + (i + 1) * w), to + 3 * y * w);
-  }
-  return out;
-}
 }
 
 int TestPeelVolumeMapperReductions(int argc, char* argv[])
@@ -108,8 +90,8 @@ int TestPeelVolumeMapperReductions(int argc, char* argv[])
 
   for (int i = 0; i < 3; ++i)
   {
-    auto before = Third(closed, i);
-    auto after = Third(open, i);
+    auto before = peeltest::PanelOf(closed, i, 3);
+    auto after = peeltest::PanelOf(open, i, 3);
     const peeltest::Changes changes = peeltest::CountChanges(before, after);
     const vtkIdType changed = changes.Changed, darker = changes.Darker;
     const vtkIdType brighter = changed - darker;

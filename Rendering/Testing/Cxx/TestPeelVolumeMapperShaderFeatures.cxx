@@ -9,8 +9,9 @@
 //    the source position;
 //  - no shading and no gradient opacity: no gradient neighbours; no
 //    gradient opacity: no gradient magnitude;
-//  - composite blending: no reduction code; maximum intensity: no
-//    compositing and no gradient neighbours;
+//  - composite blending: no reduction or isosurface code; maximum
+//    intensity: no compositing and no gradient neighbours; isosurfaces:
+//    the crossing test, no reduction's test;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
@@ -80,7 +81,7 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   Check(Contains(text, "texture3D(in_peelTemplate"), "template mode: the template fetch");
   Check(Contains(text, "int peelRegion(") && !Contains(text, "texelFetch(in_peelTemplate"),
     "smooth regions: region tests, no nearest-region fetch");
-  Check(Contains(text, "!g_peelFast && opacity > 0.0"), "shading: the gradient neighbours");
+  Check(Contains(text, "!g_peelFast && needsGradient"), "shading: the gradient neighbours");
   Check(!Contains(text, "in_peelTransferFunction") && !Contains(text, "peelTransfer("),
     "no separate peel transfer function: no second lookup, no sampler");
   Check(!Contains(text, "peelComputeColor("), "no separate peel transfer function: stock colour");
@@ -168,7 +169,7 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   // No shading: no gradient neighbours.
   scene.Volume->GetProperty()->ShadeOff();
   text = render(1, "shading off: one build");
-  Check(!Contains(text, "!g_peelFast && opacity > 0.0") && !Contains(text, "#define PEEL_SHADE"),
+  Check(!Contains(text, "!g_peelFast && needsGradient") && !Contains(text, "#define PEEL_SHADE"),
     "no shading: no gradient neighbours");
 
   // Gradient opacity needs the peeled gradient, with its magnitude, also
@@ -182,11 +183,11 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   scene.Volume->GetProperty()->SetGradientOpacity(gradientOpacity);
   text = render(1, "gradient opacity: one build");
   Check(
-    Contains(text, "!g_peelFast && opacity > 0.0") && Contains(text, "magnitude / (0.25 * range)"),
+    Contains(text, "!g_peelFast && needsGradient") && Contains(text, "magnitude / (0.25 * range)"),
     "gradient opacity: the gradient's neighbours and its magnitude");
   scene.Volume->GetProperty()->DisableGradientOpacityOn();
   text = render(1, "gradient opacity disabled: one build");
-  Check(!Contains(text, "!g_peelFast && opacity > 0.0") &&
+  Check(!Contains(text, "!g_peelFast && needsGradient") &&
       !Contains(text, "magnitude / (0.25 * range)"),
     "gradient opacity disabled, no shading: no gradient neighbours, no magnitude");
 
@@ -199,7 +200,7 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   mapper->SetBlendModeToMaximumIntensity();
   text = render(1, "maximum intensity: one build");
   Check(Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x") &&
-      !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
+      !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && needsGradient"),
     "maximum intensity: the reduction's test, no compositing, no gradient neighbours (the ray "
     "caster shades composite blending only)");
   // A binary mask input: read where each sample's value comes from (the
@@ -245,8 +246,28 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
     }
     Check(Contains(text, reduction.Test) && others == 0 &&
         !Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w") &&
-        !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && opacity > 0.0"),
+        !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "!g_peelFast && needsGradient"),
       name + ": its own reduction's test, no other's, no compositing, no gradient neighbours");
   }
+  // Isosurfaces: the crossing test on complete samples, which need their
+  // gradient's neighbours when lit; no reduction's test, no compositing;
+  // composite blending has no isosurface code.
+  Check(
+    !Contains(defaultText, "PEEL_ISO_COUNTS") && !Contains(defaultText, "#define PEEL_ISOSURFACE"),
+    "composite: no isosurface code");
+  mapper->SetBlendModeToIsoSurface();
+  scene.Volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 100.0);
+  text = render(1, "isosurface: one build");
+  int reductionTests = Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w");
+  for (const auto& reduction : reductions)
+  {
+    reductionTests += Contains(text, reduction.Test);
+  }
+  Check(Contains(text, "if (!PEEL_ISO_COUNTS(scalar,") &&
+      Contains(text, "else if (g_peelIsoFirst)") &&
+      Contains(text, "!g_peelFast && needsGradient") && reductionTests == 0 &&
+      !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "#define PEEL_REDUCTION"),
+    "isosurface: the crossing test on complete samples, lit by the gradient's neighbours, no "
+    "reduction's test, no compositing");
   return peeltest::Result();
 }

@@ -279,6 +279,31 @@ def main(plugin, output, baseline, server=None):
     most, fraction = difference(axis, opened)
     check(most == 0, "back to Axis alignment: the open peel's image again")
 
+    # Isosurface blending (the Volume representation's Blend Mode and
+    # Isosurfaces): at angle 0 the isosurfaces without the peel, open they
+    # are peeled too.
+    display.BlendMode = "Isosurface"
+    display.IsosurfaceValues = [100.0, 225.0]
+    display.PeelEnabled = 0
+    iso_plain, _ = shot(view, output, "isosurface-plain")
+    most, fraction = difference(iso_plain, plain)
+    check(fraction > 0.05, "the Isosurface blend mode is in effect")
+    display.PeelEnabled = 1
+    display.Peel.Angle = 0.0
+    iso_closed, _ = shot(view, output, "isosurface-closed")
+    most, fraction = difference(iso_plain, iso_closed)
+    print(f"isosurfaces, angle 0 against the peel off: max {most:.0f}, "
+          f"{100 * fraction:.3f}% of the pixels")
+    check(most <= 1 and fraction < 0.001,
+          "isosurfaces at angle 0: the image without the peel, up to rounding")
+    display.Peel.Angle = scene.PEEL["Angle"]
+    iso_open, path = shot(view, output, "isosurface")
+    most, fraction = difference(iso_plain, iso_open)
+    print(f"isosurfaces, open peel against the peel off: {100 * fraction:.1f}% of the pixels "
+          f"differ")
+    check(fraction > 0.02, f"an open peel changes the isosurfaces; the image is {path}")
+    display.BlendMode = "Composite"
+
     # The Angle animated as ParaView's animation view animates it: a
     # key-frame track on the Peel's property, from closed to open.
     track = pvs.GetAnimationTrack("Angle", proxy=display.Peel)

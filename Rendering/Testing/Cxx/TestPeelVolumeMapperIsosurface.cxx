@@ -1,0 +1,128 @@
+// Isosurface blending through the peel, lit, side by side: the phantom's
+// surfaces at 100 (between fat and muscle, half opaque, skin-coloured) and
+// 225 (inside the bone shell, opaque white), peeled open at 110 degrees;
+// on the right the same peel with a peel transfer function that draws the
+// flap's surfaces blue.
+//  - at angle 0, the stock mapper's lit image up to rounding;
+//  - open, the peel changes the image (where the surfaces lie in the
+//    opening, against vtkPeelDeformFilter's output, is
+//    TestPeelVolumeMapperParity's isosurface row); looked at: the cut
+//    closes the surfaces it cuts, as a clipped solid (empty material
+//    inside the volume has the empty value), the opening shows the bone's
+//    cut face, the inner surfaces and the feature, and the flap carries
+//    the outer surfaces aside;
+//  - the flap's surfaces are drawn with the peel transfer function's
+//    colour, and only where it is set;
+//  - the image matches the baseline.
+#include "PeelRegressionTest.h"
+#include "PeelTestCheck.h"
+#include "PeelTestScene.h"
+
+#include <string>
+
+namespace
+{
+struct Panel
+{
+  vtkNew<vtkPeel> Peel;
+  vtkNew<vtkPeelVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+};
+
+// Pixels of panel i (of two) whose colour passes the test.
+template <typename Test>
+int CountPixels(vtkImageData* image, int i, Test test)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int w = dims[0] / 2;
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  int count = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = i * w; x < (i + 1) * w; ++x)
+    {
+      const unsigned char* p = rgb + 3 * (y * dims[0] + x);
+      count += test(p[0], p[1], p[2]) ? 1 : 0;
+    }
+  }
+  return count;
+}
+
+bool Blue(int r, int g, int b)
+{
+  return b > 90 && b > r + 40 && b > g + 20;
+}
+}
+
+int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
+{
+  auto phantom = peeltest::MakePhantom(96);
+  Panel panels[2];
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(500, 250);
+  vtkNew<vtkColorTransferFunction> blue;
+  blue->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
+  blue->AddRGBPoint(255.0, 0.2, 0.3, 0.9);
+  const double direction[3] = { 0.2, -0.6, 1.0 };
+  for (int i = 0; i < 2; ++i)
+  {
+    Panel& p = panels[i];
+    peeltest::ConfigureMapper(p.Mapper, phantom);
+    p.Mapper->SetPeel(p.Peel);
+    p.Mapper->SetBlendModeToIsoSurface();
+    vtkPeelTransferFunctionPresets::ApplyPhantom(p.Property);
+    peeltest::PhantomIsosurfaces(p.Property);
+    p.Volume->SetMapper(p.Mapper);
+    p.Volume->SetProperty(p.Property);
+    p.Renderer->AddVolume(p.Volume);
+    p.Renderer->SetViewport(i / 2.0, 0.0, (i + 1) / 2.0, 1.0);
+    window->AddRenderer(p.Renderer);
+    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
+    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
+  }
+  panels[1].Mapper->SetPeeledColor(blue);
+
+  // Angle 0: the stock mapper's lit isosurfaces (the left panel).
+  for (Panel& p : panels)
+  {
+    p.Peel->SetAngle(0.0);
+  }
+  auto closed = peeltest::Grab(window);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  peeltest::ConfigureMapper(stock, phantom);
+  stock->SetBlendModeToIsoSurface();
+  vtkNew<vtkVolume> stockVolume;
+  stockVolume->SetMapper(stock);
+  stockVolume->SetProperty(panels[0].Property);
+  panels[0].Renderer->RemoveVolume(panels[0].Volume);
+  panels[0].Renderer->AddVolume(stockVolume);
+  auto stockImage = peeltest::Grab(window);
+  panels[0].Renderer->RemoveVolume(stockVolume);
+  panels[0].Renderer->AddVolume(panels[0].Volume);
+  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
+  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
+            << 100.0 * zero.DiffFraction << "%\n";
+  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+
+  for (Panel& p : panels)
+  {
+    p.Peel->SetAngle(110.0);
+  }
+  auto open = peeltest::Grab(window);
+  const peeltest::Changes changes =
+    peeltest::CountChanges(peeltest::PanelOf(closed, 0, 2), peeltest::PanelOf(open, 0, 2));
+  std::cout << "pixels the peel changes " << changes.Changed << "\n";
+  peeltest::Check(changes.Changed > 1500, "the peel opens the surfaces");
+  const int blueLeft = CountPixels(open, 0, Blue);
+  const int blueRight = CountPixels(open, 1, Blue);
+  std::cout << "blue pixels: without the peel transfer function " << blueLeft << ", with it "
+            << blueRight << "\n";
+  peeltest::Check(blueLeft == 0 && blueRight > 300,
+    "the flap's surfaces, and only theirs, take the peel transfer function's colour");
+  peeltest::Check(peeltest::RegressionTest(window, argc, argv), "the image matches the baseline");
+  return peeltest::Result();
+}
