@@ -194,6 +194,17 @@ inline void PhantomIsosurfaces(vtkVolumeProperty* property)
   opacity->AddPoint(255.0, 1.0);
 }
 
+/// One panel of a side-by-side test image: a peel drawn by its own mapper,
+/// volume and renderer (the caller sets the viewport).
+struct PeelPanel
+{
+  vtkNew<vtkPeel> Peel;
+  vtkNew<vtkPeelVolumeMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+};
+
 /// Panel i of n side by side (equal widths, left to right) of an RGB image.
 inline vtkSmartPointer<vtkImageData> PanelOf(vtkImageData* image, int i, int n)
 {

@@ -22,15 +22,6 @@
 
 namespace
 {
-struct Panel
-{
-  vtkNew<vtkPeel> Peel;
-  vtkNew<vtkPeelVolumeMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-};
-
 // Pixels of panel i (of two) whose colour passes the test.
 template <typename Test>
 int CountPixels(vtkImageData* image, int i, Test test)
@@ -60,7 +51,7 @@ bool Blue(int r, int g, int b)
 int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
 {
   auto phantom = peeltest::MakePhantom(96);
-  Panel panels[2];
+  peeltest::PeelPanel panels[2];
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(500, 250);
@@ -70,7 +61,7 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
   const double direction[3] = { 0.2, -0.6, 1.0 };
   for (int i = 0; i < 2; ++i)
   {
-    Panel& p = panels[i];
+    peeltest::PeelPanel& p = panels[i];
     peeltest::ConfigureMapper(p.Mapper, phantom);
     p.Mapper->SetPeel(p.Peel);
     p.Mapper->SetBlendModeToIsoSurface();
@@ -87,7 +78,7 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
   panels[1].Mapper->SetPeeledColor(blue);
 
   // Angle 0: the stock mapper's lit isosurfaces (the left panel).
-  for (Panel& p : panels)
+  for (peeltest::PeelPanel& p : panels)
   {
     p.Peel->SetAngle(0.0);
   }
@@ -108,7 +99,7 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
             << 100.0 * zero.DiffFraction << "%\n";
   peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
 
-  for (Panel& p : panels)
+  for (peeltest::PeelPanel& p : panels)
   {
     p.Peel->SetAngle(110.0);
   }

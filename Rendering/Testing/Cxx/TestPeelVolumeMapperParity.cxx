@@ -37,6 +37,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -81,14 +82,19 @@ struct Feature
   Scenes Scene = Whole;
 };
 
+// The three mappers of a rig: the peel's, the stock one and the CPU
+// reference's.
+std::vector<vtkGPUVolumeRayCastMapper*> AllMappers(peeltest::Rig& rig)
+{
+  return { rig.Mapper.Get(), rig.StockMapper.Get(), rig.ReferenceMapper.Get() };
+}
+
 // The blend mode of all three mappers.
 std::function<void(peeltest::Rig&)> Blend(int mode)
 {
   return [mode](peeltest::Rig& rig)
   {
-    for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
-           static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
-           static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+    for (vtkGPUVolumeRayCastMapper* m : AllMappers(rig))
     {
       m->SetBlendMode(mode);
     }
@@ -139,9 +145,7 @@ void Crop(peeltest::Rig& rig)
   double bounds[6];
   vtkImageData::SafeDownCast(rig.StockMapper->GetInputDataObject(0, 0))->GetBounds(bounds);
   const double cut = 0.5 * (bounds[0] + bounds[1]) + 0.2 * 0.5 * (bounds[1] - bounds[0]);
-  for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
-         static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
-         static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+  for (vtkGPUVolumeRayCastMapper* m : AllMappers(rig))
   {
     m->CroppingOn();
     m->SetCroppingRegionPlanes(
@@ -189,10 +193,7 @@ std::vector<Feature> Features()
     { "jittering",
       [](peeltest::Rig& rig)
       {
-        for (vtkGPUVolumeRayCastMapper* m :
-          { static_cast<vtkGPUVolumeRayCastMapper*>(rig.Mapper.Get()),
-            static_cast<vtkGPUVolumeRayCastMapper*>(rig.StockMapper.Get()),
-            static_cast<vtkGPUVolumeRayCastMapper*>(rig.ReferenceMapper.Get()) })
+        for (vtkGPUVolumeRayCastMapper* m : AllMappers(rig))
         {
           m->UseJitteringOn();
         }
@@ -231,9 +232,7 @@ std::vector<Feature> Features()
       {
         Reduce(vtkVolumeMapper::AVERAGE_INTENSITY_BLEND)(rig);
         // Air left out of the average, as a user of a CT or MRI would.
-        for (vtkVolumeMapper* m : { static_cast<vtkVolumeMapper*>(rig.Mapper.Get()),
-               static_cast<vtkVolumeMapper*>(rig.StockMapper.Get()),
-               static_cast<vtkVolumeMapper*>(rig.ReferenceMapper.Get()) })
+        for (vtkGPUVolumeRayCastMapper* m : AllMappers(rig))
         {
           m->SetAverageIPScalarRange(20.0, 255.0);
         }

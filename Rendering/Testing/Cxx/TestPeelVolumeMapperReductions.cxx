@@ -21,19 +21,6 @@
 
 #include <string>
 
-namespace
-{
-struct Panel
-{
-  vtkNew<vtkPeel> Peel;
-  vtkNew<vtkPeelVolumeMapper> Mapper;
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkVolume> Volume;
-  vtkNew<vtkRenderer> Renderer;
-};
-
-}
-
 int TestPeelVolumeMapperReductions(int argc, char* argv[])
 {
   auto phantom = peeltest::MakePhantom(96);
@@ -48,14 +35,14 @@ int TestPeelVolumeMapperReductions(int argc, char* argv[])
   const int modes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
   const char* names[3] = { "minimum intensity", "average intensity", "additive" };
-  Panel panels[3];
+  peeltest::PeelPanel panels[3];
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetSize(600, 200);
   const double direction[3] = { 0.0, -0.5, 1.0 };
   for (int i = 0; i < 3; ++i)
   {
-    Panel& p = panels[i];
+    peeltest::PeelPanel& p = panels[i];
     peeltest::ConfigureMapper(p.Mapper,
       i == 0 ? static_cast<vtkAlgorithm*>(inverted.Get())
              : static_cast<vtkAlgorithm*>(upper.Get()));
@@ -77,12 +64,12 @@ int TestPeelVolumeMapperReductions(int argc, char* argv[])
     peeltest::LookAt(p.Renderer, phantom, 20.0, 60.0);
   }
 
-  for (Panel& p : panels)
+  for (peeltest::PeelPanel& p : panels)
   {
     p.Peel->SetAngle(0.0);
   }
   auto closed = peeltest::Grab(window);
-  for (Panel& p : panels)
+  for (peeltest::PeelPanel& p : panels)
   {
     p.Peel->SetAngle(120.0);
   }
