@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPeelCameraOrientation.h"
+#include "vtkPlane.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
@@ -247,6 +248,18 @@ std::string vtkPeelInputCheck::DrawProblem(
       return text.str();
     }
   }
+  // VTK's ray caster declares the slice's intersection only for a plane:
+  // slice blending with another slice function, or none, fails to compile.
+  if (mapper->GetBlendMode() == vtkVolumeMapper::SLICE_BLEND && property &&
+    !vtkPlane::SafeDownCast(property->GetSliceFunction()))
+  {
+    return std::string("Slice blending needs a vtkPlane as the volume property's slice function "
+                       "(vtkVolumeProperty::SetSliceFunction); it has ") +
+      (property->GetSliceFunction()
+          ? std::string("a ") + property->GetSliceFunction()->GetClassName()
+          : std::string("none")) +
+      ", and VTK's ray caster cannot compile its shader then; nothing is drawn.";
+  }
   // A direction matrix that maps the grid onto a plane (or NaN) places the
   // image nowhere: the ray caster draws nothing, and every matrix the peel
   // derives from it is singular.
@@ -270,11 +283,6 @@ std::string vtkPeelInputCheck::PeelProblem(
   int cellFlag = 0;
   vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
-  const int blend = mapper->GetBlendMode();
-  if (problem.empty() && blend == vtkVolumeMapper::SLICE_BLEND)
-  {
-    problem = "slice blending is not supported yet";
-  }
   if (problem.empty() && partitioned)
   {
     problem = "partitioned volumes are not supported";

@@ -235,9 +235,14 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   }
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool isosurface = c.BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  const bool slice = c.BlendMode == vtkVolumeMapper::SLICE_BLEND;
   if (isosurface)
   {
     defines += "#define PEEL_ISOSURFACE\n";
+  }
+  else if (slice)
+  {
+    defines += "#define PEEL_SLICE\n";
   }
   else if (!composite)
   {
@@ -321,10 +326,28 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
           false, "g_srcColor = PEEL_COLOR(vs, g_srcColor.a ", true });
       }
       break;
+    case vtkVolumeMapper::SLICE_BLEND:
+      // The slice's one sample, where the ray meets the plane, is
+      // template-aware: the stock test for a point beyond the volume (which
+      // then draws nothing) becomes the peel's, once the sample is complete,
+      // and nothing is drawn until then (vtkPeelShading.glsl).
+      r.push_back({ "the slice's volume test",
+        "if (any(greaterThan(g_dataPos, vec3(1.0))) || any(lessThan(g_dataPos, vec3(0.0))))", false,
+        "if (PEEL_SLICE_BEYOND(scalar))", true });
+      r.push_back({ "the slice's opacity", "float opacity = computeOpacity(scalar);", false,
+        "float opacity = PEEL_SLICE_OPACITY(scalar);", true });
+      if (c.SeparateTransferFunction)
+      {
+        r.push_back({ "the slice's colour", "g_fragColor = computeColor(scalar, opacity);", false,
+          "g_fragColor = PEEL_COLOR(scalar, opacity);", true });
+      }
+      break;
     default:
       break;
   }
-  if (!composite)
+  // A ray on which no sample took part draws nothing (the slice decides
+  // that itself, from its one sample).
+  if (!composite && !slice)
   {
     r.push_back({ "the reduction's end", "//VTK::Shading::Exit", true,
       "//VTK::Shading::Exit\n  if (!g_peelCounted && !g_peelInVolume)\n  {\n    discard;\n  }\n",

@@ -333,10 +333,11 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.SmoothRegions = this->SmoothRegions && !analytic;
   vtkVolumeProperty* property = vol->GetProperty();
   // Lighting, gradient opacity and the flap's own transfer function are
-  // composite and isosurface blending's (the ray caster shades only
+  // composite, isosurface and slice blending's (the ray caster shades only
   // there); the other modes reduce scalar values.
+  const int blend = this->GetBlendMode();
   const bool composite =
-    this->GetBlendMode() == COMPOSITE_BLEND || this->GetBlendMode() == ISOSURFACE_BLEND;
+    blend == COMPOSITE_BLEND || blend == ISOSURFACE_BLEND || blend == SLICE_BLEND;
   configuration.BlendMode = this->GetBlendMode();
   configuration.Shade = composite && property->GetShade(0) != 0;
   // As the ray caster decides whether its gradient carries a magnitude.

@@ -13,18 +13,30 @@
 // done: a sample outside every stretch then costs what a stock sample costs.
 // Which sampling function a copy of the body calls is chosen by the macros
 // PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE, (the reductions)
-// PEEL_COUNTS, (isosurfaces) PEEL_ISO_COUNTS and PEEL_ISO_OPACITY and (a
-// binary mask) PEEL_MASK_VALUE, which the
+// PEEL_COUNTS, (isosurfaces) PEEL_ISO_COUNTS and PEEL_ISO_OPACITY, (the
+// slice) PEEL_SLICE_BEYOND and PEEL_SLICE_OPACITY and (a binary mask)
+// PEEL_MASK_VALUE, which the
 // mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
 // A copy of the body ends the ray by "break" (left the ray box, opaque, or
 // the depth buffer); the loops' own end of a stretch is told apart by
-// peelStretchOver.
+// peelStretchOver. The slice's body ends the ray after its one sample, and
+// the template-aware loop goes on while that sample is incomplete
+// (PEEL_HOLDS).
+#ifdef PEEL_SLICE
+#define PEEL_HOLDS g_peelHold
+#else
+#define PEEL_HOLDS false
+#endif
   /// For all samples along the ray
   while (!g_exit)
   {
     vec2 peelStretch = peelNextStretch(g_currentT);
+#ifdef PEEL_SLICE
+    // The slice's one sample is always template-aware.
+    peelStretch = vec2(g_currentT, 3.0e38);
+#endif
 
     // Stock samples until the next stretch or the volume's end (empty
     // outside the volume, decided from the ray's interval; the stock ray's
@@ -39,6 +51,10 @@
 #ifdef PEEL_ISOSURFACE
 #define PEEL_ISO_COUNTS(s, crosses) peelIsoStockCounts()
 #define PEEL_ISO_OPACITY(v) computeOpacity(v)
+#endif
+#ifdef PEEL_SLICE
+#define PEEL_SLICE_BEYOND(s) (any(greaterThan(g_dataPos, vec3(1.0))) || any(lessThan(g_dataPos, vec3(0.0))))
+#define PEEL_SLICE_OPACITY(s) computeOpacity(s)
 #endif
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE peelMaskAt(g_dataPos)
@@ -74,6 +90,10 @@
 #undef PEEL_ISO_COUNTS
 #undef PEEL_ISO_OPACITY
 #endif
+#ifdef PEEL_SLICE
+#undef PEEL_SLICE_BEYOND
+#undef PEEL_SLICE_OPACITY
+#endif
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE
 #endif
@@ -90,11 +110,15 @@
 #define PEEL_ISO_COUNTS(s, crosses) peelIsoSampleCounts(s, crosses)
 #define PEEL_ISO_OPACITY(v) peelMaterialOpacity(v)
 #endif
+#ifdef PEEL_SLICE
+#define PEEL_SLICE_BEYOND(s) peelSliceBeyond(s)
+#define PEEL_SLICE_OPACITY(s) peelSliceOpacity(s)
+#endif
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE vec4(1.0)
 #endif
     peelStretchOver = false;
-    while (!g_exit)
+    while (!g_exit || PEEL_HOLDS)
     {
       if (g_currentT > peelStretch.y)
       {
@@ -112,6 +136,10 @@
 #ifdef PEEL_ISOSURFACE
 #undef PEEL_ISO_COUNTS
 #undef PEEL_ISO_OPACITY
+#endif
+#ifdef PEEL_SLICE
+#undef PEEL_SLICE_BEYOND
+#undef PEEL_SLICE_OPACITY
 #endif
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE

@@ -362,6 +362,10 @@ vec4 peelSampleVolume(vec3 texPos)
                       : g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y;
   // The stock ray's first sample is read even past the box (undisplaced).
   outside = outside && !(mainSample && !displaced && peelIsFirstSample());
+#ifdef PEEL_SLICE
+  // The slice's sample lies on the plane, not on the ray's lattice.
+  outside = peelOutsideVolume(next);
+#endif
   vec4 value = texture3D(in_volume[0], next);
   bool empty = outside || region == 2;
 #ifdef PEEL_BINARY_MASK
@@ -429,8 +433,7 @@ vec4 peelStockSample(vec3 texPos)
 
 float peelStockOpacity(vec4 scalar)
 {
-  float opacity = computeOpacity(scalar);
-  return g_peelSource == 2 ? 0.0 : opacity;
+  return g_peelSource == 2 ? 0.0 : computeOpacity(scalar);
 }
 
 // The next stretch of template-aware samples that ends at or after step t:

@@ -20,15 +20,16 @@ float peelMaterialOpacity(vec4 scalar)
 {
   // Both lookups, then a select: no fetch behind a branch (see
   // vtkPeelSampling.glsl).
-  float opacity = computeOpacity(scalar);
+  float stock = computeOpacity(scalar);
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
   // The table holds unit-distance opacity; correct it for the step as the
   // ray caster's own opacity table does.
   float alpha = peelTransfer(scalar).a;
   float peeled = 1.0 - pow(1.0 - alpha, in_sampleDistance / in_peelOpacityUnitDistance);
-  opacity = g_peelSource == 1 ? peeled : opacity;
+  return g_peelSource == 1 ? peeled : stock;
+#else
+  return stock;
 #endif
-  return opacity;
 }
 
 // The opacity of the value that peelSampleVolume just evaluated: 0 where
@@ -177,5 +178,29 @@ bool peelIsoStockCounts()
   g_peelIsoFirst = counts && !g_peelCounted;
   g_peelCounted = g_peelCounted || counts;
   return counts;
+}
+#endif
+
+#ifdef PEEL_SLICE
+// Slice blending samples once, where the ray meets the plane: that sample
+// is template-aware, so the slice shows the peeled field (nothing in the
+// cut and the vacated region, the flap where it crosses the plane, beside
+// the volume too). Until it is complete the ray loop goes on
+// (g_peelHold), whatever the stock body decided, and nothing is drawn;
+// once complete, a point beyond the volume with nothing there draws no
+// fragment, as the stock ray caster draws none beyond its volume.
+bool g_peelHold = false;
+
+bool peelSliceBeyond(vec4 scalar)
+{
+  float opacity = peelLookupOpacity(scalar);
+  bool complete = peelMoveOn(opacity, opacity > 0.0);
+  g_peelHold = !complete;
+  return complete && g_peelSource == 2 && peelOutsideVolume(g_dataPos);
+}
+
+float peelSliceOpacity(vec4 scalar)
+{
+  return g_peelAdvance > 0.0 ? peelLookupOpacity(scalar) : 0.0;
 }
 #endif

@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 22))
+  switch (d.Int(0, 23))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -151,7 +151,7 @@ inline std::string VolumeStep(Draw& d, int v)
     case 16:
       return Line({ "vol", vs, "gradientopacity", I(d.Int(0, 1)) });
     case 17:
-      return Line({ "vol", vs, "blend", I(d.Int(0, 5)) });
+      return Line({ "vol", vs, "blend", I(d.Int(0, 6)) });
     case 18:
       return Line({ "vol", vs, "preset", d.Chance(0.5) ? "phantom" : "mri" });
     case 19:
@@ -162,6 +162,14 @@ inline std::string VolumeStep(Draw& d, int v)
       // Isosurface values (isosurface blending): none to three, any value.
       return Line({ "vol", vs, "iso", I(d.Int(0, 3)), D(Value(d, -50, 300)), D(Value(d, -50, 300)),
         D(Value(d, -50, 300)) });
+    case 22:
+    {
+      // The slice function (slice blending): none, a plane (any origin and
+      // normal, a zero normal too) or a sphere.
+      static const char* kinds[] = { "none", "plane", "sphere" };
+      return Line({ "vol", vs, "slice", d.Pick(kinds), D(Value(d, -10, 50)), D(Value(d, -10, 50)),
+        D(Value(d, -10, 50)), D(Value(d, -1, 1)), D(Value(d, -1, 1)), D(Value(d, -1, 1)) });
+    }
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });
   }

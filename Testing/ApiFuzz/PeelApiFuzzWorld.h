@@ -23,10 +23,12 @@
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPeelWidget.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
+#include "vtkSphere.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -385,6 +387,26 @@ private:
       m->SetBlendMode(t.I(3));
     else if (op == "jitter")
       m->SetUseJittering(t.I(3));
+    else if (op == "slice")
+    {
+      if (t.S(3) == "plane")
+      {
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(t.D(4), t.D(5), t.D(6));
+        plane->SetNormal(t.D(7), t.D(8), t.D(9));
+        property->SetSliceFunction(plane);
+      }
+      else if (t.S(3) == "sphere")
+      {
+        vtkNew<vtkSphere> sphere;
+        sphere->SetCenter(t.D(4), t.D(5), t.D(6));
+        property->SetSliceFunction(sphere);
+      }
+      else
+      {
+        property->SetSliceFunction(nullptr);
+      }
+    }
     else if (op == "iso")
     {
       const int count = std::max(0, std::min(t.I(3), 3));

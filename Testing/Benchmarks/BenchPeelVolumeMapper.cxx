@@ -117,7 +117,9 @@ int main(int argc, char* argv[])
   //    stock mapper's);
   // 36 peel mapper at 110 degrees, isosurface blending (the phantom's two
   //    lit surfaces, peeltest::PhantomIsosurfaces), 37 the stock mapper on
-  //    the original volume and 38 on the CPU-peeled one.
+  //    the original volume and 38 on the CPU-peeled one;
+  // 39 to 41 the same for slice blending (a plane across the peel's axis,
+  //    peeltest::PhantomSlice).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -207,7 +209,7 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  const int count = 39;
+  const int count = 42;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -326,6 +328,19 @@ int main(int argc, char* argv[])
   isoDeform->SetInputConnection(phantom->GetOutputPort(0));
   isoDeform->SetPeel(fixedPeel);
   isoDeform->SetScalarOpacity(isoProperty->GetScalarOpacity());
+  // A slice (39 to 41) across the peel's axis, every tissue opaque; the
+  // CPU-peeled volume decides where the flap shows with its opacity.
+  vtkNew<vtkVolumeProperty> sliceProperty;
+  vtkPeelTransferFunctionPresets::ApplyPhantom(sliceProperty);
+  peeltest::PhantomSlice(sliceProperty, phantom->GetOutput());
+  vtkNew<vtkPeelVolumeMapper> sliceMapper;
+  sliceMapper->SetPeel(peel);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> sliceStockMapper;
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> sliceDeformedMapper;
+  vtkNew<vtkPeelDeformFilter> sliceDeform;
+  sliceDeform->SetInputConnection(phantom->GetOutputPort(0));
+  sliceDeform->SetPeel(fixedPeel);
+  sliceDeform->SetScalarOpacity(sliceProperty->GetScalarOpacity());
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
@@ -335,7 +350,7 @@ int main(int argc, char* argv[])
     reductionMaskedMappers[0], reductionMappers[1], reductionStockMappers[1],
     reductionMaskedMappers[1], reductionMappers[2], reductionStockMappers[2],
     reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper, isoMapper,
-    isoStockMapper, isoDeformedMapper };
+    isoStockMapper, isoDeformedMapper, sliceMapper, sliceStockMapper, sliceDeformedMapper };
   const int reductionModes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
   for (int r = 0; r < 3; ++r)
@@ -359,7 +374,7 @@ int main(int argc, char* argv[])
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true, false, false,
     false, false, false, true, false, false, true, false, false, true, false, false, false, false,
-    false, false };
+    false, false, false, false, false };
   const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
@@ -375,8 +390,8 @@ int main(int argc, char* argv[])
     "stock mapper, average intensity", "stock, CPU-peeled masked, average",
     "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive",
     "peel mapper, 110, binary mask", "stock mapper, binary mask", "stock, CPU-peeled, binary mask",
-    "peel mapper, 110, isosurfaces", "stock mapper, isosurfaces",
-    "stock, CPU-peeled, isosurfaces" };
+    "peel mapper, 110, isosurfaces", "stock mapper, isosurfaces", "stock, CPU-peeled, isosurfaces",
+    "peel mapper, 110, slice", "stock mapper, slice", "stock, CPU-peeled, slice" };
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -404,13 +419,14 @@ int main(int argc, char* argv[])
     {
       mappers[m]->SetInputData(maskDeformedVolume);
     }
-    if (m == 38)
+    if (m == 38 || m == 41)
     {
-      mappers[m]->SetInputConnection(isoDeform->GetOutputPort());
+      mappers[m]->SetInputConnection((m == 38 ? isoDeform : sliceDeform)->GetOutputPort());
     }
     if (m >= 36)
     {
-      mappers[m]->SetBlendModeToIsoSurface();
+      mappers[m]->SetBlendMode(
+        m < 39 ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::SLICE_BLEND);
     }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
@@ -421,6 +437,7 @@ int main(int argc, char* argv[])
     }
     volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get()
         : (m >= 12 && m <= 14)                 ? gradientProperty.Get()
+        : m >= 39                              ? sliceProperty.Get()
         : m >= 36                              ? isoProperty.Get()
                                                : property.Get());
   }
@@ -465,6 +482,7 @@ int main(int argc, char* argv[])
   maskDeform->Update();
   copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
   isoDeform->Update();
+  sliceDeform->Update();
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -501,10 +519,10 @@ int main(int argc, char* argv[])
         maskDeform->Update();
         copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
       }
-      if (m == 38)
+      if (m == 38 || m == 41)
       {
         fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
-        isoDeform->Update();
+        (m == 38 ? isoDeform : sliceDeform)->Update();
       }
       if (m == 23)
       {
@@ -539,7 +557,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33, 36 })
+  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33, 36, 39 })
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -553,7 +571,8 @@ int main(int argc, char* argv[])
           : first == 27 ? "average intensity"
           : first == 30 ? "additive"
           : first == 33 ? "binary mask"
-                        : "isosurfaces",
+          : first == 36 ? "isosurfaces"
+                        : "slice",
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }

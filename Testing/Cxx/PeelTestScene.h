@@ -17,6 +17,7 @@
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -191,6 +192,32 @@ inline void PhantomIsosurfaces(vtkVolumeProperty* property)
   opacity->AddPoint(60.0, 0.5);
   opacity->AddPoint(150.0, 0.5);
   opacity->AddPoint(220.0, 1.0);
+  opacity->AddPoint(255.0, 1.0);
+}
+
+/// Slice blending on the phantom (image: its density): the plane across
+/// the direction (0.2, -0.6, 1), along which the image tests' peels open
+/// and look, at 0.65 of the image's half height from its centre, so that it
+/// cuts their openings face on; every tissue opaque (from 40 up) in the
+/// phantom preset's colours, air transparent. Refills the property's own
+/// opacity function, as InvertedPhantomColors does.
+inline void PhantomSlice(vtkVolumeProperty* property, vtkImageData* image)
+{
+  double bounds[6];
+  image->GetBounds(bounds);
+  const double* centre = image->GetCenter();
+  const double length = std::sqrt(0.2 * 0.2 + 0.6 * 0.6 + 1.0);
+  const double n[3] = { 0.2 / length, -0.6 / length, 1.0 / length };
+  const double along = 0.65 * 0.5 * (bounds[5] - bounds[4]);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(centre[0] + along * n[0], centre[1] + along * n[1], centre[2] + along * n[2]);
+  plane->SetNormal(n[0], n[1], n[2]);
+  property->SetSliceFunction(plane);
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(20.0, 0.0);
+  opacity->AddPoint(40.0, 1.0);
   opacity->AddPoint(255.0, 1.0);
 }
 

@@ -17,6 +17,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperOutside.cxx
   TestPeelVolumeMapperPeeledTransferFunction.cxx
   TestPeelVolumeMapperReductions.cxx
+  TestPeelVolumeMapperSlice.cxx
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT

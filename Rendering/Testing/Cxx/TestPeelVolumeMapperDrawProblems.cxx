@@ -11,7 +11,9 @@
 //    the stock mapper renders it as soon as the camera turns by a
 //    thousandth of a degree;
 //  - a mask input on another extent (read out of bounds), and a label-map
-//    mask given after a frame (a crash in VTK's ray caster) draws.
+//    mask given after a frame (a crash in VTK's ray caster) draws;
+//  - slice blending without a plane as the slice function (none, or a
+//    sphere: VTK's ray caster's shader does not compile), then with one.
 // Each case renders three times with one message, finite pixels and the
 // input unchanged; a good input afterwards draws with no message, and the
 // problem, brought back, is said again.
@@ -25,7 +27,9 @@
 #include "vtkCharArray.h"
 #include "vtkFloatArray.h"
 #include "vtkLogger.h"
+#include "vtkPlane.h"
 #include "vtkShortArray.h"
+#include "vtkSphere.h"
 
 #include <string>
 
@@ -234,6 +238,33 @@ void MaskCases(peeltest::MessageCapture* capture)
   Check(rig.Foreground() > 0, "a label-map mask after a frame: drawn, no crash");
 }
 
+// Slice blending without a plane (no slice function, or a sphere): VTK's
+// ray caster cannot compile its shader (it declares the intersection only
+// for a plane): said once, nothing drawn; with a plane, drawn.
+void SliceCases(peeltest::MessageCapture* capture)
+{
+  Rig rig;
+  rig.Mapper->SetInputData(Ball(16, 16, 16));
+  rig.Mapper->SetBlendModeToSlice();
+  rig.Renderer->ResetCamera();
+  vtkVolumeProperty* property = rig.Volume->GetProperty();
+  int n = rig.Render(capture, "slice blending without a slice function");
+  Check(n == 1 && capture->Count("needs a vtkPlane as the volume property's slice function") == 1 &&
+      capture->Count("it has none") == 1 && rig.Foreground() == 0,
+    "slice blending without a slice function: one message, nothing drawn (" + All(capture) + ")");
+  vtkNew<vtkSphere> sphere;
+  property->SetSliceFunction(sphere);
+  n = rig.Render(capture, "slice blending with a sphere");
+  Check(n == 1 && capture->Count("it has a vtkSphere") == 1 && rig.Foreground() == 0,
+    "slice blending with a sphere: one message, nothing drawn (" + All(capture) + ")");
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(8.0, 8.0, 8.0);
+  plane->SetNormal(0.0, 0.0, 1.0); // facing the camera
+  property->SetSliceFunction(plane);
+  Check(rig.Render(capture, "slice blending with a plane") == 0 && rig.Foreground() > 0,
+    "slice blending with a plane: drawn with no message (" + All(capture) + ")");
+}
+
 int TestPeelVolumeMapperDrawProblems(int, char*[])
 {
   vtkNew<peeltest::MessageCapture> capture;
@@ -283,6 +314,7 @@ int TestPeelVolumeMapperDrawProblems(int, char*[])
 
   FlatParallel(capture);
   MaskCases(capture);
+  SliceCases(capture);
 
   vtkOutputWindow::SetInstance(nullptr);
   return peeltest::Result();

@@ -1,7 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, slice blending, a 2D transfer function, a
-// label-map mask input, a partitioned volume.
+// two-component scalars, a 2D transfer function, a label-map mask input, a
+// partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
@@ -12,14 +12,12 @@
 #include "vtkMatrix4x4.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelPicker.h"
-#include "vtkPlane.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVolumePicker.h"
 
 #include <cmath>
 #include <functional>
 #include <string>
-#include <utility>
 
 using peeltest::Check;
 
@@ -114,28 +112,6 @@ int TestPeelVolumeMapperFallback(int, char*[])
       "two components: a clear warning");
     scene.Window->Render();
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
-  }
-
-  // The blend modes the peel does not draw yet: the stock image.
-  const std::pair<int, const char*> modes[] = { { vtkVolumeMapper::SLICE_BLEND, "slice" } };
-  for (const auto& mode : modes)
-  {
-    auto phantom = peeltest::MakePhantom(32);
-    peeltest::Scene scene(phantom, 96, 96);
-    const double up[3] = { 0.0, 0.0, 1.0 };
-    peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
-    peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
-    vtkNew<vtkPlane> plane; // through the phantom's centre
-    plane->SetOrigin(phantom->GetOutput()->GetCenter());
-    plane->SetNormal(0.0, 1.0, 0.0);
-    scene.Volume->GetProperty()->SetSliceFunction(plane);
-    scene.Mapper->SetBlendMode(mode.first);
-    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
-    const int difference = DifferenceToStock(scene, phantom, mode.first);
-    const std::string name = mode.second;
-    Check(warnings->CheckWarningMessage("slice blending is not supported yet") == 0,
-      name + ": a clear warning");
-    Check(difference == 0, name + ": the stock image");
   }
 
   // A 2D transfer function (scalar x gradient magnitude): the stock image.

@@ -263,6 +263,17 @@ std::vector<Feature> Features()
       { { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } },
         { { 4.6, 1.79 }, { 5.2, 1.69 }, { 6.2, 2.2 } } },
       0, Feature::UpperHalf },
+    { "slice",
+      [](peeltest::Rig& rig)
+      {
+        Blend(vtkVolumeMapper::SLICE_BLEND)(rig);
+        // A plane across the peels' openings, face on to the view.
+        peeltest::PhantomSlice(
+          rig.Property, vtkImageData::SafeDownCast(rig.StockMapper->GetInput()));
+      },
+      { { { 11.2, 3.45 }, { 11.2, 3.45 }, { 7.8, 1.52 } },
+        { { 11.2, 3.45 }, { 11.2, 3.45 }, { 7.8, 1.52 } } },
+      0 },
     { "isosurface, unshaded",
       [](peeltest::Rig& rig)
       {

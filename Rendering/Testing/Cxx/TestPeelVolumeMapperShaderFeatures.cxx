@@ -11,7 +11,8 @@
 //    gradient opacity: no gradient magnitude;
 //  - composite blending: no reduction or isosurface code; maximum
 //    intensity: no compositing and no gradient neighbours; isosurfaces:
-//    the crossing test, no reduction's test;
+//    the crossing test, no reduction's test; the slice: its sample
+//    template-aware, no reduction's or isosurface's test;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
@@ -23,6 +24,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 
 #include <string>
 
@@ -269,5 +271,24 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
       !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "#define PEEL_REDUCTION"),
     "isosurface: the crossing test on complete samples, lit by the gradient's neighbours, no "
     "reduction's test, no compositing");
+  // The slice: its one sample template-aware, no reduction's or
+  // isosurface's test; composite blending has no slice code.
+  Check(!Contains(defaultText, "PEEL_SLICE_BEYOND") && !Contains(defaultText, "#define PEEL_SLICE"),
+    "composite: no slice code");
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(scene.Phantom->GetOutput()->GetCenter());
+  scene.Volume->GetProperty()->SetSliceFunction(plane);
+  mapper->SetBlendModeToSlice();
+  text = render(1, "slice: one build");
+  reductionTests = Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w");
+  for (const auto& reduction : reductions)
+  {
+    reductionTests += Contains(text, reduction.Test);
+  }
+  Check(Contains(text, "if (PEEL_SLICE_BEYOND(scalar))") &&
+      Contains(text, "float opacity = PEEL_SLICE_OPACITY(scalar);") &&
+      Contains(text, "while (!g_exit || PEEL_HOLDS)") && reductionTests == 0 &&
+      !Contains(text, "PEEL_ISO_COUNTS") && !Contains(text, "PEEL_OPACITY(scalar)"),
+    "slice: its one sample template-aware, no reduction's or isosurface's test, no compositing");
   return peeltest::Result();
 }

@@ -1,0 +1,75 @@
+// Slice blending through the peel: the phantom sliced across the peel's
+// axis (peeltest::PhantomSlice: every tissue opaque), closed on the left
+// and open at 110 degrees on the right.
+//  - at angle 0, the stock mapper's slice up to rounding;
+//  - open, the slice shows the peeled field: nothing in the cut (the
+//    background shows through the opening), and the flap's layers where it
+//    crosses the plane;
+//  - the image matches the baseline.
+#include "PeelRegressionTest.h"
+#include "PeelTestCheck.h"
+#include "PeelTestScene.h"
+
+#include <string>
+
+int TestPeelVolumeMapperSlice(int argc, char* argv[])
+{
+  auto phantom = peeltest::MakePhantom(96);
+  peeltest::PeelPanel panels[2];
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(500, 250);
+  const double direction[3] = { 0.2, -0.6, 1.0 };
+  for (int i = 0; i < 2; ++i)
+  {
+    peeltest::PeelPanel& p = panels[i];
+    peeltest::ConfigureMapper(p.Mapper, phantom);
+    p.Mapper->SetPeel(p.Peel);
+    p.Mapper->SetBlendModeToSlice();
+    vtkPeelTransferFunctionPresets::ApplyPhantom(p.Property);
+    peeltest::PhantomSlice(p.Property, phantom->GetOutput());
+    p.Volume->SetMapper(p.Mapper);
+    p.Volume->SetProperty(p.Property);
+    p.Renderer->AddVolume(p.Volume);
+    p.Renderer->SetViewport(i / 2.0, 0.0, (i + 1) / 2.0, 1.0);
+    p.Renderer->SetBackground(0.1, 0.1, 0.15);
+    window->AddRenderer(p.Renderer);
+    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
+    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
+  }
+  panels[0].Peel->SetAngle(0.0);
+  panels[1].Peel->SetAngle(0.0);
+
+  // Angle 0: the stock mapper's slice (the left panel).
+  auto closed = peeltest::Grab(window);
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  peeltest::ConfigureMapper(stock, phantom);
+  stock->SetBlendModeToSlice();
+  vtkNew<vtkVolume> stockVolume;
+  stockVolume->SetMapper(stock);
+  stockVolume->SetProperty(panels[0].Property);
+  panels[0].Renderer->RemoveVolume(panels[0].Volume);
+  panels[0].Renderer->AddVolume(stockVolume);
+  auto stockImage = peeltest::Grab(window);
+  panels[0].Renderer->RemoveVolume(stockVolume);
+  panels[0].Renderer->AddVolume(panels[0].Volume);
+  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
+  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
+            << 100.0 * zero.DiffFraction << "%\n";
+  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+
+  panels[1].Peel->SetAngle(110.0);
+  auto open = peeltest::Grab(window);
+  const unsigned char background[3] = { 26, 26, 38 };
+  const vtkIdType before = peeltest::CountForeground(peeltest::PanelOf(closed, 1, 2), background);
+  const vtkIdType after = peeltest::CountForeground(peeltest::PanelOf(open, 1, 2), background);
+  const peeltest::Changes changes =
+    peeltest::CountChanges(peeltest::PanelOf(closed, 1, 2), peeltest::PanelOf(open, 1, 2));
+  std::cout << "slice pixels: closed " << before << ", open " << after << "; changed "
+            << changes.Changed << "\n";
+  peeltest::Check(before - after > 1000, "the opening shows the background through the cut");
+  peeltest::Check(
+    changes.Changed > before - after + 300, "the flap's layers cross the plane beside the opening");
+  peeltest::Check(peeltest::RegressionTest(window, argc, argv), "the image matches the baseline");
+  return peeltest::Result();
+}
