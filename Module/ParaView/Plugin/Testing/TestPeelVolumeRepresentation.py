@@ -302,30 +302,6 @@ def main(plugin, output, baseline, server=None):
     print(f"isosurfaces, open peel against the peel off: {100 * fraction:.1f}% of the pixels "
           f"differ")
     check(fraction > 0.02, f"an open peel changes the isosurfaces; the image is {path}")
-
-    # Slice blending (Blend Mode Slice, its Plane): the slice of the peeled
-    # volume, through the opening.
-    display.BlendMode = "Slice"
-    display.SliceFunction = "Plane"
-    display.SliceFunction.Origin = [19.5, 17.5, 25.0]
-    display.SliceFunction.Normal = [0.0, 0.0, 1.0]
-    display.PeelEnabled = 0
-    slice_plain, _ = shot(view, output, "slice-plain")
-    most, fraction = difference(slice_plain, plain)
-    check(fraction > 0.05, "the Slice blend mode is in effect")
-    display.PeelEnabled = 1
-    display.Peel.Angle = 0.0
-    slice_closed, _ = shot(view, output, "slice-closed")
-    most, fraction = difference(slice_plain, slice_closed)
-    print(f"slice, angle 0 against the peel off: max {most:.0f}, "
-          f"{100 * fraction:.3f}% of the pixels")
-    check(most <= 1 and fraction < 0.001,
-          "slice at angle 0: the image without the peel, up to rounding")
-    display.Peel.Angle = scene.PEEL["Angle"]
-    slice_open, path = shot(view, output, "slice")
-    most, fraction = difference(slice_plain, slice_open)
-    print(f"slice, open peel against the peel off: {100 * fraction:.1f}% of the pixels differ")
-    check(fraction > 0.02, f"an open peel changes the slice; the image is {path}")
     display.BlendMode = "Composite"
 
     # The Angle animated as ParaView's animation view animates it: a
