@@ -410,6 +410,25 @@ inline vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* window)
   return image;
 }
 
+/// The window with a panel's volume drawn by the stock mapper instead (the
+/// same input, property and blend mode; the panel's own volume back after).
+inline vtkSmartPointer<vtkImageData> GrabWithStockMapper(
+  vtkRenderWindow* window, PeelPanel& panel, vtkAlgorithm* source)
+{
+  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+  ConfigureMapper(stock, source);
+  stock->SetBlendMode(panel.Mapper->GetBlendMode());
+  vtkNew<vtkVolume> stockVolume;
+  stockVolume->SetMapper(stock);
+  stockVolume->SetProperty(panel.Property);
+  panel.Renderer->RemoveVolume(panel.Volume);
+  panel.Renderer->AddVolume(stockVolume);
+  auto image = Grab(window);
+  panel.Renderer->RemoveVolume(stockVolume);
+  panel.Renderer->AddVolume(panel.Volume);
+  return image;
+}
+
 /// The window's pixels with only this volume in the renderer.
 inline vtkSmartPointer<vtkImageData> GrabAlone(
   vtkRenderer* renderer, vtkRenderWindow* window, vtkVolume* volume)

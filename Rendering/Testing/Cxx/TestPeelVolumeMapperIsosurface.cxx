@@ -83,17 +83,7 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
     p.Peel->SetAngle(0.0);
   }
   auto closed = peeltest::Grab(window);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  peeltest::ConfigureMapper(stock, phantom);
-  stock->SetBlendModeToIsoSurface();
-  vtkNew<vtkVolume> stockVolume;
-  stockVolume->SetMapper(stock);
-  stockVolume->SetProperty(panels[0].Property);
-  panels[0].Renderer->RemoveVolume(panels[0].Volume);
-  panels[0].Renderer->AddVolume(stockVolume);
-  auto stockImage = peeltest::Grab(window);
-  panels[0].Renderer->RemoveVolume(stockVolume);
-  panels[0].Renderer->AddVolume(panels[0].Volume);
+  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
   const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
   std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
             << 100.0 * zero.DiffFraction << "%\n";

@@ -260,14 +260,19 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   mapper->SetBlendModeToIsoSurface();
   scene.Volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 100.0);
   text = render(1, "isosurface: one build");
-  int reductionTests = Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w");
-  for (const auto& reduction : reductions)
+  // How many of the reductions' tests a shader's text has.
+  auto reductionTests = [&reductions](const std::string& shader)
   {
-    reductionTests += Contains(text, reduction.Test);
-  }
+    int found = Contains(shader, "PEEL_COUNTS(scalar) && (l_maxValue.w");
+    for (const auto& reduction : reductions)
+    {
+      found += Contains(shader, reduction.Test);
+    }
+    return found;
+  };
   Check(Contains(text, "if (!PEEL_ISO_COUNTS(scalar,") &&
       Contains(text, "else if (g_peelIsoFirst)") &&
-      Contains(text, "!g_peelFast && needsGradient") && reductionTests == 0 &&
+      Contains(text, "!g_peelFast && needsGradient") && reductionTests(text) == 0 &&
       !Contains(text, "PEEL_OPACITY(scalar)") && !Contains(text, "#define PEEL_REDUCTION"),
     "isosurface: the crossing test on complete samples, lit by the gradient's neighbours, no "
     "reduction's test, no compositing");
@@ -280,14 +285,9 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   scene.Volume->GetProperty()->SetSliceFunction(plane);
   mapper->SetBlendModeToSlice();
   text = render(1, "slice: one build");
-  reductionTests = Contains(text, "PEEL_COUNTS(scalar) && (l_maxValue.w");
-  for (const auto& reduction : reductions)
-  {
-    reductionTests += Contains(text, reduction.Test);
-  }
   Check(Contains(text, "if (PEEL_SLICE_BEYOND(scalar))") &&
       Contains(text, "float opacity = PEEL_SLICE_OPACITY(scalar);") &&
-      Contains(text, "while (!g_exit || PEEL_HOLDS)") && reductionTests == 0 &&
+      Contains(text, "while (!g_exit || PEEL_HOLDS)") && reductionTests(text) == 0 &&
       !Contains(text, "PEEL_ISO_COUNTS") && !Contains(text, "PEEL_OPACITY(scalar)"),
     "slice: its one sample template-aware, no reduction's or isosurface's test, no compositing");
   return peeltest::Result();

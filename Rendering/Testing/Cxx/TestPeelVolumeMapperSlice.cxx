@@ -42,17 +42,7 @@ int TestPeelVolumeMapperSlice(int argc, char* argv[])
 
   // Angle 0: the stock mapper's slice (the left panel).
   auto closed = peeltest::Grab(window);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
-  peeltest::ConfigureMapper(stock, phantom);
-  stock->SetBlendModeToSlice();
-  vtkNew<vtkVolume> stockVolume;
-  stockVolume->SetMapper(stock);
-  stockVolume->SetProperty(panels[0].Property);
-  panels[0].Renderer->RemoveVolume(panels[0].Volume);
-  panels[0].Renderer->AddVolume(stockVolume);
-  auto stockImage = peeltest::Grab(window);
-  panels[0].Renderer->RemoveVolume(stockVolume);
-  panels[0].Renderer->AddVolume(panels[0].Volume);
+  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
   const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
   std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
             << 100.0 * zero.DiffFraction << "%\n";
