@@ -51,7 +51,8 @@ public:
     /// Whether one of them curls (vtkPeel::IsRigid false).
     bool Curl = false;
     /// The ray caster's blend mode (vtkVolumeMapper::BlendModes): composite,
-    /// isosurface, or a reduction (maximum, minimum, average, additive).
+    /// isosurface, slice, or a reduction (maximum, minimum, average,
+    /// additive).
     int BlendMode = 0;
     /// Whether the mapper's binary mask input applies: the shader reads it
     /// where each sample's value comes from.

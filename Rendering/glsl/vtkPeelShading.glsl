@@ -1,8 +1,10 @@
 //PeelAway fills: inserted after the ray caster's last declaration tag
 // (raw template), after vtkPeelSampling.glsl. Replaces the main loop's
-// computeOpacity(scalar) and, with a separate peel transfer function,
-// computeColor(scalar, opacity): empty samples are transparent, flap material
-// may use its own colour and opacity (thesis Fig. 5.2).
+// opacity lookup and, with a separate peel transfer function, its colour
+// lookup: empty samples are transparent, flap material may use its own
+// colour and opacity (thesis Fig. 5.2); and moves the evaluation sequence
+// on for every blend mode (peelMoveOn), with the tests the reductions, the
+// isosurfaces and the slice call.
 
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
 // in_peelTransferFunction (sampler2D): colour and unit-distance opacity of
