@@ -222,7 +222,7 @@ inline void PhantomSlice(vtkVolumeProperty* property, vtkImageData* image)
 }
 
 /// One panel of a side-by-side test image: a peel drawn by its own mapper,
-/// volume and renderer (the caller sets the viewport).
+/// volume and renderer.
 struct PeelPanel
 {
   vtkNew<vtkPeel> Peel;
@@ -230,6 +230,21 @@ struct PeelPanel
   vtkNew<vtkVolumeProperty> Property;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkRenderer> Renderer;
+
+  /// Panel i of n (left to right) in the window: source's first output
+  /// drawn with the peel, the blend mode and the phantom preset.
+  void SetUp(vtkRenderWindow* window, vtkAlgorithm* source, int blendMode, int i, int n)
+  {
+    ConfigureMapper(this->Mapper, source);
+    this->Mapper->SetPeel(this->Peel);
+    this->Mapper->SetBlendMode(blendMode);
+    vtkPeelTransferFunctionPresets::ApplyPhantom(this->Property);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->SetViewport(double(i) / n, 0.0, double(i + 1) / n, 1.0);
+    window->AddRenderer(this->Renderer);
+  }
 };
 
 /// Panel i of n side by side (equal widths, left to right) of an RGB image.

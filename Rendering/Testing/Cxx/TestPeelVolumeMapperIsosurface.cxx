@@ -62,16 +62,8 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
   for (int i = 0; i < 2; ++i)
   {
     peeltest::PeelPanel& p = panels[i];
-    peeltest::ConfigureMapper(p.Mapper, phantom);
-    p.Mapper->SetPeel(p.Peel);
-    p.Mapper->SetBlendModeToIsoSurface();
-    vtkPeelTransferFunctionPresets::ApplyPhantom(p.Property);
+    p.SetUp(window, phantom, vtkVolumeMapper::ISOSURFACE_BLEND, i, 2);
     peeltest::PhantomIsosurfaces(p.Property);
-    p.Volume->SetMapper(p.Mapper);
-    p.Volume->SetProperty(p.Property);
-    p.Renderer->AddVolume(p.Volume);
-    p.Renderer->SetViewport(i / 2.0, 0.0, (i + 1) / 2.0, 1.0);
-    window->AddRenderer(p.Renderer);
     peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
     peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
   }

@@ -43,23 +43,15 @@ int TestPeelVolumeMapperReductions(int argc, char* argv[])
   for (int i = 0; i < 3; ++i)
   {
     peeltest::PeelPanel& p = panels[i];
-    peeltest::ConfigureMapper(p.Mapper,
-      i == 0 ? static_cast<vtkAlgorithm*>(inverted.Get())
-             : static_cast<vtkAlgorithm*>(upper.Get()));
-    p.Mapper->SetPeel(p.Peel);
-    p.Mapper->SetBlendMode(modes[i]);
+    p.SetUp(window,
+      i == 0 ? static_cast<vtkAlgorithm*>(inverted.Get()) : static_cast<vtkAlgorithm*>(upper.Get()),
+      modes[i], i, 3);
     p.Mapper->SetAverageIPScalarRange(20.0, 255.0);
-    vtkPeelTransferFunctionPresets::ApplyPhantom(p.Property);
     if (i == 0)
     {
       peeltest::InvertedPhantomColors(p.Property);
     }
-    p.Volume->SetMapper(p.Mapper);
-    p.Volume->SetProperty(p.Property);
-    p.Renderer->AddVolume(p.Volume);
-    p.Renderer->SetViewport(i / 3.0, 0.0, (i + 1) / 3.0, 1.0);
     p.Renderer->SetBackground(i == 2 ? 0.0 : 0.1, i == 2 ? 0.0 : 0.1, i == 2 ? 0.0 : 0.15);
-    window->AddRenderer(p.Renderer);
     peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.6);
     peeltest::LookAt(p.Renderer, phantom, 20.0, 60.0);
   }

@@ -23,17 +23,9 @@ int TestPeelVolumeMapperSlice(int argc, char* argv[])
   for (int i = 0; i < 2; ++i)
   {
     peeltest::PeelPanel& p = panels[i];
-    peeltest::ConfigureMapper(p.Mapper, phantom);
-    p.Mapper->SetPeel(p.Peel);
-    p.Mapper->SetBlendModeToSlice();
-    vtkPeelTransferFunctionPresets::ApplyPhantom(p.Property);
+    p.SetUp(window, phantom, vtkVolumeMapper::SLICE_BLEND, i, 2);
     peeltest::PhantomSlice(p.Property, phantom->GetOutput());
-    p.Volume->SetMapper(p.Mapper);
-    p.Volume->SetProperty(p.Property);
-    p.Renderer->AddVolume(p.Volume);
-    p.Renderer->SetViewport(i / 2.0, 0.0, (i + 1) / 2.0, 1.0);
     p.Renderer->SetBackground(0.1, 0.1, 0.15);
-    window->AddRenderer(p.Renderer);
     peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
     peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
   }
