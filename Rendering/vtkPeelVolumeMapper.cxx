@@ -336,16 +336,16 @@ bool vtkPeelVolumeMapper::Configure(
   // composite, isosurface and slice blending's (the ray caster shades only
   // there); the other modes reduce scalar values.
   const int blend = this->GetBlendMode();
-  const bool composite =
+  const bool shadedMode =
     blend == COMPOSITE_BLEND || blend == ISOSURFACE_BLEND || blend == SLICE_BLEND;
-  configuration.BlendMode = this->GetBlendMode();
-  configuration.Shade = composite && property->GetShade(0) != 0;
+  configuration.BlendMode = blend;
+  configuration.Shade = shadedMode && property->GetShade(0) != 0;
   // As the ray caster decides whether its gradient carries a magnitude.
-  configuration.GradientOpacity = composite &&
+  configuration.GradientOpacity = shadedMode &&
     (property->HasGradientOpacity(0) || property->HasLabelGradientOpacity()) &&
     !property->GetDisableGradientOpacity(0);
   configuration.SeparateTransferFunction =
-    composite && (this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr);
+    shadedMode && (this->PeeledColor != nullptr || this->PeeledScalarOpacity != nullptr);
   configuration.Feature = this->UseFeature(window);
   configuration.PeelCount = static_cast<int>(this->ActivePeels.size());
   configuration.Curl = curl;
