@@ -7,7 +7,8 @@ set(peelaway_filters_classes
   vtkPeelPhantomSource
   vtkPeelStack
   vtkPeelFeatureField
-  vtkPeelTemplateSource)
+  vtkPeelTemplateSource
+  vtkPeelTransferFunction2D)
 # Public, VTK-free headers built on GLM.
 set(peelaway_filters_nowrap_headers
   vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h

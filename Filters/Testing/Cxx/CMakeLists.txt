@@ -14,7 +14,8 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelReachMath.cxx
   TestPeelStack.cxx
   TestPeelStackMembership.cxx
-  TestPeelTemplateSource.cxx)
+  TestPeelTemplateSource.cxx
+  TestPeelTransferFunction2D.cxx)
 vtk_test_cxx_executable(PeelAwayFiltersCxxTests tests)
 # Shared test helpers (Testing/Cxx: PeelTestCheck.h).
 target_link_libraries(PeelAwayFiltersCxxTests PRIVATE PeelAway::TestingHelpers)
