@@ -16,8 +16,10 @@ set(peelaway_rendering_private_classes
   vtkPeelSteadyLights
   vtkPeelTextures)
 # Private code that is not a class of its own.
-set(peelaway_rendering_private_sources vtkPeelInputCheck.cxx vtkPeelUniformUpload.cxx)
-set(peelaway_rendering_private_headers vtkPeelInputCheck.h vtkPeelUniformUpload.h)
+set(peelaway_rendering_private_sources
+  vtkPeelBlendHooks.cxx vtkPeelInputCheck.cxx vtkPeelUniformUpload.cxx)
+set(peelaway_rendering_private_headers
+  vtkPeelBlendHooks.h vtkPeelInputCheck.h vtkPeelUniformUpload.h)
 # GLSL lives in real files, one per concern, embedded as C strings.
 set(peelaway_rendering_shader_files
   glsl/vtkPeelDeclarations.glsl

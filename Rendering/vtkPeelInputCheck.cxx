@@ -2,12 +2,15 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPeelCameraOrientation.h"
+#include "vtkPeelTransferFunction2D.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
@@ -127,9 +130,17 @@ std::string vtkPeelInputCheck::PropertyProblem(vtkVolumeProperty* property)
   {
     return std::string();
   }
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
-    return "only 1D transfer functions are supported";
+    const std::string table = vtkPeelTransferFunction2D::Check(property->GetTransferFunction2D(0));
+    if (!table.empty())
+    {
+      return table;
+    }
+  }
+  else if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    return "only 1D and 2D transfer functions are supported";
   }
   return std::string();
 }
@@ -301,6 +312,17 @@ std::string vtkPeelInputCheck::PeelProblem(
   if (problem.empty())
   {
     problem = PropertyProblem(vol->GetProperty());
+  }
+  const char* yAxis = mapper->GetTransfer2DYAxisArray();
+  if (problem.empty() && vol->GetProperty() &&
+    vol->GetProperty()->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && yAxis &&
+    (input->GetPointData()->HasArray(yAxis) || input->GetCellData()->HasArray(yAxis)))
+  {
+    // The second axis is then another array (the ray caster ignores a name
+    // the input does not have), read at the unpeeled position in the ray
+    // caster's own lookups.
+    problem = "2D transfer functions over a second array (SetTransfer2DYAxisArray) are not "
+              "supported yet";
   }
   return problem;
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "vtkPeelBlendHooks.h"
 #include "vtkPeelDeclarations.h"
 #include "vtkPeelRayInit.h"
 #include "vtkPeelRayLoop.h"
@@ -87,6 +88,10 @@ bool Feature(const Configuration& c)
 {
   return c.Feature;
 }
+bool Table2D(const Configuration& c)
+{
+  return c.TransferFunction2D;
+}
 
 // The one place that names the peel shader's uniforms (and the GLSL that
 // uses them: TestPeelVolumeMapperUniformTable checks both ways).
@@ -116,6 +121,7 @@ const Spec UniformTable[] = {
   { vtkPeelShaderInjector::Feature, "in_peelFeature", Type::Sampler3D, false, 0.f, Feature },
   { vtkPeelShaderInjector::TexToFeature, "in_peelTexToFeature", Type::Mat4, false, 0.f, Feature },
   { vtkPeelShaderInjector::FeatureReach, "in_peelFeatureReach", Type::Vec2, true, 0.f, Feature },
+  { vtkPeelShaderInjector::Visibility, "in_peelVisibility", Type::Sampler2D, false, 0.f, Table2D },
 };
 static_assert(
   sizeof(UniformTable) / sizeof(UniformTable[0]) == vtkPeelShaderInjector::NumberOfUniforms,
@@ -233,6 +239,10 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   {
     defines += "#define PEEL_BINARY_MASK\n";
   }
+  if (c.TransferFunction2D)
+  {
+    defines += "#define PEEL_TRANSFER_2D\n";
+  }
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool isosurface = c.BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
   const bool slice = c.BlendMode == vtkVolumeMapper::SLICE_BLEND;
@@ -272,87 +282,22 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   // and gradient opacity call it with the same text.
   r.push_back({ "the volume fetch", "texture3D(in_volume[0], g_dataPos)", false,
     "PEEL_SAMPLE(g_dataPos)", true });
+  // Under a 2D transfer function the ray caster computes each sample's
+  // gradient before its fetch, into a cache that its opacity and colour
+  // read (and VTK 9.1's lighting): the stock copy keeps that; the
+  // template-aware copy fills the cache from the peeled field once the
+  // sample is complete (peelMoveOn). From VTK 9.2 on lighting computes its
+  // own gradient under a 2D transfer function too, hooked as under a 1D
+  // one; 9.1 has no such call then.
+  if (c.TransferFunction2D)
+  {
+    r.push_back({ "the 2D transfer function's gradient",
+      "g_gradients_0[0] = computeGradient(g_dataPos, 0, in_volume[0], 0);", false,
+      "PEEL_PRECOMPUTE_GRADIENT;", true });
+  }
   r.push_back({ "the lighting gradient", "computeGradient(g_dataPos, component, in_volume[0], 0)",
     false, "peelComputeGradient(g_dataPos, component, in_volume[0], 0)", true,
-    c.Shade || c.GradientOpacity });
-  if (composite)
-  {
-    r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
-      "g_srcColor.a = PEEL_OPACITY(scalar);", true });
-  }
-  // The reductions (maximum, minimum, average, additive): each sample takes
-  // part only once complete and where not empty (PEEL_COUNTS,
-  // vtkPeelShading.glsl). A ray that meets the volume draws what the stock
-  // ray caster draws for it with the empty samples masked out; one beside
-  // the volume on which no sample took part draws nothing, as the stock ray
-  // caster draws no fragment there.
-  switch (c.BlendMode)
-  {
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
-        "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
-      break;
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      r.push_back({ "the minimum's test", "if (l_minValue.w > scalar.x || l_firstValue)", false,
-        "if (PEEL_COUNTS(scalar) && (l_minValue.w > scalar.x || l_firstValue))", true });
-      break;
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-      r.push_back({ "the average's test", "if (in_averageIPRange.x <= intensity &&", false,
-        "if (PEEL_COUNTS(scalar) && in_averageIPRange.x <= intensity &&", true });
-      break;
-    case vtkVolumeMapper::ADDITIVE_BLEND:
-      r.push_back({ "the sum's term", "l_sumValue.x = l_sumValue.x + opacity * scalar.x;", false,
-        "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? opacity : 0.0) * scalar.x;", true });
-      break;
-    case vtkVolumeMapper::ISOSURFACE_BLEND:
-      // The crossing test runs on complete samples that take part
-      // (vtkPeelShading.glsl), and the state starts at the first of them:
-      // the stock test for it, the first step, is not the first sample where
-      // the ray starts before the volume. Whether the sample crosses an
-      // isovalue decides whether it needs its gradient.
-      r.push_back({ "the isosurface's first step", "if (g_currentT == 0)", false,
-        "if (!PEEL_ISO_COUNTS(scalar,\n"
-        "      scalar[maxComp] < l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2)] "
-        "||\n"
-        "      scalar[maxComp] > l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2) "
-        "+ 1]))\n"
-        "    {\n    }\n    else if (g_peelIsoFirst)",
-        true });
-      if (c.SeparateTransferFunction)
-      {
-        r.push_back({ "the isosurface's opacity", "g_srcColor.a = computeOpacity(vs ", false,
-          "g_srcColor.a = PEEL_ISO_OPACITY(vs ", true });
-        r.push_back({ "the isosurface's colour", "g_srcColor = computeColor(vs, g_srcColor.a ",
-          false, "g_srcColor = PEEL_COLOR(vs, g_srcColor.a ", true });
-      }
-      break;
-    case vtkVolumeMapper::SLICE_BLEND:
-      // The slice's one sample, where the ray meets the plane, is
-      // template-aware: the stock test for a point beyond the volume (which
-      // then draws nothing) becomes the peel's, once the sample is complete,
-      // and nothing is drawn until then (vtkPeelShading.glsl).
-      r.push_back({ "the slice's volume test",
-        "if (any(greaterThan(g_dataPos, vec3(1.0))) || any(lessThan(g_dataPos, vec3(0.0))))", false,
-        "if (PEEL_SLICE_BEYOND(scalar))", true });
-      r.push_back({ "the slice's opacity", "float opacity = computeOpacity(scalar);", false,
-        "float opacity = PEEL_SLICE_OPACITY(scalar);", true });
-      if (c.SeparateTransferFunction)
-      {
-        r.push_back({ "the slice's colour", "g_fragColor = computeColor(scalar, opacity);", false,
-          "g_fragColor = PEEL_COLOR(scalar, opacity);", true });
-      }
-      break;
-    default:
-      break;
-  }
-  // A ray on which no sample took part draws nothing (the slice decides
-  // that itself, from its one sample).
-  if (!composite && !slice)
-  {
-    r.push_back({ "the reduction's end", "//VTK::Shading::Exit", true,
-      "//VTK::Shading::Exit\n  if (!g_peelCounted && !g_peelInVolume)\n  {\n    discard;\n  }\n",
-      false });
-  }
+    (c.Shade || c.GradientOpacity) && !c.TransferFunction2D });
   // The binary mask is read where each sample's value comes from: the
   // stock body's test at the unpeeled position stays in the stock copy
   // (PEEL_MASK_VALUE), and the template-aware sampling reads the mask at the
@@ -364,11 +309,8 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
     r.push_back({ "the binary mask's lookup", "texture3D(in_mask, g_dataPos)", false,
       "PEEL_MASK_VALUE", true, false });
   }
-  if (c.SeparateTransferFunction && composite)
-  {
-    r.push_back({ "the colour lookup", "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
-      "g_srcColor = PEEL_COLOR(scalar, g_srcColor.a);", true });
-  }
+  // What each blend mode's body does with its samples.
+  vtkPeelBlendHooks::Append(c, r);
 
   // Rays run through the union of the volume box and the template box.
   r.push_back({ "the ray's exit test", "g_dataPos - in_texMax[0]", false,
@@ -581,4 +523,5 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Curl: " << this->Current.Curl << "\n";
   os << indent << "BlendMode: " << this->Current.BlendMode << "\n";
   os << indent << "BinaryMask: " << this->Current.BinaryMask << "\n";
+  os << indent << "TransferFunction2D: " << this->Current.TransferFunction2D << "\n";
 }

@@ -57,13 +57,18 @@ public:
     /// Whether the mapper's binary mask input applies: the shader reads it
     /// where each sample's value comes from.
     bool BinaryMask = false;
+    /// Whether the volume property's transfer function is 2D (scalar x
+    /// gradient magnitude): the opacity of a sample then waits for its
+    /// gradient, and region 3 reads the table's visibility.
+    bool TransferFunction2D = false;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
         this->Shade == o.Shade && this->GradientOpacity == o.GradientOpacity &&
         this->Analytic == o.Analytic && this->SmoothRegions == o.SmoothRegions &&
         this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl &&
-        this->BlendMode == o.BlendMode && this->BinaryMask == o.BinaryMask;
+        this->BlendMode == o.BlendMode && this->BinaryMask == o.BinaryMask &&
+        this->TransferFunction2D == o.TransferFunction2D;
     }
   };
 
@@ -95,6 +100,7 @@ public:
     Feature,
     TexToFeature,
     FeatureReach,
+    Visibility,
     NumberOfUniforms
   };
 

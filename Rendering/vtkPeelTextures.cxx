@@ -3,8 +3,10 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPeelTransferFunction2D.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkTextureObject.h"
@@ -308,8 +310,93 @@ bool vtkPeelTextures::UpdateTransferFunction(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
+bool vtkPeelTextures::UpdateVisibility(
+  vtkOpenGLRenderWindow* window, vtkImageData* table, bool linear)
+{
+  const std::string problem = vtkPeelTransferFunction2D::Check(table);
+  if (!problem.empty())
+  {
+    vtkErrorMacro("Cannot peel under this 2D transfer function: " << problem << ".");
+    return false;
+  }
+  if (this->Visibility && this->Visibility->GetContext() != window)
+  {
+    this->Visibility->ReleaseGraphicsResources(this->Visibility->GetContext());
+    this->Visibility = nullptr;
+  }
+  const int filter = linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest;
+  if (this->Visibility && table == this->UploadedVisibility &&
+    table->GetMTime() <= this->UploadedVisibilityTime &&
+    this->Visibility->GetMagnificationFilter() == filter)
+  {
+    return true;
+  }
+  // The rule over [0, 1], the normalised scalar the ray caster reads the
+  // table at: column i's value at its centre, (i + 0.5) / columns.
+  const int columns = table->GetDimensions()[0];
+  vtkNew<vtkPiecewiseFunction> visibility;
+  const double unit[2] = { 0.0, 1.0 };
+  vtkPeelTransferFunction2D::ComputeVisibility(table, unit, visibility);
+  std::vector<float> texels(static_cast<size_t>(columns));
+  for (int i = 0; i < columns; ++i)
+  {
+    texels[i] = static_cast<float>(visibility->GetValue((i + 0.5) / columns));
+  }
+  if (!this->Visibility)
+  {
+    this->Visibility = MakeTexture(window);
+  }
+  this->Visibility->SetMinificationFilter(filter);
+  this->Visibility->SetMagnificationFilter(filter);
+  if (!this->Visibility->Create2DFromRaw(columns, 1, 1, VTK_FLOAT, texels.data()))
+  {
+    vtkErrorMacro("Could not create the 2D transfer function's visibility texture.");
+    this->Visibility = nullptr;
+    return false;
+  }
+  this->UploadedVisibility = table;
+  this->UploadedVisibilityTime = table->GetMTime();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTextures::Activate(
+  const vtkPeelShaderInjector::Configuration& configuration, vtkPeelShaderInjector* shader)
+{
+  this->Deactivate();
+  const std::pair<bool, std::pair<vtkTextureObject*, vtkPeelShaderInjector::Uniform>> used[] = {
+    { !configuration.Analytic, { this->Template, vtkPeelShaderInjector::Template } },
+    { configuration.SeparateTransferFunction,
+      { this->TransferFunction, vtkPeelShaderInjector::TransferFunction } },
+    { configuration.TransferFunction2D, { this->Visibility, vtkPeelShaderInjector::Visibility } },
+    { configuration.Feature, { this->Feature, vtkPeelShaderInjector::Feature } },
+  };
+  for (const auto& entry : used)
+  {
+    vtkTextureObject* texture = entry.second.first;
+    if (entry.first && texture)
+    {
+      texture->Activate();
+      shader->SetSamplerUnit(entry.second.second, texture->GetTextureUnit());
+      this->Active.push_back(texture);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTextures::Deactivate()
+{
+  for (vtkTextureObject* texture : this->Active)
+  {
+    texture->Deactivate();
+  }
+  this->Active.clear();
+}
+
+//------------------------------------------------------------------------------
 void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->Deactivate();
   if (this->Template)
   {
     this->Template->ReleaseGraphicsResources(window);
@@ -325,6 +412,13 @@ void vtkPeelTextures::ReleaseGraphicsResources(vtkWindow* window)
     this->Feature->ReleaseGraphicsResources(window);
     this->Feature = nullptr;
   }
+  if (this->Visibility)
+  {
+    this->Visibility->ReleaseGraphicsResources(window);
+    this->Visibility = nullptr;
+  }
+  this->UploadedVisibility = nullptr;
+  this->UploadedVisibilityTime = 0;
   this->UploadedFeature = nullptr;
   this->UploadedFeatureTime = 0;
   this->UploadedTemplates.clear();
@@ -344,5 +438,6 @@ void vtkPeelTextures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Template: " << this->Template.Get() << "\n";
   os << indent << "TransferFunction: " << this->TransferFunction.Get() << "\n";
   os << indent << "Feature: " << this->Feature.Get() << "\n";
+  os << indent << "Visibility: " << this->Visibility.Get() << "\n";
   os << indent << "NumberOfTemplateUploads: " << this->NumberOfTemplateUploads << "\n";
 }

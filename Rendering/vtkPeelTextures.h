@@ -8,7 +8,9 @@
  * several peels are stacked along z, each in its own block of texels) and
  * the 2D table of the
  * separate transfer function for peeled material (colour and unit-distance
- * opacity over the volume's scalar range), and the feature of interest's
+ * opacity over the volume's scalar range), the visibility table of a 2D
+ * transfer function (vtkPeelTransferFunction2D's rule, one texel per
+ * column), and the feature of interest's
  * signed distance field (R8, linear filtering: vtkPeelFeatureField's
  * encoding). Each is uploaded only when its
  * source changed, so animating the angle of one peel costs the upload of its
@@ -27,7 +29,8 @@
 
 #include "PeelAwayRenderingModule.h" // For export macro
 #include "vtkObject.h"
-#include "vtkSmartPointer.h" // For vtkSmartPointer
+#include "vtkPeelShaderInjector.h" // For Configuration
+#include "vtkSmartPointer.h"       // For vtkSmartPointer
 
 #include <map>    // For std::map
 #include <vector> // For std::vector
@@ -77,14 +80,33 @@ public:
     vtkPiecewiseFunction* opacity, const double range[2]);
 
   /**
+   * Uploads the visibility table of a 2D transfer function (one R32F texel
+   * per column of the table: vtkPeelTransferFunction2D::ComputeVisibility
+   * at the column's centre) if the table changed, with linear or nearest
+   * filtering as the ray caster reads the table. Returns false, with an
+   * error, if the table cannot be used.
+   */
+  bool UpdateVisibility(vtkOpenGLRenderWindow* window, vtkImageData* table, bool linear);
+
+  /**
    * Uploads a vtkPeelFeatureField's field (unsigned char point scalars) if
    * it changed. Returns false, with an error, if it cannot be used.
    */
   bool UpdateFeature(vtkOpenGLRenderWindow* window, vtkImageData* field);
 
+  /**
+   * Activates the textures the configuration reads and gives the shader
+   * their units; they keep them until Deactivate, after the render.
+   */
+  void Activate(
+    const vtkPeelShaderInjector::Configuration& configuration, vtkPeelShaderInjector* shader);
+  /// Deactivates what Activate activated.
+  void Deactivate();
+
   vtkTextureObject* GetTemplateTexture() { return this->Template; }
   vtkTextureObject* GetFeatureTexture() { return this->Feature; }
   vtkTextureObject* GetTransferFunctionTexture() { return this->TransferFunction; }
+  vtkTextureObject* GetVisibilityTexture() { return this->Visibility; }
 
   /// How many times a template was uploaded (for tests and benchmarks).
   vtkGetMacro(NumberOfTemplateUploads, vtkIdType);
@@ -106,6 +128,9 @@ private:
   vtkSmartPointer<vtkTextureObject> Template;
   vtkSmartPointer<vtkTextureObject> TransferFunction;
   vtkSmartPointer<vtkTextureObject> Feature;
+  vtkSmartPointer<vtkTextureObject> Visibility;
+  vtkImageData* UploadedVisibility = nullptr; // identity only, never dereferenced
+  vtkMTimeType UploadedVisibilityTime = 0;
   vtkImageData* UploadedFeature = nullptr; // identity only, never dereferenced
   vtkMTimeType UploadedFeatureTime = 0;
   // The templates in the texture, in order (identity only, never
@@ -119,6 +144,7 @@ private:
   vtkMTimeType UploadedTransferTime = 0;
   double UploadedRange[2] = { 0.0, 0.0 };
   vtkIdType NumberOfTemplateUploads = 0;
+  std::vector<vtkTextureObject*> Active; // activated until Deactivate
 };
 
 #endif

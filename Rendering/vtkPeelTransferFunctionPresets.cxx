@@ -1,10 +1,15 @@
 #include "vtkPeelTransferFunctionPresets.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkVolumeProperty.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkPeelTransferFunctionPresets);
 
@@ -85,6 +90,49 @@ void vtkPeelTransferFunctionPresets::ApplyPhantom(vtkVolumeProperty* property)
   vtkNew<vtkPiecewiseFunction> opacity;
   FillPhantom(color, opacity);
   Apply(property, color, opacity);
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelTransferFunctionPresets::ApplyPhantom2D(
+  vtkVolumeProperty* property, const double range[2])
+{
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  FillPhantom(color, opacity);
+  constexpr int Columns = 256;
+  constexpr int Rows = 64;
+  vtkNew<vtkImageData> table;
+  table->SetDimensions(Columns, Rows, 1);
+  table->AllocateScalars(VTK_FLOAT, 4);
+  auto* values = vtkFloatArray::SafeDownCast(table->GetPointData()->GetScalars());
+  const auto smoothstep = [](double lo, double hi, double x)
+  {
+    const double t = std::min(std::max((x - lo) / (hi - lo), 0.0), 1.0);
+    return t * t * (3.0 - 2.0 * t);
+  };
+  for (int j = 0; j < Rows; ++j)
+  {
+    const double magnitude = (j + 0.5) / Rows;
+    const double edge = smoothstep(0.04, 0.3, magnitude);
+    const double bright = 0.35 * smoothstep(0.1, 0.6, magnitude);
+    for (int i = 0; i < Columns; ++i)
+    {
+      // The table's columns sample the range at their centres.
+      const double v = range[0] + (i + 0.5) / Columns * (range[1] - range[0]);
+      double rgb[3];
+      color->GetColor(v, rgb);
+      float rgba[4];
+      for (int c = 0; c < 3; ++c)
+      {
+        rgba[c] = static_cast<float>(rgb[c] + bright * (1.0 - rgb[c]));
+      }
+      rgba[3] = static_cast<float>(opacity->GetValue(v) * (1.0 / 6.0 + 5.0 / 6.0 * edge));
+      values->SetTypedTuple(static_cast<vtkIdType>(j) * Columns + i, rgba);
+    }
+  }
+  Apply(property, color, opacity);
+  property->SetTransferFunction2D(table);
+  property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
 }
 
 //------------------------------------------------------------------------------

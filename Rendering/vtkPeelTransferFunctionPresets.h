@@ -40,6 +40,17 @@ public:
   static void FillPhantom(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity);
 
   /**
+   * The phantom preset as a 2D transfer function (scalar x gradient
+   * magnitude, vtkVolumeProperty::SetTransferFunction2D) over the volume's
+   * scalar range [range[0], range[1]], as the ray caster spans the table:
+   * 256 columns, 64 rows over the normalised gradient magnitude [0, 1].
+   * Homogeneous tissue keeps a sixth of its opacity and boundaries all of
+   * it, brightened towards white. Also sets the property's transfer
+   * function mode to 2D, linear interpolation and shading on.
+   */
+  static void ApplyPhantom2D(vtkVolumeProperty* property, const double range[2]);
+
+  /**
    * A contrasting preset for material shown through the peel (thesis Fig.
    * 5.2): the flap in cool blue-green tones, same opacities.
    */

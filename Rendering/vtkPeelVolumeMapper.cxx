@@ -71,8 +71,6 @@ vtkPeelVolumeMapper::vtkPeelVolumeMapper()
   , DirectionFold(new vtkPeelDirectionFold)
   , ShaderUpdated(false)
   , Partitioned(false)
-  , TemplateActive(false)
-  , FeatureActive(false)
 {
   // The ray caster fires UpdateShaderEvent on every render that reuses its
   // shader, and not on the render that builds it: that counts the builds.
@@ -213,7 +211,8 @@ bool vtkPeelVolumeMapper::PreparePeel(vtkRenderer* ren, vtkVolume* vol)
     this->DirectionFold->GetGridToData(), state.DataToTex, state.RayBoxMin, state.RayBoxMax);
   this->Injector->Install(vol->GetShaderProperty(), state.Configuration);
   this->UploadUniforms(vol, state);
-  this->ActivateTextures(state);
+  // Bound until the render ends.
+  this->Textures->Activate(state.Configuration, this->Injector);
   return true;
 }
 
@@ -340,8 +339,11 @@ bool vtkPeelVolumeMapper::Configure(
     blend == COMPOSITE_BLEND || blend == ISOSURFACE_BLEND || blend == SLICE_BLEND;
   configuration.BlendMode = blend;
   configuration.Shade = shadedMode && property->GetShade(0) != 0;
+  // A 2D transfer function reads the gradient's magnitude in every mode.
+  configuration.TransferFunction2D =
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
   // As the ray caster decides whether its gradient carries a magnitude.
-  configuration.GradientOpacity = shadedMode &&
+  configuration.GradientOpacity = (shadedMode || configuration.TransferFunction2D) &&
     (property->HasGradientOpacity(0) || property->HasLabelGradientOpacity()) &&
     !property->GetDisableGradientOpacity(0);
   configuration.SeparateTransferFunction =
@@ -350,6 +352,12 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.PeelCount = static_cast<int>(this->ActivePeels.size());
   configuration.Curl = curl;
   configuration.BinaryMask = this->MaskInput && this->MaskType == BinaryMaskType;
+  if (configuration.TransferFunction2D &&
+    !this->Textures->UpdateVisibility(window, property->GetTransferFunction2D(0),
+      property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION))
+  {
+    return false;
+  }
   if (configuration.SeparateTransferFunction)
   {
     const double range[2] = { state.Texture->ScalarRange[0][0], state.Texture->ScalarRange[0][1] };
@@ -424,35 +432,6 @@ void vtkPeelVolumeMapper::UploadUniforms(vtkVolume* vol, RenderState& state)
   if (configuration.Feature)
   {
     vtkPeelUniformUpload::FeatureFrame(shader, this->FeatureField->GetMask(), state.TexToData);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkPeelVolumeMapper::ActivateTextures(const RenderState& state)
-{
-  const vtkPeelShaderInjector::Configuration& configuration = state.Configuration;
-  // Activated textures keep their units until deactivated after the render.
-  if (!configuration.Analytic)
-  {
-    vtkTextureObject* templateTexture = this->Textures->GetTemplateTexture();
-    templateTexture->Activate();
-    this->Injector->SetSamplerUnit(
-      vtkPeelShaderInjector::Template, templateTexture->GetTextureUnit());
-    this->TemplateActive = true;
-  }
-  if (configuration.SeparateTransferFunction)
-  {
-    vtkTextureObject* transfer = this->Textures->GetTransferFunctionTexture();
-    transfer->Activate();
-    this->Injector->SetSamplerUnit(
-      vtkPeelShaderInjector::TransferFunction, transfer->GetTextureUnit());
-  }
-  if (configuration.Feature)
-  {
-    vtkTextureObject* feature = this->Textures->GetFeatureTexture();
-    feature->Activate();
-    this->Injector->SetSamplerUnit(vtkPeelShaderInjector::Feature, feature->GetTextureUnit());
-    this->FeatureActive = true;
   }
 }
 
@@ -538,23 +517,10 @@ void vtkPeelVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     ++this->NumberOfShaderBuilds;
   }
 
-  if (this->TemplateActive)
-  {
-    this->Textures->GetTemplateTexture()->Deactivate();
-    this->TemplateActive = false;
-  }
-  if (this->FeatureActive)
-  {
-    this->Textures->GetFeatureTexture()->Deactivate();
-    this->FeatureActive = false;
-  }
   if (peel)
   {
-    if (this->Textures->GetTransferFunctionTexture() &&
-      (this->PeeledColor || this->PeeledScalarOpacity))
-    {
-      this->Textures->GetTransferFunctionTexture()->Deactivate();
-    }
+    // This render's textures (PreparePeel took this window's).
+    this->Textures->Deactivate();
   }
   this->InRender = false;
 }

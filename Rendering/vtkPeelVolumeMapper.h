@@ -296,8 +296,6 @@ protected:
   bool Configure(vtkOpenGLRenderWindow* window, vtkVolume* vol, RenderState& state);
   /// Every uniform of the configuration, for this render.
   void UploadUniforms(vtkVolume* vol, RenderState& state);
-  /// Binds the configuration's textures until the render ends.
-  void ActivateTextures(const RenderState& state);
 
   /// Whether this render aligns the peel with a usable feature; says why
   /// not (once per problem) if Feature alignment was asked for.
@@ -333,7 +331,6 @@ private:
   bool InRender = false;
   bool InRelease = false;
   vtkNew<vtkPeelFeatureField> FeatureField;
-  bool FeatureActive;
   std::string FeatureProblem;
   double PeelBounds[6];
   vtkPeelProxyGeometry* ProxyGeometry;
@@ -342,7 +339,6 @@ private:
   vtkPeelDirectionFold* DirectionFold;
   bool ShaderUpdated;
   bool Partitioned;
-  bool TemplateActive;
   unsigned long ShaderObserver;
   std::string LastWarning;
   // What the ray caster cannot draw (vtkPeelInputCheck::DrawProblem), said

@@ -14,8 +14,9 @@
 // Which sampling function a copy of the body calls is chosen by the macros
 // PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE, (the reductions)
 // PEEL_COUNTS, (isosurfaces) PEEL_ISO_COUNTS and PEEL_ISO_OPACITY, (the
-// slice) PEEL_SLICE_BEYOND and PEEL_SLICE_OPACITY and (a binary mask)
-// PEEL_MASK_VALUE, which the
+// slice) PEEL_SLICE_BEYOND and PEEL_SLICE_OPACITY, (a binary mask)
+// PEEL_MASK_VALUE and (a 2D transfer function) PEEL_PRECOMPUTE_GRADIENT,
+// which the
 // mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
@@ -59,6 +60,9 @@
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE peelMaskAt(g_dataPos)
 #endif
+#ifdef PEEL_TRANSFER_2D
+#define PEEL_PRECOMPUTE_GRADIENT g_gradients_0[0] = computeGradient(g_dataPos, 0, in_volume[0], 0)
+#endif
     bool peelStretchOver = false;
     while (!g_exit)
     {
@@ -97,6 +101,9 @@
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE
 #endif
+#ifdef PEEL_TRANSFER_2D
+#undef PEEL_PRECOMPUTE_GRADIENT
+#endif
 #define PEEL_SAMPLE(p) peelSampleVolume(p)
 #define PEEL_OPACITY(s) peelComputeOpacity(s)
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -116,6 +123,9 @@
 #endif
 #ifdef PEEL_BINARY_MASK
 #define PEEL_MASK_VALUE vec4(1.0)
+#endif
+#ifdef PEEL_TRANSFER_2D
+#define PEEL_PRECOMPUTE_GRADIENT
 #endif
     peelStretchOver = false;
     while (!g_exit || PEEL_HOLDS)
@@ -143,6 +153,9 @@
 #endif
 #ifdef PEEL_BINARY_MASK
 #undef PEEL_MASK_VALUE
+#endif
+#ifdef PEEL_TRANSFER_2D
+#undef PEEL_PRECOMPUTE_GRADIENT
 #endif
   }
 #ifdef PEEL_DEBUG_SAMPLES

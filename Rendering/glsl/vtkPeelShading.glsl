@@ -41,6 +41,27 @@ float peelLookupOpacity(vec4 scalar)
   return g_peelSource == 2 ? 0.0 : peelMaterialOpacity(scalar);
 }
 
+// The opacity that decides, before the sample is complete, whether its
+// value can be seen: whether a region-3 flap value shows and whether the
+// sample needs its neighbours. Under a 1D transfer function it is the
+// value's opacity. Under a 2D one the opacity waits for the gradient, so a
+// value can be seen where some gradient magnitude gives it opacity
+// (in_peelVisibility: the table's column maxima, the rule
+// vtkPeelTransferFunction2D gives vtkPeelDeformFilter); flap material with
+// a separate transfer function takes that function's opacity.
+float peelVisibleOpacity(vec4 scalar)
+{
+#ifdef PEEL_TRANSFER_2D
+  float visible = texture2D(in_peelVisibility, vec2(scalar.w, 0.5)).r;
+#ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
+  visible = g_peelSource == 1 ? peelTransfer(scalar).a : visible;
+#endif
+  return g_peelSource == 2 ? 0.0 : visible;
+#else
+  return peelLookupOpacity(scalar);
+#endif
+}
+
 // Moves the evaluation sequence on after an evaluation whose value has this
 // opacity: the opacity decides whether a region-3 flap value is visible,
 // needsGradient whether a sample near a boundary needs its neighbours.
@@ -95,6 +116,11 @@ bool peelMoveOn(float opacity, bool needsGradient)
   g_peelContinue = pending;
 #endif
   g_peelAdvance = complete ? 1.0 : 0.0;
+#ifdef PEEL_TRANSFER_2D
+  // The ray caster's gradient cache, which its 2D opacity, colour and
+  // lighting read: the peeled field's gradient once the sample is complete.
+  g_gradients_0[0] = peelComputeGradient(g_dataPos, 0, in_volume[0], 0);
+#endif
   return complete;
 }
 
@@ -103,8 +129,15 @@ bool peelMoveOn(float opacity, bool needsGradient)
 // composited (opacity 0) until the sample is complete.
 float peelComputeOpacity(vec4 scalar)
 {
+#ifdef PEEL_TRANSFER_2D
+  // Seen under some gradient: the sample needs its gradient, then its
+  // opacity is the table's at that gradient.
+  float visible = peelVisibleOpacity(scalar);
+  return peelMoveOn(visible, visible > 0.0) ? peelLookupOpacity(scalar) : 0.0;
+#else
   float opacity = peelLookupOpacity(scalar);
   return peelMoveOn(opacity, opacity > 0.0) ? opacity : 0.0;
+#endif
 }
 
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -112,7 +145,11 @@ float peelComputeOpacity(vec4 scalar)
 // sample's material, lit once.
 vec4 peelComputeColor(vec4 scalar, float opacity)
 {
+#ifdef PEEL_TRANSFER_2D
+  vec3 stock = texture2D(in_transfer2D_0[0], vec2(scalar.w, g_gradients_0[0].w)).xyz;
+#else
   vec3 stock = texture2D(in_colorTransferFunc_0[0], vec2(scalar.w, 0.0)).xyz;
+#endif
   vec3 peeled = peelTransfer(scalar).rgb;
   vec4 color = vec4(g_peelSource == 1 ? peeled : stock, opacity);
   // As the stock computeColor: computeLighting shades or passes through.
@@ -134,7 +171,7 @@ vec4 peelComputeColor(vec4 scalar, float opacity)
 // decides with the same function.
 bool peelSampleCounts(vec4 scalar)
 {
-  float opacity = peelLookupOpacity(scalar);
+  float opacity = peelVisibleOpacity(scalar);
   bool counts = peelMoveOn(opacity, opacity > 0.0) && g_peelSource != 2;
   g_peelCounted = g_peelCounted || counts;
   return counts;
@@ -164,7 +201,7 @@ bool g_peelIsoFirst = false;
 
 bool peelIsoSampleCounts(vec4 scalar, bool crosses)
 {
-  float opacity = peelLookupOpacity(scalar);
+  float opacity = peelVisibleOpacity(scalar);
   bool complete = peelMoveOn(opacity, crosses);
   bool beyond = g_peelSource == 2 &&
     (g_currentT < g_peelVolumeSpan.x || g_currentT > g_peelVolumeSpan.y) && !peelIsFirstSample();
@@ -195,7 +232,7 @@ bool g_peelHold = false;
 
 bool peelSliceBeyond(vec4 scalar)
 {
-  float opacity = peelLookupOpacity(scalar);
+  float opacity = peelVisibleOpacity(scalar);
   bool complete = peelMoveOn(opacity, opacity > 0.0);
   g_peelHold = !complete;
   return complete && g_peelSource == 2 && peelOutsideVolume(g_dataPos);

@@ -18,6 +18,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelVolumeMapperPeeledTransferFunction.cxx
   TestPeelVolumeMapperReductions.cxx
   TestPeelVolumeMapperSlice.cxx
+  TestPeelVolumeMapperTransferFunction2D.cxx
   TestPeelVolumeMapperViews.cxx)
 vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT

@@ -1,6 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, a 2D transfer function, a label-map mask input, a
+// two-component scalars, a 2D transfer function over a second array, a
+// label-map mask input, a
 // partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
@@ -114,7 +115,9 @@ int TestPeelVolumeMapperFallback(int, char*[])
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
   }
 
-  // A 2D transfer function (scalar x gradient magnitude): the stock image.
+  // A 2D transfer function over a second array (SetTransfer2DYAxisArray,
+  // here the density itself) instead of the gradient magnitude: the stock
+  // image.
   {
     auto phantom = peeltest::MakePhantom(32);
     peeltest::Scene scene(phantom, 96, 96);
@@ -138,11 +141,19 @@ int TestPeelVolumeMapperFallback(int, char*[])
     }
     scene.Volume->GetProperty()->SetTransferFunction2D(table);
     scene.Volume->GetProperty()->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    scene.Mapper->SetTransfer2DYAxisArray("Density");
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
-    const int difference = DifferenceToStock(scene, phantom, vtkVolumeMapper::COMPOSITE_BLEND);
-    Check(warnings->CheckWarningMessage("only 1D transfer functions are supported") == 0,
-      "2D transfer function: a clear warning");
-    Check(difference == 0, "2D transfer function: the stock image");
+    auto peeled = peeltest::Grab(scene.Window);
+    vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stock;
+    peeltest::ConfigureMapper(stock, phantom);
+    stock->SetTransfer2DYAxisArray("Density");
+    scene.Volume->SetMapper(stock);
+    auto reference = peeltest::Grab(scene.Window);
+    scene.Volume->SetMapper(scene.Mapper);
+    Check(warnings->CheckWarningMessage("over a second array (SetTransfer2DYAxisArray)") == 0,
+      "2D transfer function over a second array: a clear warning");
+    Check(peeltest::Compare(peeled, reference).Max == 0,
+      "2D transfer function over a second array: the stock image");
   }
 
   // A label-map mask input: stock image.

@@ -28,6 +28,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkExtractVOI.h"
 #include "vtkImageShiftScale.h"
+#include "vtkPeelTransferFunction2D.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPiecewiseFunction.h"
 
@@ -166,6 +167,25 @@ void AddGradientOpacity(vtkVolumeProperty* property)
   property->SetGradientOpacity(gradient);
 }
 
+// The phantom preset as a 2D transfer function over the input's scalar
+// range (vtkPeelTransferFunctionPresets::ApplyPhantom2D); the CPU reference
+// decides region 3 by the table's visibility rule. Its gradient magnitudes
+// are central differences per voxel of its twice finer grid, half the
+// input's on a smooth field; the table's boundary ramp ends at a fraction
+// of the phantom's boundary gradients, and on this scene the finer grid's
+// cut faces matter more (one peel, shaded: RMSE 9.6 on the finer grid, 10.0
+// on the input's).
+void Table2D(peeltest::Rig& rig)
+{
+  double range[2];
+  vtkImageData::SafeDownCast(rig.StockMapper->GetInput())->GetScalarRange(range);
+  vtkPeelTransferFunctionPresets::ApplyPhantom2D(rig.Property, range);
+  vtkNew<vtkPiecewiseFunction> visible;
+  vtkPeelTransferFunction2D::ComputeVisibility(
+    rig.Property->GetTransferFunction2D(), range, visible);
+  rig.Deform->SetScalarOpacity(visible);
+}
+
 // Bounds: the largest values measured in either sampling mode, plus 20%.
 // AngleZeroMax: the largest channel difference at angle 0 (jittering: one
 // pixel in 65536 differs by 2, where the lattice arithmetic rounds
@@ -274,6 +294,19 @@ std::vector<Feature> Features()
       { { { 11.2, 3.45 }, { 11.2, 3.45 }, { 7.8, 1.52 } },
         { { 11.2, 3.45 }, { 11.2, 3.45 }, { 7.8, 1.52 } } },
       0 },
+    { "2D transfer function, shaded", Table2D,
+      { { { 11.5, 6.5 }, { 11.6, 6.4 }, { 10.2, 4.2 } },
+        { { 11.5, 6.5 }, { 11.6, 6.4 }, { 10.2, 4.2 } } },
+      1 },
+    { "2D transfer function, unshaded",
+      [](peeltest::Rig& rig)
+      {
+        Table2D(rig);
+        rig.Property->ShadeOff();
+      },
+      { { { 8.3, 5.4 }, { 8.2, 5.3 }, { 7.4, 3.95 } },
+        { { 8.3, 5.4 }, { 8.2, 5.3 }, { 7.4, 3.95 } } },
+      1 },
     { "isosurface, unshaded",
       [](peeltest::Rig& rig)
       {

@@ -1,0 +1,152 @@
+// A 2D transfer function (scalar x gradient magnitude) through the peel,
+// lit, side by side: the phantom preset as a table in which homogeneous
+// tissue keeps a sixth of its opacity and boundaries all of it,
+// brightened, peeled open at 110 degrees; on the right the same peel with
+// a peel transfer function that draws the flap blue.
+//  - at angle 0, the stock mapper's image up to rounding;
+//  - open, the peel changes the image, and the table matters: the same
+//    peel under the property's 1D functions differs (against
+//    vtkPeelDeformFilter's output is TestPeelVolumeMapperParity's row);
+//    looked at: the cut faces are boundaries of the peeled field, so they
+//    are drawn opaque and bright as the phantom's own surfaces, and the
+//    homogeneous tissue behind them fades;
+//  - the flap is drawn with the peel transfer function's colour, and only
+//    where it is set;
+//  - the image matches the baseline;
+//  - under isosurface, slice, maximum, minimum, average and additive
+//    blending with the same table: the stock image at angle 0; open,
+//    finite pixels, and the isosurfaces, the slice and the average change.
+#include "PeelRegressionTest.h"
+#include "PeelTestCheck.h"
+#include "PeelTestExtreme.h"
+#include "PeelTestScene.h"
+
+#include "vtkPeelTransferFunctionPresets.h"
+
+#include <string>
+
+namespace
+{
+// Pixels of panel i (of two) whose colour is blue.
+int CountBlue(vtkImageData* image, int i)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int w = dims[0] / 2;
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  int count = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = i * w; x < (i + 1) * w; ++x)
+    {
+      const unsigned char* p = rgb + 3 * (y * dims[0] + x);
+      count += (p[2] > 90 && p[2] > p[0] + 40 && p[2] > p[1] + 20) ? 1 : 0;
+    }
+  }
+  return count;
+}
+}
+
+int TestPeelVolumeMapperTransferFunction2D(int argc, char* argv[])
+{
+  auto phantom = peeltest::MakePhantom(96);
+  phantom->Update();
+  double range[2];
+  phantom->GetOutput()->GetScalarRange(range);
+  peeltest::PeelPanel panels[2];
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(500, 250);
+  vtkNew<vtkColorTransferFunction> blue;
+  blue->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
+  blue->AddRGBPoint(255.0, 0.2, 0.3, 0.9);
+  const double direction[3] = { 0.2, -0.6, 1.0 };
+  for (int i = 0; i < 2; ++i)
+  {
+    peeltest::PeelPanel& p = panels[i];
+    p.SetUp(window, phantom, vtkVolumeMapper::COMPOSITE_BLEND, i, 2);
+    vtkPeelTransferFunctionPresets::ApplyPhantom2D(p.Property, range);
+    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
+    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
+  }
+  panels[1].Mapper->SetPeeledColor(blue);
+
+  for (peeltest::PeelPanel& p : panels)
+  {
+    p.Peel->SetAngle(0.0);
+  }
+  auto closed = peeltest::Grab(window);
+  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
+  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
+  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
+            << 100.0 * zero.DiffFraction << "%\n";
+  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+
+  for (peeltest::PeelPanel& p : panels)
+  {
+    p.Peel->SetAngle(110.0);
+  }
+  // The same open peel under the property's 1D functions (the preset's).
+  panels[0].Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  auto open1D = peeltest::Grab(window);
+  panels[0].Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+  auto open = peeltest::Grab(window);
+  const peeltest::Changes changes =
+    peeltest::CountChanges(peeltest::PanelOf(closed, 0, 2), peeltest::PanelOf(open, 0, 2));
+  std::cout << "pixels the peel changes " << changes.Changed << "\n";
+  peeltest::Check(changes.Changed > 1500, "the peel opens the volume");
+  const peeltest::Difference table =
+    peeltest::Compare(peeltest::PanelOf(open1D, 0, 2), peeltest::PanelOf(open, 0, 2));
+  std::cout << "the open peel under the 1D functions: " << 100.0 * table.DiffFraction
+            << "% of the pixels differ, RMSE " << table.RMSE << "\n";
+  peeltest::Check(table.Valid && table.DiffFraction > 0.1, "the 2D table changes the image");
+  const int blueLeft = CountBlue(open, 0);
+  const int blueRight = CountBlue(open, 1);
+  std::cout << "blue pixels: without the peel transfer function " << blueLeft << ", with it "
+            << blueRight << "\n";
+  peeltest::Check(blueLeft == 0 && blueRight > 300,
+    "the flap, and only it, takes the peel transfer function's colour");
+  peeltest::Check(peeltest::RegressionTest(window, argc, argv), "the image matches the baseline");
+
+  // The other blend modes read the same table at the peeled field's
+  // gradient (the reductions through their opacity: average and additive
+  // weigh by it; maximum and minimum ignore it): the stock image at angle
+  // 0, and the peel opens the volume.
+  peeltest::PhantomIsosurfaces(panels[0].Property);
+  vtkPeelTransferFunctionPresets::ApplyPhantom2D(panels[0].Property, range);
+  peeltest::PhantomSlice(panels[0].Property, phantom->GetOutput());
+  const int modes[] = { vtkVolumeMapper::ISOSURFACE_BLEND, vtkVolumeMapper::SLICE_BLEND,
+    vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
+    vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
+  for (int mode : modes)
+  {
+    const std::string what = std::string("blend mode ") + std::to_string(mode);
+    panels[0].Mapper->SetBlendMode(mode);
+    for (peeltest::PeelPanel& p : panels)
+    {
+      p.Peel->SetAngle(0.0);
+    }
+    auto modeClosed = peeltest::PanelOf(peeltest::Grab(window), 0, 2);
+    auto modeStock =
+      peeltest::PanelOf(peeltest::GrabWithStockMapper(window, panels[0], phantom), 0, 2);
+    const peeltest::Difference modeZero = peeltest::Compare(modeClosed, modeStock);
+    for (peeltest::PeelPanel& p : panels)
+    {
+      p.Peel->SetAngle(110.0);
+    }
+    auto modeOpen = peeltest::PanelOf(peeltest::Grab(window), 0, 2);
+    const peeltest::Difference opened = peeltest::Compare(modeClosed, modeOpen);
+    std::cout << what << ": angle 0 against the stock mapper max " << modeZero.Max << "; open, "
+              << 100.0 * opened.DiffFraction << "% of the pixels change\n";
+    peeltest::Check(modeZero.Valid && modeZero.Max <= 1, what + ": at angle 0, the stock image");
+    // Projections of the whole phantom see little of an opening: the
+    // maximum and minimum the bone shell and the air behind it, the sum
+    // saturates (TestPeelVolumeMapperReductions peels its upper half).
+    const bool projection = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND || mode == vtkVolumeMapper::ADDITIVE_BLEND;
+    peeltest::Check(projection || (opened.Valid && opened.DiffFraction > 0.01),
+      what + ": the peel opens the volume");
+    peeltest::Check(peeltest::FinitePixels(window), what + ": finite pixels");
+  }
+  return peeltest::Result();
+}

@@ -1,0 +1,100 @@
+#include "vtkPeelBlendHooks.h"
+
+#include "vtkVolumeMapper.h"
+
+//------------------------------------------------------------------------------
+void vtkPeelBlendHooks::Append(
+  const vtkPeelShaderInjector::Configuration& c, std::vector<vtkPeelShaderInjector::Replacement>& r)
+{
+  const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  const bool slice = c.BlendMode == vtkVolumeMapper::SLICE_BLEND;
+  if (composite)
+  {
+    r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
+      "g_srcColor.a = PEEL_OPACITY(scalar);", true });
+  }
+  // The reductions (maximum, minimum, average, additive): each sample takes
+  // part only once complete and where not empty (PEEL_COUNTS,
+  // vtkPeelShading.glsl). A ray that meets the volume draws what the stock
+  // ray caster draws for it with the empty samples masked out; one beside
+  // the volume on which no sample took part draws nothing, as the stock ray
+  // caster draws no fragment there.
+  switch (c.BlendMode)
+  {
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
+        "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
+      break;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      r.push_back({ "the minimum's test", "if (l_minValue.w > scalar.x || l_firstValue)", false,
+        "if (PEEL_COUNTS(scalar) && (l_minValue.w > scalar.x || l_firstValue))", true });
+      break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      r.push_back({ "the average's test", "if (in_averageIPRange.x <= intensity &&", false,
+        "if (PEEL_COUNTS(scalar) && in_averageIPRange.x <= intensity &&", true });
+      break;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      // Under a 2D transfer function the opacity is looked up once the
+      // sample counts, at the gradient that completing it computed.
+      r.push_back({ "the sum's term", "l_sumValue.x = l_sumValue.x + opacity * scalar.x;", false,
+        c.TransferFunction2D
+          ? "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? computeOpacity(scalar) : 0.0) * "
+            "scalar.x;"
+          : "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? opacity : 0.0) * scalar.x;",
+        true });
+      break;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      // The crossing test runs on complete samples that take part
+      // (vtkPeelShading.glsl), and the state starts at the first of them:
+      // the stock test for it, the first step, is not the first sample where
+      // the ray starts before the volume. Whether the sample crosses an
+      // isovalue decides whether it needs its gradient.
+      r.push_back({ "the isosurface's first step", "if (g_currentT == 0)", false,
+        "if (!PEEL_ISO_COUNTS(scalar,\n"
+        "      scalar[maxComp] < l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2)] "
+        "||\n"
+        "      scalar[maxComp] > l_normValues[clamp(l_initialIndex, 0, l_normValues.length() - 2) "
+        "+ 1]))\n"
+        "    {\n    }\n    else if (g_peelIsoFirst)",
+        true });
+      if (c.SeparateTransferFunction)
+      {
+        r.push_back({ "the isosurface's opacity", "g_srcColor.a = computeOpacity(vs ", false,
+          "g_srcColor.a = PEEL_ISO_OPACITY(vs ", true });
+        r.push_back({ "the isosurface's colour", "g_srcColor = computeColor(vs, g_srcColor.a ",
+          false, "g_srcColor = PEEL_COLOR(vs, g_srcColor.a ", true });
+      }
+      break;
+    case vtkVolumeMapper::SLICE_BLEND:
+      // The slice's one sample, where the ray meets the plane, is
+      // template-aware: the stock test for a point beyond the volume (which
+      // then draws nothing) becomes the peel's, once the sample is complete,
+      // and nothing is drawn until then (vtkPeelShading.glsl).
+      r.push_back({ "the slice's volume test",
+        "if (any(greaterThan(g_dataPos, vec3(1.0))) || any(lessThan(g_dataPos, vec3(0.0))))", false,
+        "if (PEEL_SLICE_BEYOND(scalar))", true });
+      r.push_back({ "the slice's opacity", "float opacity = computeOpacity(scalar);", false,
+        "float opacity = PEEL_SLICE_OPACITY(scalar);", true });
+      if (c.SeparateTransferFunction)
+      {
+        r.push_back({ "the slice's colour", "g_fragColor = computeColor(scalar, opacity);", false,
+          "g_fragColor = PEEL_COLOR(scalar, opacity);", true });
+      }
+      break;
+    default:
+      break;
+  }
+  // A ray on which no sample took part draws nothing (the slice decides
+  // that itself, from its one sample).
+  if (!composite && !slice)
+  {
+    r.push_back({ "the reduction's end", "//VTK::Shading::Exit", true,
+      "//VTK::Shading::Exit\n  if (!g_peelCounted && !g_peelInVolume)\n  {\n    discard;\n  }\n",
+      false });
+  }
+  if (c.SeparateTransferFunction && composite)
+  {
+    r.push_back({ "the colour lookup", "g_srcColor = computeColor(scalar, g_srcColor.a);", false,
+      "g_srcColor = PEEL_COLOR(scalar, g_srcColor.a);", true });
+  }
+}
