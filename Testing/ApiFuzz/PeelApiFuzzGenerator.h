@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 23))
+  switch (d.Int(0, 24))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -169,6 +169,13 @@ inline std::string VolumeStep(Draw& d, int v)
       static const char* kinds[] = { "none", "plane", "sphere" };
       return Line({ "vol", vs, "slice", d.Pick(kinds), D(Value(d, -10, 50)), D(Value(d, -10, 50)),
         D(Value(d, -10, 50)), D(Value(d, -1, 1)), D(Value(d, -1, 1)), D(Value(d, -1, 1)) });
+    }
+    case 23:
+    {
+      // The transfer function mode: 1D, the phantom's 2D table, a table
+      // that shows only high gradients, or a table over a second array.
+      static const char* kinds[] = { "off", "phantom", "edges", "yaxis" };
+      return Line({ "vol", vs, "tf2d", d.Pick(kinds) });
     }
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });

@@ -13,6 +13,7 @@
 // alternate between the two mappers (both volumes stay in the renderer; one
 // is visible at a time) so that drifts in machine load hit both.
 // Needs an X display (run it under xvfb-run where there is none).
+#include "BenchPeelFeature.h"
 #include "PeelTestScene.h"
 
 #include "vtkCamera.h"
@@ -24,6 +25,7 @@
 #include "vtkPeel.h"
 #include "vtkPeelDeformFilter.h"
 #include "vtkPeelPhantomSource.h"
+#include "vtkPeelTransferFunction2D.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPeelVolumeMapper.h"
 #include "vtkPiecewiseFunction.h"
@@ -38,6 +40,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -115,11 +118,14 @@ int main(int argc, char* argv[])
   //    mapper with the mask on the original volume and 35 on the CPU-peeled
   //    one (vtkPeelDeformFilter reading the mask, its material mask as the
   //    stock mapper's);
-  // 36 peel mapper at 110 degrees, isosurface blending (the phantom's two
-  //    lit surfaces, peeltest::PhantomIsosurfaces), 37 the stock mapper on
-  //    the original volume and 38 on the CPU-peeled one;
-  // 39 to 41 the same for slice blending (a plane across the peel's axis,
-  //    peeltest::PhantomSlice).
+  // from 36 on, three per feature under its own property and blend mode
+  //    (BenchPeelFeature): the peel mapper at 110 degrees, the stock mapper
+  //    on the original volume and on the CPU-peeled one: 36 to 38
+  //    isosurface blending (the phantom's two lit surfaces,
+  //    peeltest::PhantomIsosurfaces), 39 to 41 slice blending (a plane
+  //    across the peel's axis, peeltest::PhantomSlice), 42 to 44 a 2D
+  //    transfer function (vtkPeelTransferFunctionPresets::ApplyPhantom2D;
+  //    the CPU-peeled volume decides region 3 by its visibility).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -209,7 +215,8 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  const int count = 42;
+  constexpr int Features = 3;
+  constexpr int count = 36 + 3 * Features;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
   closedMapper->SetPeel(closedPeel);
@@ -315,32 +322,29 @@ int main(int argc, char* argv[])
   }
   maskDeformedMapper->SetMaskInput(maskDeformedMaterial);
   maskDeformedMapper->SetMaskTypeToBinary();
-  // Isosurfaces (36 to 38): the phantom's two lit surfaces; the CPU-peeled
-  // volume decides where the flap shows with their property's opacity.
-  vtkNew<vtkVolumeProperty> isoProperty;
-  vtkPeelTransferFunctionPresets::ApplyPhantom(isoProperty);
-  peeltest::PhantomIsosurfaces(isoProperty);
-  vtkNew<vtkPeelVolumeMapper> isoMapper;
-  isoMapper->SetPeel(peel);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> isoStockMapper;
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> isoDeformedMapper;
-  vtkNew<vtkPeelDeformFilter> isoDeform;
-  isoDeform->SetInputConnection(phantom->GetOutputPort(0));
-  isoDeform->SetPeel(fixedPeel);
-  isoDeform->SetScalarOpacity(isoProperty->GetScalarOpacity());
-  // A slice (39 to 41) across the peel's axis, every tissue opaque; the
-  // CPU-peeled volume decides where the flap shows with its opacity.
-  vtkNew<vtkVolumeProperty> sliceProperty;
-  vtkPeelTransferFunctionPresets::ApplyPhantom(sliceProperty);
-  peeltest::PhantomSlice(sliceProperty, phantom->GetOutput());
-  vtkNew<vtkPeelVolumeMapper> sliceMapper;
-  sliceMapper->SetPeel(peel);
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> sliceStockMapper;
-  vtkNew<vtkOpenGLGPUVolumeRayCastMapper> sliceDeformedMapper;
-  vtkNew<vtkPeelDeformFilter> sliceDeform;
-  sliceDeform->SetInputConnection(phantom->GetOutputPort(0));
-  sliceDeform->SetPeel(fixedPeel);
-  sliceDeform->SetScalarOpacity(sliceProperty->GetScalarOpacity());
+  // The features of 36 on.
+  std::unique_ptr<BenchPeelFeature> features[Features];
+  auto add = [&](int i, const char* name, int blendMode) -> BenchPeelFeature&
+  {
+    features[i].reset(new BenchPeelFeature(name, blendMode, phantom, peel, fixedPeel));
+    return *features[i];
+  };
+  BenchPeelFeature& iso = add(0, "isosurfaces", vtkVolumeMapper::ISOSURFACE_BLEND);
+  peeltest::PhantomIsosurfaces(iso.Property);
+  BenchPeelFeature& slice = add(1, "slice", vtkVolumeMapper::SLICE_BLEND);
+  peeltest::PhantomSlice(slice.Property, phantom->GetOutput());
+  BenchPeelFeature& table = add(2, "2D transfer function", vtkVolumeMapper::COMPOSITE_BLEND);
+  double range[2];
+  phantom->GetOutput()->GetScalarRange(range);
+  vtkPeelTransferFunctionPresets::ApplyPhantom2D(table.Property, range);
+  vtkNew<vtkPiecewiseFunction> visibility;
+  vtkPeelTransferFunction2D::ComputeVisibility(
+    table.Property->GetTransferFunction2D(), range, visibility);
+  for (auto& feature : features)
+  {
+    feature->Deform->SetScalarOpacity(
+      feature.get() == &table ? visibility.Get() : feature->Property->GetScalarOpacity());
+  }
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
@@ -349,8 +353,11 @@ int main(int argc, char* argv[])
     turnedStockMapper, turnedDeformedMapper, reductionMappers[0], reductionStockMappers[0],
     reductionMaskedMappers[0], reductionMappers[1], reductionStockMappers[1],
     reductionMaskedMappers[1], reductionMappers[2], reductionStockMappers[2],
-    reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper, isoMapper,
-    isoStockMapper, isoDeformedMapper, sliceMapper, sliceStockMapper, sliceDeformedMapper };
+    reductionMaskedMappers[2], maskMapper, maskStockMapper, maskDeformedMapper };
+  for (int m = 36; m < count; ++m)
+  {
+    mappers[m] = features[(m - 36) / 3]->Mapper((m - 36) % 3);
+  }
   const int reductionModes[3] = { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
   for (int r = 0; r < 3; ++r)
@@ -371,11 +378,11 @@ int main(int argc, char* argv[])
   {
     mappers[m]->SetBlendModeToMaximumIntensity();
   }
+  // The features' CPU-peeled volumes come from their own filters.
   const bool deformed[count] = { false, false, false, true, false, false, false, false, false,
     false, false, false, false, false, true, false, false, true, false, false, true, false, false,
-    false, false, false, true, false, false, true, false, false, true, false, false, false, false,
-    false, false, false, false, false };
-  const char* names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
+    false, false, false, true, false, false, true, false, false, true, false, false, false };
+  std::string names[count] = { "stock mapper, original volume", "peel mapper, angle 0",
     "peel mapper, angle 110", "stock mapper, CPU-peeled volume", "peel mapper, analytic, angle 110",
     "peel mapper, binary regions, 110", "peel mapper, 110, peel transfer fn",
     "peel mapper, 110, shading off", "stock mapper, shading off", "peel mapper, 2 peels, 110",
@@ -389,9 +396,12 @@ int main(int argc, char* argv[])
     "stock, CPU-peeled masked, minimum", "peel mapper, 110, average intensity",
     "stock mapper, average intensity", "stock, CPU-peeled masked, average",
     "peel mapper, 110, additive", "stock mapper, additive", "stock, CPU-peeled masked, additive",
-    "peel mapper, 110, binary mask", "stock mapper, binary mask", "stock, CPU-peeled, binary mask",
-    "peel mapper, 110, isosurfaces", "stock mapper, isosurfaces", "stock, CPU-peeled, isosurfaces",
-    "peel mapper, 110, slice", "stock mapper, slice", "stock, CPU-peeled, slice" };
+    "peel mapper, 110, binary mask", "stock mapper, binary mask",
+    "stock, CPU-peeled, binary mask" };
+  for (int m = 36; m < count; ++m)
+  {
+    names[m] = features[(m - 36) / 3]->ConfigurationName((m - 36) % 3);
+  }
   bool selected[count];
   for (int m = 0; m < count; ++m)
   {
@@ -419,14 +429,14 @@ int main(int argc, char* argv[])
     {
       mappers[m]->SetInputData(maskDeformedVolume);
     }
-    if (m == 38 || m == 41)
-    {
-      mappers[m]->SetInputConnection((m == 38 ? isoDeform : sliceDeform)->GetOutputPort());
-    }
     if (m >= 36)
     {
-      mappers[m]->SetBlendMode(
-        m < 39 ? vtkVolumeMapper::ISOSURFACE_BLEND : vtkVolumeMapper::SLICE_BLEND);
+      BenchPeelFeature& feature = *features[(m - 36) / 3];
+      if ((m - 36) % 3 == 2)
+      {
+        mappers[m]->SetInputConnection(feature.Deform->GetOutputPort());
+      }
+      mappers[m]->SetBlendMode(feature.BlendMode);
     }
     mappers[m]->SetAutoAdjustSampleDistances(0);
     mappers[m]->SetSampleDistance(0.5);
@@ -437,8 +447,7 @@ int main(int argc, char* argv[])
     }
     volumes[m]->SetProperty((m == 7 || m == 8) ? unshaded.Get()
         : (m >= 12 && m <= 14)                 ? gradientProperty.Get()
-        : m >= 39                              ? sliceProperty.Get()
-        : m >= 36                              ? isoProperty.Get()
+        : m >= 36                              ? features[(m - 36) / 3]->Property.Get()
                                                : property.Get());
   }
 
@@ -481,8 +490,10 @@ int main(int argc, char* argv[])
   copyMasked();
   maskDeform->Update();
   copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
-  isoDeform->Update();
-  sliceDeform->Update();
+  for (auto& feature : features)
+  {
+    feature->Deform->Update();
+  }
   for (int m = 0; m < count; ++m)
   {
     if (selected[m])
@@ -519,10 +530,10 @@ int main(int argc, char* argv[])
         maskDeform->Update();
         copy(maskDeform, maskDeformedVolume, maskDeformedMaterial);
       }
-      if (m == 38 || m == 41)
+      if (m >= 36 && (m - 36) % 3 == 2)
       {
         fixedPeel->SetTemplateMatrix(peel->GetTemplateMatrix());
-        (m == 38 ? isoDeform : sliceDeform)->Update();
+        features[(m - 36) / 3]->Deform->Update();
       }
       if (m == 23)
       {
@@ -545,7 +556,7 @@ int main(int argc, char* argv[])
       continue;
     }
     const double median = Median(times[m]);
-    std::printf("%-34s median %9.2f ms  ratio %.3f\n", names[m], median, median / unit);
+    std::printf("%-34s median %9.2f ms  ratio %.3f\n", names[m].c_str(), median, median / unit);
   }
   if (selected[2] && selected[3])
   {
@@ -557,7 +568,7 @@ int main(int argc, char* argv[])
     std::printf(
       "shading off: peel at 110 vs the stock mapper: %.3f\n", Median(times[7]) / Median(times[8]));
   }
-  for (int first : { 12, 15, 18, 21, 24, 27, 30, 33, 36, 39 })
+  for (int first = 12; first + 2 < count; first += 3)
   {
     if (selected[first] && selected[first + 1] && selected[first + 2])
     {
@@ -571,8 +582,7 @@ int main(int argc, char* argv[])
           : first == 27 ? "average intensity"
           : first == 30 ? "additive"
           : first == 33 ? "binary mask"
-          : first == 36 ? "isosurfaces"
-                        : "slice",
+                        : features[(first - 36) / 3]->Name.c_str(),
         Median(times[first]) / Median(times[first + 1]),
         Median(times[first]) / Median(times[first + 2]));
     }
