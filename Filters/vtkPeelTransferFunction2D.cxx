@@ -1,10 +1,15 @@
 #include "vtkPeelTransferFunction2D.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkImageResize.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,32 +49,64 @@ std::string vtkPeelTransferFunction2D::Check(vtkImageData* table)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPeelTransferFunction2D::ComputeVisibility(
-  vtkImageData* table, const double range[2], vtkPiecewiseFunction* opacity)
+bool vtkPeelTransferFunction2D::ComputeColumnMaxima(vtkImageData* table, vtkDoubleArray* maxima)
 {
-  if (!opacity || !Check(table).empty() || !std::isfinite(range[0]) || !std::isfinite(range[1]) ||
-    !(range[1] > range[0]))
+  if (!maxima || !Check(table).empty())
   {
     return false;
   }
   int dims[3];
   table->GetDimensions(dims);
-  auto* values = vtkFloatArray::SafeDownCast(table->GetPointData()->GetScalars());
-  std::vector<double> maxima(static_cast<size_t>(dims[0]), 0.0);
-  for (int j = 0; j < dims[1]; ++j)
+  // The ray caster's texture size for the table (vtkOpenGLVolumeLookupTable):
+  // the next power of two, at least 1024; a side of one point stays one.
+  const int size[2] = { std::max(1024, vtkMath::NearestPowerOfTwo(dims[0])),
+    dims[1] > 1 ? std::max(1024, vtkMath::NearestPowerOfTwo(dims[1])) : 1 };
+  vtkSmartPointer<vtkImageData> read = table;
+  if (size[0] != dims[0] || size[1] != dims[1])
   {
-    for (int i = 0; i < dims[0]; ++i)
+    vtkNew<vtkImageResize> resize;
+    resize->SetInputData(table);
+    resize->SetResizeMethodToOutputDimensions();
+    resize->SetOutputDimensions(size[0], size[1], 1);
+    resize->Update();
+    read = resize->GetOutput();
+  }
+  vtkDataArray* values = read->GetPointData()->GetScalars();
+  std::vector<double> columns(static_cast<size_t>(size[0]), 0.0);
+  for (int j = 0; j < size[1]; ++j)
+  {
+    for (int i = 0; i < size[0]; ++i)
     {
-      const double alpha = values->GetTypedComponent(static_cast<vtkIdType>(j) * dims[0] + i, 3);
-      // NaN opacity shows nothing (the ray caster's texture clamps it to 0).
-      maxima[i] = alpha > maxima[i] ? alpha : maxima[i];
+      const double alpha = values->GetComponent(static_cast<vtkIdType>(j) * size[0] + i, 3);
+      // NaN and negative opacity show nothing.
+      columns[i] = alpha > columns[i] ? alpha : columns[i];
     }
   }
-  opacity->RemoveAllPoints();
-  for (int i = 0; i < dims[0]; ++i)
+  maxima->SetNumberOfComponents(1);
+  maxima->SetNumberOfTuples(size[0]);
+  for (int i = 0; i < size[0]; ++i)
   {
-    const double x = range[0] + (i + 0.5) / dims[0] * (range[1] - range[0]);
-    opacity->AddPoint(x, maxima[i]);
+    maxima->SetValue(i, columns[i]);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelTransferFunction2D::ComputeVisibility(
+  vtkImageData* table, const double range[2], vtkPiecewiseFunction* opacity)
+{
+  vtkNew<vtkDoubleArray> maxima;
+  if (!opacity || !std::isfinite(range[0]) || !std::isfinite(range[1]) || !(range[1] > range[0]) ||
+    !ComputeColumnMaxima(table, maxima))
+  {
+    return false;
+  }
+  const vtkIdType columns = maxima->GetNumberOfTuples();
+  opacity->RemoveAllPoints();
+  for (vtkIdType i = 0; i < columns; ++i)
+  {
+    const double x = range[0] + (i + 0.5) / columns * (range[1] - range[0]);
+    opacity->AddPoint(x, maxima->GetValue(i));
   }
   opacity->ClampingOn();
   return true;

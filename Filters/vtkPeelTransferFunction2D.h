@@ -15,7 +15,8 @@
  * where its scalar opacity is not 0. Under a 2D one its opacity depends on
  * the gradient, which is only known once the neighbours are decided, so a
  * value can be seen where some gradient magnitude gives it opacity: the
- * largest opacity of its column of the table. ComputeVisibility writes that
+ * largest opacity of its column of the table (as the ray caster resamples
+ * it). ComputeVisibility writes that
  * rule as a scalar opacity function (each column's maximum at the column's
  * scalar value, linear between, constant beyond), which
  * vtkPeelDeformFilter::SetScalarOpacity takes, so that the CPU peel decides
@@ -33,6 +34,7 @@
 
 #include <string> // For std::string
 
+class vtkDoubleArray;
 class vtkImageData;
 class vtkPiecewiseFunction;
 
@@ -51,12 +53,23 @@ public:
   static std::string Check(vtkImageData* table);
 
   /**
+   * The largest opacity of each column of the table as VTK's ray caster
+   * reads it, one value per column, into maxima (one component). The ray
+   * caster resamples a table to at least 1024 points per side, the next
+   * power of two (a side of one point stays one), with vtkImageResize's
+   * defaults; so does this, so that a table of any size gives the columns
+   * the shader reads. Returns false, with maxima unchanged, if Check fails
+   * or maxima is null.
+   */
+  static bool ComputeColumnMaxima(vtkImageData* table, vtkDoubleArray* maxima);
+
+  /**
    * Replaces the points of opacity by the visibility rule of the table over
-   * the scalar range [range[0], range[1]]: column i's largest opacity at
-   * range[0] + (i + 0.5) / columns * (range[1] - range[0]), where the ray
-   * caster's linear lookup reads the column's centre. Returns false, with
-   * opacity unchanged, if Check fails, opacity is null or the range is not
-   * finite and increasing.
+   * the scalar range [range[0], range[1]]: the largest opacity of column i
+   * of ComputeColumnMaxima's n at range[0] + (i + 0.5) / n * (range[1] -
+   * range[0]), where the ray caster's linear lookup reads the column's
+   * centre. Returns false, with opacity unchanged, if Check fails, opacity
+   * is null or the range is not finite and increasing.
    */
   static bool ComputeVisibility(
     vtkImageData* table, const double range[2], vtkPiecewiseFunction* opacity);

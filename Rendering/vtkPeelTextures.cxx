@@ -1,6 +1,7 @@
 #include "vtkPeelTextures.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -331,16 +332,15 @@ bool vtkPeelTextures::UpdateVisibility(
   {
     return true;
   }
-  // The rule over [0, 1], the normalised scalar the ray caster reads the
-  // table at: column i's value at its centre, (i + 0.5) / columns.
-  const int columns = table->GetDimensions()[0];
-  vtkNew<vtkPiecewiseFunction> visibility;
-  const double unit[2] = { 0.0, 1.0 };
-  vtkPeelTransferFunction2D::ComputeVisibility(table, unit, visibility);
+  // One texel per column as the ray caster reads the table: texel i at
+  // the normalised scalar (i + 0.5) / columns, as the table's column i.
+  vtkNew<vtkDoubleArray> maxima;
+  vtkPeelTransferFunction2D::ComputeColumnMaxima(table, maxima);
+  const int columns = static_cast<int>(maxima->GetNumberOfTuples());
   std::vector<float> texels(static_cast<size_t>(columns));
   for (int i = 0; i < columns; ++i)
   {
-    texels[i] = static_cast<float>(visibility->GetValue((i + 0.5) / columns));
+    texels[i] = static_cast<float>(maxima->GetValue(i));
   }
   if (!this->Visibility)
   {

@@ -81,8 +81,8 @@ public:
 
   /**
    * Uploads the visibility table of a 2D transfer function (one R32F texel
-   * per column of the table: vtkPeelTransferFunction2D::ComputeVisibility
-   * at the column's centre) if the table changed, with linear or nearest
+   * per column of the table as the ray caster reads it:
+   * vtkPeelTransferFunction2D::ComputeColumnMaxima) if the table changed, with linear or nearest
    * filtering as the ray caster reads the table. Returns false, with an
    * error, if the table cannot be used.
    */

@@ -131,9 +131,11 @@ float peelComputeOpacity(vec4 scalar)
 {
 #ifdef PEEL_TRANSFER_2D
   // Seen under some gradient: the sample needs its gradient, then its
-  // opacity is the table's at that gradient.
+  // opacity is the table's at that gradient. A value the rule does not
+  // show is not drawn (its gradient was not completed).
   float visible = peelVisibleOpacity(scalar);
-  return peelMoveOn(visible, visible > 0.0) ? peelLookupOpacity(scalar) : 0.0;
+  bool complete = peelMoveOn(visible, visible > 0.0);
+  return (complete && visible > 0.0) ? peelLookupOpacity(scalar) : 0.0;
 #else
   float opacity = peelLookupOpacity(scalar);
   return peelMoveOn(opacity, opacity > 0.0) ? opacity : 0.0;

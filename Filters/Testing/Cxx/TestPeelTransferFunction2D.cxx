@@ -1,10 +1,12 @@
 // vtkPeelTransferFunction2D: the visibility rule of a 2D transfer function
 // (each column's largest opacity at the column's scalar value over the
-// range, linear between, constant beyond), its refusals (no table, no or
+// range, linear between, constant beyond; small tables read as the ray
+// caster resamples them), its refusals (no table, no or
 // wrong scalars, a volume, an empty or non-finite range: opacity and table
 // unchanged), and that the table is never modified.
 #include "PeelTestCheck.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -12,8 +14,10 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <limits>
 
 namespace
@@ -47,41 +51,55 @@ bool Near(double a, double b)
 
 int TestPeelTransferFunction2D(int, char*[])
 {
-  // Columns: 0 never visible, 1 visible only at the largest gradient, 2
-  // at every gradient, 3 never (negative opacity reads as none).
-  auto table = MakeTable(4, 3,
-    [](int i, int j)
-    {
-      switch (i)
-      {
-        case 1:
-          return j == 2 ? 0.8f : 0.f;
-        case 2:
-          return 0.1f * (j + 1);
-        case 3:
-          return -0.5f;
-        default:
-          return 0.f;
-      }
-    });
+  // A table the ray caster reads as it is (1024 columns, one row): column
+  // i is visible from 256 on, rising (i - 256) / 768, and negative opacity
+  // at 1000 and beyond reads as none.
+  auto table = MakeTable(1024, 1,
+    [](int i, int)
+    { return i >= 1000 ? -0.5f : (i >= 256 ? static_cast<float>(i - 256) / 768.f : 0.f); });
   const uint64_t hash = peeltest::HashScalars(table);
-  Check(vtkPeelTransferFunction2D::Check(table).empty(), "a 4 x 3 RGBA float table is usable");
+  Check(vtkPeelTransferFunction2D::Check(table).empty(), "a 1024 x 1 RGBA float table is usable");
 
   vtkNew<vtkPiecewiseFunction> opacity;
-  const double range[2] = { 100.0, 500.0 };
+  const double range[2] = { 100.0, 612.0 }; // half a unit per column
   Check(vtkPeelTransferFunction2D::ComputeVisibility(table, range, opacity),
     "ComputeVisibility succeeds on a usable table");
-  Check(opacity->GetSize() == 4, "one point per column");
-  // Column centres at 150, 250, 350, 450.
-  Check(Near(opacity->GetValue(150.0), 0.0), "column 0 is never visible");
-  Check(Near(opacity->GetValue(250.0), 0.8), "column 1 takes its largest opacity");
-  Check(Near(opacity->GetValue(350.0), 0.3), "column 2 takes its largest opacity");
-  Check(Near(opacity->GetValue(450.0), 0.0), "negative opacity shows nothing");
-  Check(Near(opacity->GetValue(200.0), 0.4), "linear between column centres");
-  Check(Near(opacity->GetValue(100.0), 0.0) && Near(opacity->GetValue(600.0), 0.0),
+  Check(opacity->GetSize() == 1024, "one point per column");
+  // Column i's centre at 100 + (i + 0.5) / 2.
+  const auto centre = [](int i) { return 100.0 + (i + 0.5) / 2.0; };
+  Check(Near(opacity->GetValue(centre(100)), 0.0), "a column without opacity is not visible");
+  Check(Near(opacity->GetValue(centre(640)), 384.0 / 768.0), "a column takes its opacity");
+  Check(Near(opacity->GetValue(0.5 * (centre(640) + centre(641))), 384.5 / 768.0),
+    "linear between column centres");
+  Check(Near(opacity->GetValue(centre(1010)), 0.0), "negative opacity shows nothing");
+  Check(Near(opacity->GetValue(0.0), 0.0) && Near(opacity->GetValue(1000.0), 0.0),
     "constant beyond the first and last centres");
   Check(opacity->GetClamping() != 0, "the function clamps");
   Check(peeltest::HashScalars(table) == hash, "the table is not modified");
+
+  // A small table is read as the ray caster resamples it (1024 x 1024,
+  // vtkImageResize's windowed sinc): column 8 of 16 visible at the largest
+  // gradient only. Its maxima are 1024 columns, visible where column 8
+  // lies (512 to 575) and nowhere beyond the kernel's reach of three input
+  // columns from it, and the table is not modified.
+  auto small = MakeTable(16, 3, [](int i, int j) { return (i == 8 && j == 2) ? 0.8f : 0.f; });
+  const uint64_t smallHash = peeltest::HashScalars(small);
+  vtkNew<vtkDoubleArray> maxima;
+  Check(vtkPeelTransferFunction2D::ComputeColumnMaxima(small, maxima) &&
+      maxima->GetNumberOfTuples() == 1024,
+    "a 16 x 3 table is read as 1024 columns");
+  double atVisible = 0.0, farAway = 0.0;
+  for (vtkIdType i = 0; i < maxima->GetNumberOfTuples(); ++i)
+  {
+    const double v = maxima->GetValue(i);
+    atVisible = (i >= 512 && i < 576) ? std::max(atVisible, v) : atVisible;
+    farAway = (i < 256 || i >= 832) ? std::max(farAway, std::abs(v)) : farAway;
+  }
+  std::cout << "resampled 16 x 3 table: largest opacity " << atVisible << " at its column, "
+            << farAway << " beyond the kernel's reach\n";
+  Check(atVisible > 0.5, "the resampled table is visible where its column is");
+  Check(farAway == 0.0, "and not beyond the kernel's reach");
+  Check(peeltest::HashScalars(small) == smallHash, "the small table is not modified");
 
   // Refusals leave the function as it was.
   const int before = opacity->GetSize();
@@ -116,10 +134,10 @@ int TestPeelTransferFunction2D(int, char*[])
       opacity->GetSize() == before,
     "a refused table leaves the function unchanged");
 
-  // One column: visible everywhere where it has opacity.
-  auto single = MakeTable(1, 2, [](int, int j) { return j == 1 ? 0.5f : 0.f; });
+  // One column, one row: visible everywhere.
+  auto single = MakeTable(1, 1, [](int, int) { return 0.5f; });
   Check(vtkPeelTransferFunction2D::ComputeVisibility(single, range, opacity) &&
-      Near(opacity->GetValue(100.0), 0.5) && Near(opacity->GetValue(500.0), 0.5),
-    "a one-column table is one constant");
+      Near(opacity->GetValue(100.0), 0.5) && Near(opacity->GetValue(612.0), 0.5),
+    "a one-point table is one constant");
   return peeltest::Result();
 }

@@ -13,6 +13,8 @@
 //    intensity: no compositing and no gradient neighbours; isosurfaces:
 //    the crossing test, no reduction's test; the slice: its sample
 //    template-aware, no reduction's or isosurface's test;
+//  - a 2D transfer function: its visibility table and the peeled gradient
+//    cache; a 1D scene has no 2D code;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches.
 // Each feature switched on must appear, so that the absence checks see the
@@ -290,5 +292,28 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
       Contains(text, "while (!g_exit || PEEL_HOLDS)") && reductionTests(text) == 0 &&
       !Contains(text, "PEEL_ISO_COUNTS") && !Contains(text, "PEEL_OPACITY(scalar)"),
     "slice: its one sample template-aware, no reduction's or isosurface's test, no compositing");
+
+  // A 2D transfer function: the visibility table and the peel's gradient
+  // cache, the stock cache only in the stock copy; a 1D scene has neither.
+  Check(!Contains(defaultText, "in_peelVisibility") &&
+      !Contains(defaultText, "#define PEEL_TRANSFER_2D") &&
+      !Contains(defaultText, "PEEL_PRECOMPUTE_GRADIENT"),
+    "1D transfer function: no 2D code");
+  mapper->SetBlendModeToComposite();
+  double range[2];
+  scene.Phantom->GetOutput()->GetScalarRange(range);
+  vtkPeelTransferFunctionPresets::ApplyPhantom2D(scene.Volume->GetProperty(), range);
+  text = render(1, "2D transfer function: one build");
+  const std::string stockCache =
+    "g_gradients_0[0] = computeGradient(g_dataPos, 0, in_volume[0], 0)";
+  Check(Contains(text, "uniform sampler2D in_peelVisibility;") &&
+      Contains(text, "PEEL_PRECOMPUTE_GRADIENT;") &&
+      Contains(text, "g_gradients_0[0] = peelComputeGradient(") &&
+      text.find(stockCache) == text.rfind(stockCache),
+    "2D transfer function: the visibility table, the peeled gradient cache, the stock cache once");
+  scene.Volume->GetProperty()->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  text = render(1, "back to the 1D transfer function: one build");
+  Check(!Contains(text, "in_peelVisibility") && !Contains(text, "PEEL_PRECOMPUTE_GRADIENT"),
+    "back to 1D: no 2D code");
   return peeltest::Result();
 }

@@ -304,6 +304,38 @@ def main(plugin, output, baseline, server=None):
     check(fraction > 0.02, f"an open peel changes the isosurfaces; the image is {path}")
     display.BlendMode = "Composite"
 
+    # A 2D transfer function (the Volume representation's Use Transfer 2D,
+    # against the gradient magnitude): one box over the upper three
+    # quarters of the scalar range and every gradient. At angle 0 the
+    # image without the peel; open, peeled too.
+    display.PeelEnabled = 0
+    composite_plain, _ = shot(view, output, "composite-plain")
+    table = pvs.GetTransferFunction2D("Density")
+    display.TransferFunction2D = table
+    display.UseTransfer2D = 1
+    display.UseGradientForTransfer2D = 1
+    pvs.Render(view)
+    x0, x1, y0, y1 = table.Range
+    table.Boxes = [x0 + 0.25 * (x1 - x0), y0, 0.75 * (x1 - x0), y1 - y0, 1.0, 0.8, 0.6, 0.6]
+    table_plain, _ = shot(view, output, "transfer2d-plain")
+    most, fraction = difference(table_plain, composite_plain)
+    check(fraction > 0.05, "the 2D transfer function is in effect")
+    display.PeelEnabled = 1
+    display.Peel.Angle = 0.0
+    table_closed, _ = shot(view, output, "transfer2d-closed")
+    most, fraction = difference(table_plain, table_closed)
+    print(f"2D transfer function, angle 0 against the peel off: max {most:.0f}, "
+          f"{100 * fraction:.3f}% of the pixels")
+    check(most <= 1 and fraction < 0.001,
+          "a 2D transfer function at angle 0: the image without the peel, up to rounding")
+    display.Peel.Angle = scene.PEEL["Angle"]
+    table_open, path = shot(view, output, "transfer2d")
+    most, fraction = difference(table_plain, table_open)
+    print(f"2D transfer function, open peel against the peel off: {100 * fraction:.1f}% of the "
+          f"pixels differ")
+    check(fraction > 0.02, f"an open peel changes the 2D-mapped image; the image is {path}")
+    display.UseTransfer2D = 0
+
     # The Angle animated as ParaView's animation view animates it: a
     # key-frame track on the Peel's property, from closed to open.
     track = pvs.GetAnimationTrack("Angle", proxy=display.Peel)
