@@ -3,6 +3,8 @@
 #ifndef PeelTestScene_h
 #define PeelTestScene_h
 
+#include "PeelTestCheck.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -520,6 +522,42 @@ inline Difference Compare(vtkImageData* a, vtkImageData* b)
   d.BlockRMSE = blocks ? std::sqrt(blockSum / blocks) : 0.0;
   d.Valid = true;
   return d;
+}
+
+/// The window against the stock mapper drawing the panel (the same input,
+/// property and blend mode: GrabWithStockMapper), where the panels' peels
+/// are closed: prints the figures and checks the stock image up to
+/// rounding (max 1). Returns the window's image.
+inline vtkSmartPointer<vtkImageData> CheckClosedAgainstStock(
+  vtkRenderWindow* window, PeelPanel& panel, vtkAlgorithm* source)
+{
+  auto closed = Grab(window);
+  auto stock = GrabWithStockMapper(window, panel, source);
+  const Difference zero = Compare(closed, stock);
+  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
+            << 100.0 * zero.DiffFraction << "%\n";
+  Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+  return closed;
+}
+
+/// Pixels of panel i of n (side by side) whose colour is clearly blue: a
+/// flap drawn with a blue peel transfer function.
+inline int CountBluePixels(vtkImageData* image, int i, int n)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const int w = dims[0] / n;
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  int count = 0;
+  for (int y = 0; y < dims[1]; ++y)
+  {
+    for (int x = i * w; x < (i + 1) * w; ++x)
+    {
+      const unsigned char* p = rgb + 3 * (y * dims[0] + x);
+      count += (p[2] > 90 && p[2] > p[0] + 40 && p[2] > p[1] + 20) ? 1 : 0;
+    }
+  }
+  return count;
 }
 
 /// Writes an image as PNG into $PEEL_EXTREME_DUMP (for looking at a case).

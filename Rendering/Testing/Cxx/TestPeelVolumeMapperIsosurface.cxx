@@ -20,34 +20,6 @@
 
 #include <string>
 
-namespace
-{
-// Pixels of panel i (of two) whose colour passes the test.
-template <typename Test>
-int CountPixels(vtkImageData* image, int i, Test test)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  const int w = dims[0] / 2;
-  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
-  int count = 0;
-  for (int y = 0; y < dims[1]; ++y)
-  {
-    for (int x = i * w; x < (i + 1) * w; ++x)
-    {
-      const unsigned char* p = rgb + 3 * (y * dims[0] + x);
-      count += test(p[0], p[1], p[2]) ? 1 : 0;
-    }
-  }
-  return count;
-}
-
-bool Blue(int r, int g, int b)
-{
-  return b > 90 && b > r + 40 && b > g + 20;
-}
-}
-
 int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
 {
   auto phantom = peeltest::MakePhantom(96);
@@ -74,12 +46,7 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
   {
     p.Peel->SetAngle(0.0);
   }
-  auto closed = peeltest::Grab(window);
-  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
-  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
-  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
-            << 100.0 * zero.DiffFraction << "%\n";
-  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+  auto closed = peeltest::CheckClosedAgainstStock(window, panels[0], phantom);
 
   for (peeltest::PeelPanel& p : panels)
   {
@@ -90,8 +57,8 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
     peeltest::CountChanges(peeltest::PanelOf(closed, 0, 2), peeltest::PanelOf(open, 0, 2));
   std::cout << "pixels the peel changes " << changes.Changed << "\n";
   peeltest::Check(changes.Changed > 1500, "the peel opens the surfaces");
-  const int blueLeft = CountPixels(open, 0, Blue);
-  const int blueRight = CountPixels(open, 1, Blue);
+  const int blueLeft = peeltest::CountBluePixels(open, 0, 2);
+  const int blueRight = peeltest::CountBluePixels(open, 1, 2);
   std::cout << "blue pixels: without the peel transfer function " << blueLeft << ", with it "
             << blueRight << "\n";
   peeltest::Check(blueLeft == 0 && blueRight > 300,

@@ -33,12 +33,7 @@ int TestPeelVolumeMapperSlice(int argc, char* argv[])
   panels[1].Peel->SetAngle(0.0);
 
   // Angle 0: the stock mapper's slice (the left panel).
-  auto closed = peeltest::Grab(window);
-  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
-  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
-  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
-            << 100.0 * zero.DiffFraction << "%\n";
-  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+  auto closed = peeltest::CheckClosedAgainstStock(window, panels[0], phantom);
 
   panels[1].Peel->SetAngle(110.0);
   auto open = peeltest::Grab(window);

@@ -25,28 +25,6 @@
 
 #include <string>
 
-namespace
-{
-// Pixels of panel i (of two) whose colour is blue.
-int CountBlue(vtkImageData* image, int i)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  const int w = dims[0] / 2;
-  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
-  int count = 0;
-  for (int y = 0; y < dims[1]; ++y)
-  {
-    for (int x = i * w; x < (i + 1) * w; ++x)
-    {
-      const unsigned char* p = rgb + 3 * (y * dims[0] + x);
-      count += (p[2] > 90 && p[2] > p[0] + 40 && p[2] > p[1] + 20) ? 1 : 0;
-    }
-  }
-  return count;
-}
-}
-
 int TestPeelVolumeMapperTransferFunction2D(int argc, char* argv[])
 {
   auto phantom = peeltest::MakePhantom(96);
@@ -75,12 +53,7 @@ int TestPeelVolumeMapperTransferFunction2D(int argc, char* argv[])
   {
     p.Peel->SetAngle(0.0);
   }
-  auto closed = peeltest::Grab(window);
-  auto stockImage = peeltest::GrabWithStockMapper(window, panels[0], phantom);
-  const peeltest::Difference zero = peeltest::Compare(closed, stockImage);
-  std::cout << "angle 0 against the stock mapper: max " << zero.Max << ", differing pixels "
-            << 100.0 * zero.DiffFraction << "%\n";
-  peeltest::Check(zero.Valid && zero.Max <= 1, "at angle 0, the stock image up to rounding");
+  auto closed = peeltest::CheckClosedAgainstStock(window, panels[0], phantom);
 
   for (peeltest::PeelPanel& p : panels)
   {
@@ -100,8 +73,8 @@ int TestPeelVolumeMapperTransferFunction2D(int argc, char* argv[])
   std::cout << "the open peel under the 1D functions: " << 100.0 * table.DiffFraction
             << "% of the pixels differ, RMSE " << table.RMSE << "\n";
   peeltest::Check(table.Valid && table.DiffFraction > 0.1, "the 2D table changes the image");
-  const int blueLeft = CountBlue(open, 0);
-  const int blueRight = CountBlue(open, 1);
+  const int blueLeft = peeltest::CountBluePixels(open, 0, 2);
+  const int blueRight = peeltest::CountBluePixels(open, 1, 2);
   std::cout << "blue pixels: without the peel transfer function " << blueLeft << ", with it "
             << blueRight << "\n";
   peeltest::Check(blueLeft == 0 && blueRight > 300,

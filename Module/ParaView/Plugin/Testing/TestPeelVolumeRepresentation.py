@@ -44,6 +44,29 @@ def difference(a, b):
     return float(delta.max()), float((delta.max(axis=-1) > 0).mean())
 
 
+def peeled_setting(view, display, output, check, name, what, plain):
+    """A volume setting under the peel (set on the display): in effect (the
+    image without the peel differs from plain), at angle 0 that image up to
+    rounding, and an open peel changes it."""
+    display.PeelEnabled = 0
+    setting_plain, _ = shot(view, output, name + "-plain")
+    most, fraction = difference(setting_plain, plain)
+    check(fraction > 0.05, f"{what}: the setting is in effect")
+    display.PeelEnabled = 1
+    display.Peel.Angle = 0.0
+    closed, _ = shot(view, output, name + "-closed")
+    most, fraction = difference(setting_plain, closed)
+    print(f"{what}, angle 0 against the peel off: max {most:.0f}, "
+          f"{100 * fraction:.3f}% of the pixels")
+    check(most <= 1 and fraction < 0.001,
+          f"{what} at angle 0: the image without the peel, up to rounding")
+    display.Peel.Angle = scene.PEEL["Angle"]
+    opened, path = shot(view, output, name)
+    most, fraction = difference(setting_plain, opened)
+    print(f"{what}, open peel against the peel off: {100 * fraction:.1f}% of the pixels differ")
+    check(fraction > 0.02, f"{what}: an open peel changes the image; the image is {path}")
+
+
 def distributed(view, display, output, ranks):
     """Several ranks: one warning, and the image without the peel."""
     display.PeelEnabled = 0
@@ -284,24 +307,7 @@ def main(plugin, output, baseline, server=None):
     # are peeled too.
     display.BlendMode = "Isosurface"
     display.IsosurfaceValues = [100.0, 225.0]
-    display.PeelEnabled = 0
-    iso_plain, _ = shot(view, output, "isosurface-plain")
-    most, fraction = difference(iso_plain, plain)
-    check(fraction > 0.05, "the Isosurface blend mode is in effect")
-    display.PeelEnabled = 1
-    display.Peel.Angle = 0.0
-    iso_closed, _ = shot(view, output, "isosurface-closed")
-    most, fraction = difference(iso_plain, iso_closed)
-    print(f"isosurfaces, angle 0 against the peel off: max {most:.0f}, "
-          f"{100 * fraction:.3f}% of the pixels")
-    check(most <= 1 and fraction < 0.001,
-          "isosurfaces at angle 0: the image without the peel, up to rounding")
-    display.Peel.Angle = scene.PEEL["Angle"]
-    iso_open, path = shot(view, output, "isosurface")
-    most, fraction = difference(iso_plain, iso_open)
-    print(f"isosurfaces, open peel against the peel off: {100 * fraction:.1f}% of the pixels "
-          f"differ")
-    check(fraction > 0.02, f"an open peel changes the isosurfaces; the image is {path}")
+    peeled_setting(view, display, output, check, "isosurface", "isosurfaces", plain)
     display.BlendMode = "Composite"
 
     # A 2D transfer function (the Volume representation's Use Transfer 2D,
@@ -310,6 +316,7 @@ def main(plugin, output, baseline, server=None):
     # image without the peel; open, peeled too.
     display.PeelEnabled = 0
     composite_plain, _ = shot(view, output, "composite-plain")
+    display.PeelEnabled = 1
     table = pvs.GetTransferFunction2D("Density")
     display.TransferFunction2D = table
     display.UseTransfer2D = 1
@@ -317,23 +324,8 @@ def main(plugin, output, baseline, server=None):
     pvs.Render(view)
     x0, x1, y0, y1 = table.Range
     table.Boxes = [x0 + 0.25 * (x1 - x0), y0, 0.75 * (x1 - x0), y1 - y0, 1.0, 0.8, 0.6, 0.6]
-    table_plain, _ = shot(view, output, "transfer2d-plain")
-    most, fraction = difference(table_plain, composite_plain)
-    check(fraction > 0.05, "the 2D transfer function is in effect")
-    display.PeelEnabled = 1
-    display.Peel.Angle = 0.0
-    table_closed, _ = shot(view, output, "transfer2d-closed")
-    most, fraction = difference(table_plain, table_closed)
-    print(f"2D transfer function, angle 0 against the peel off: max {most:.0f}, "
-          f"{100 * fraction:.3f}% of the pixels")
-    check(most <= 1 and fraction < 0.001,
-          "a 2D transfer function at angle 0: the image without the peel, up to rounding")
-    display.Peel.Angle = scene.PEEL["Angle"]
-    table_open, path = shot(view, output, "transfer2d")
-    most, fraction = difference(table_plain, table_open)
-    print(f"2D transfer function, open peel against the peel off: {100 * fraction:.1f}% of the "
-          f"pixels differ")
-    check(fraction > 0.02, f"an open peel changes the 2D-mapped image; the image is {path}")
+    peeled_setting(view, display, output, check, "transfer2d", "a 2D transfer function",
+                   composite_plain)
     display.UseTransfer2D = 0
 
     # The Angle animated as ParaView's animation view animates it: a
