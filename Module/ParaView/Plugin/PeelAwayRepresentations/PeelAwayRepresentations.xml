@@ -133,6 +133,15 @@
           the template's nearest grid point.
         </Documentation>
       </IntVectorProperty>
+      <!-- The Volume representation's Slice Type, shared with it. Inherited,
+           the property would keep a proxy list of its own: a shared value
+           is copied to the same-named proxy of the receiving list, and this
+           subproxy's list, never shown, holds none, so the plane never
+           arrived. Without the list the plane itself is shared. -->
+      <ProxyProperty name="SliceFunction" command="SetSliceFunction" override="1"
+        panel_visibility="never">
+        <Documentation>The plane of Slice blending (the Volume representation's Slice Type).</Documentation>
+      </ProxyProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">

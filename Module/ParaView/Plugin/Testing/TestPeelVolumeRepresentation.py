@@ -4,7 +4,10 @@ its properties (Peel, PeelEnabled, ...). It is offered for image data; with
 the peel closed (angle 0) it draws what it draws with the peel off, up to
 rounding; opened, it changes the image where the peel is, follows the
 view's camera, keeps a large flap in the frame when the camera is reset,
-and matches the baseline image (needs an X display). A pick on the view
+and matches the baseline image (needs an X display). Under the Volume
+representation's Isosurface and Slice blend modes and its Use Transfer 2D
+the closed peel draws what the peel off draws, and an open one changes
+it. A pick on the view
 (peelaway_paraview, run where the data is) finds the first visible surface
 under the pixel, through the opening where the view shows one, and places
 the peel there: the opening then lies under the pixel. On several ranks
@@ -308,6 +311,14 @@ def main(plugin, output, baseline, server=None):
     display.BlendMode = "Isosurface"
     display.IsosurfaceValues = [100.0, 225.0]
     peeled_setting(view, display, output, check, "isosurface", "isosurfaces", plain)
+
+    # Slice blending (Blend Mode Slice with the Volume representation's
+    # Slice Type plane, which reaches Peel Volume's property too): a plane
+    # across the peel's cut, face on to the view's vertical.
+    display.BlendMode = "Slice"
+    display.SliceFunction.Origin = [19.5, 17.5, 25.0]
+    display.SliceFunction.Normal = [0.0, 0.0, 1.0]
+    peeled_setting(view, display, output, check, "slice", "slice blending", plain)
     display.BlendMode = "Composite"
 
     # A 2D transfer function (the Volume representation's Use Transfer 2D,
