@@ -1,6 +1,7 @@
 # The C++ helpers that several modules' tests and the benchmarks share
 # (header only): PeelTestCheck.h (failure counting), PeelTestScene.h (the
-# phantom scene), PeelRegressionTest.h (baseline comparison) and
+# phantom scene), PeelTestPanels.h (side-by-side panels on that scene),
+# PeelRegressionTest.h (baseline comparison) and
 # PeelVisibility.h (feature visibility). Consumers link this target rather
 # than naming this folder as an include path; each consumer links the
 # PeelAway and VTK modules that the headers it includes need.

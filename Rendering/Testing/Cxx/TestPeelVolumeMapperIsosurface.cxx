@@ -16,7 +16,7 @@
 //  - the image matches the baseline.
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
-#include "PeelTestScene.h"
+#include "PeelTestPanels.h"
 
 #include <string>
 
@@ -25,21 +25,9 @@ int TestPeelVolumeMapperIsosurface(int argc, char* argv[])
   auto phantom = peeltest::MakePhantom(96);
   peeltest::PeelPanel panels[2];
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(500, 250);
-  vtkNew<vtkColorTransferFunction> blue;
-  blue->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
-  blue->AddRGBPoint(255.0, 0.2, 0.3, 0.9);
-  const double direction[3] = { 0.2, -0.6, 1.0 };
-  for (int i = 0; i < 2; ++i)
-  {
-    peeltest::PeelPanel& p = panels[i];
-    p.SetUp(window, phantom, vtkVolumeMapper::ISOSURFACE_BLEND, i, 2);
-    peeltest::PhantomIsosurfaces(p.Property);
-    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
-    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
-  }
-  panels[1].Mapper->SetPeeledColor(blue);
+  peeltest::SetUpPanelPair(panels, window, phantom, vtkVolumeMapper::ISOSURFACE_BLEND,
+    [](peeltest::PeelPanel& p) { peeltest::PhantomIsosurfaces(p.Property); });
+  panels[1].Mapper->SetPeeledColor(peeltest::BlueFlap());
 
   // Angle 0: the stock mapper's lit isosurfaces (the left panel).
   for (peeltest::PeelPanel& p : panels)

@@ -14,7 +14,7 @@
 // The image must match the baseline.
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
-#include "PeelTestScene.h"
+#include "PeelTestPanels.h"
 
 #include "vtkExtractVOI.h"
 #include "vtkImageShiftScale.h"

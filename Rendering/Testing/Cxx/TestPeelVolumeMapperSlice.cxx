@@ -8,7 +8,7 @@
 //  - the image matches the baseline.
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
-#include "PeelTestScene.h"
+#include "PeelTestPanels.h"
 
 #include <string>
 
@@ -17,18 +17,12 @@ int TestPeelVolumeMapperSlice(int argc, char* argv[])
   auto phantom = peeltest::MakePhantom(96);
   peeltest::PeelPanel panels[2];
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(500, 250);
-  const double direction[3] = { 0.2, -0.6, 1.0 };
-  for (int i = 0; i < 2; ++i)
-  {
-    peeltest::PeelPanel& p = panels[i];
-    p.SetUp(window, phantom, vtkVolumeMapper::SLICE_BLEND, i, 2);
-    peeltest::PhantomSlice(p.Property, phantom->GetOutput());
-    p.Renderer->SetBackground(0.1, 0.1, 0.15);
-    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
-    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
-  }
+  peeltest::SetUpPanelPair(panels, window, phantom, vtkVolumeMapper::SLICE_BLEND,
+    [&](peeltest::PeelPanel& p)
+    {
+      peeltest::PhantomSlice(p.Property, phantom->GetOutput());
+      p.Renderer->SetBackground(0.1, 0.1, 0.15);
+    });
   panels[0].Peel->SetAngle(0.0);
   panels[1].Peel->SetAngle(0.0);
 

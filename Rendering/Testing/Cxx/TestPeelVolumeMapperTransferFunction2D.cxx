@@ -19,7 +19,7 @@
 #include "PeelRegressionTest.h"
 #include "PeelTestCheck.h"
 #include "PeelTestExtreme.h"
-#include "PeelTestScene.h"
+#include "PeelTestPanels.h"
 
 #include "vtkPeelTransferFunctionPresets.h"
 
@@ -33,21 +33,10 @@ int TestPeelVolumeMapperTransferFunction2D(int argc, char* argv[])
   phantom->GetOutput()->GetScalarRange(range);
   peeltest::PeelPanel panels[2];
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(500, 250);
-  vtkNew<vtkColorTransferFunction> blue;
-  blue->AddRGBPoint(0.0, 0.2, 0.3, 0.9);
-  blue->AddRGBPoint(255.0, 0.2, 0.3, 0.9);
-  const double direction[3] = { 0.2, -0.6, 1.0 };
-  for (int i = 0; i < 2; ++i)
-  {
-    peeltest::PeelPanel& p = panels[i];
-    p.SetUp(window, phantom, vtkVolumeMapper::COMPOSITE_BLEND, i, 2);
-    vtkPeelTransferFunctionPresets::ApplyPhantom2D(p.Property, range);
-    peeltest::PlaceOnSurface(p.Peel, phantom, direction, 0.5);
-    peeltest::LookAt(p.Renderer, phantom, 15.0, 30.0);
-  }
-  panels[1].Mapper->SetPeeledColor(blue);
+  peeltest::SetUpPanelPair(panels, window, phantom, vtkVolumeMapper::COMPOSITE_BLEND,
+    [&](peeltest::PeelPanel& p)
+    { vtkPeelTransferFunctionPresets::ApplyPhantom2D(p.Property, range); });
+  panels[1].Mapper->SetPeeledColor(peeltest::BlueFlap());
 
   for (peeltest::PeelPanel& p : panels)
   {
