@@ -14,5 +14,5 @@ set(peelaway_filters_nowrap_headers
   vtkPeelCameraMath.h vtkPeelMath.h vtkPeelPickMath.h vtkPeelPlacementMath.h
   vtkPeelReachMath.h vtkPeelSamplingRules.h)
 set(peelaway_filters_private_headers
-  vtkPeelDeformPipeline.h vtkPeelDeformWorker.h vtkPeelImageInterpolator.h
+  vtkPeelComponentRule.h vtkPeelDeformPipeline.h vtkPeelDeformWorker.h vtkPeelImageInterpolator.h
   vtkPeelMatrix.h)

@@ -31,7 +31,6 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkPeelDeformFilter);
-vtkCxxSetObjectMacro(vtkPeelDeformFilter, ScalarOpacity, vtkPiecewiseFunction);
 
 namespace
 {
@@ -48,7 +47,6 @@ using vtkPeelMatrix::ToGlm;
 //------------------------------------------------------------------------------
 vtkPeelDeformFilter::vtkPeelDeformFilter()
   : Peels(nullptr)
-  , ScalarOpacity(nullptr)
   , EmptyValue(std::nan(""))
   , Subdivision(1)
   , SmoothRegions(true)
@@ -79,7 +77,6 @@ int vtkPeelDeformFilter::FillInputPortInformation(int port, vtkInformation* info
 vtkPeelDeformFilter::~vtkPeelDeformFilter()
 {
   vtkPeelStack::Hold(this, this->Peels, this->PeelsObserver, nullptr);
-  this->SetScalarOpacity(nullptr);
   this->FeatureField->Delete();
   this->SetMaterialMaskArrayName(nullptr);
 }
@@ -179,13 +176,57 @@ vtkImageData* vtkPeelDeformFilter::GetBinaryMask()
 }
 
 //------------------------------------------------------------------------------
+bool vtkPeelDeformFilter::IsComponent(int component)
+{
+  if (component < 0 || component > 3)
+  {
+    vtkErrorMacro("There is no component " << component << ": scalars have 1 to 4.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetScalarOpacity(int component, vtkPiecewiseFunction* opacity)
+{
+  if (this->IsComponent(component) && this->ScalarOpacities[component] != opacity)
+  {
+    this->ScalarOpacities[component] = opacity;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkPeelDeformFilter::GetScalarOpacity(int component)
+{
+  return component >= 0 && component <= 3 ? this->ScalarOpacities[component].Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPeelDeformFilter::SetComponentWeight(int component, double weight)
+{
+  weight = std::isnan(weight) ? 1.0 : std::min(std::max(weight, 0.0), 1.0);
+  if (this->IsComponent(component) && this->ComponentWeights[component] != weight)
+  {
+    this->ComponentWeights[component] = weight;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkPeelDeformFilter::GetComponentWeight(int component)
+{
+  return component >= 0 && component <= 3 ? this->ComponentWeights[component] : 0.0;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkPeelDeformFilter::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
   t = std::max(t, this->Peels->GetMTime());
-  if (this->ScalarOpacity)
+  for (vtkPiecewiseFunction* opacity : this->ScalarOpacities)
   {
-    t = std::max(t, this->ScalarOpacity->GetMTime());
+    t = opacity ? std::max(t, opacity->GetMTime()) : t;
   }
   if (this->Alignment == vtkPeelFeatureField::Feature)
   {
@@ -214,51 +255,17 @@ int vtkPeelDeformFilter::RequestInformation(
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   inInfo->Get(vtkDataObject::ORIGIN(), origin);
   inInfo->Get(vtkDataObject::SPACING(), spacing);
-  // In double: the extent's ends may be as far apart as an int allows.
-  double dims[3];
+  const std::string problem =
+    vtkPeelDeformPipeline::GeometryProblem(extent, origin, spacing, this->Subdivision);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return refuse();
+  }
+  double inputBounds[6], dims[3];
   for (int axis = 0; axis < 3; ++axis)
   {
     dims[axis] = static_cast<double>(extent[2 * axis + 1]) - extent[2 * axis] + 1.0;
-  }
-  if (dims[0] <= 0 || dims[1] <= 0 || dims[2] <= 0)
-  {
-    // Said here, before an update extent could be asked of an empty input.
-    vtkErrorMacro("The input is empty (extent "
-      << extent[0] << " " << extent[1] << " " << extent[2] << " " << extent[3] << " " << extent[4]
-      << " " << extent[5] << "): it has no point scalars to deform.");
-    return refuse();
-  }
-  if (dims[0] == 1 || dims[1] == 1 || dims[2] == 1)
-  {
-    vtkErrorMacro("The input is a 2D image (" << dims[0] << "x" << dims[1] << "x" << dims[2]
-                                              << "); the peel needs a volume.");
-    return refuse();
-  }
-  double inputBounds[6];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    if (!(spacing[axis] > 0.0) || !std::isfinite(spacing[axis]))
-    {
-      vtkErrorMacro("The input's spacing must be positive and finite; got ("
-        << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << ").");
-      return refuse();
-    }
-    if (!std::isfinite(origin[axis]))
-    {
-      vtkErrorMacro("The input's origin must be finite; got (" << origin[0] << ", " << origin[1]
-                                                               << ", " << origin[2] << ").");
-      return refuse();
-    }
-    // The subdivided extent, grown by up to 4096 points a side, must stay an int.
-    const double extentLimit = (VTK_INT_MAX - 4096.0) / this->Subdivision;
-    if (!(std::abs(static_cast<double>(extent[2 * axis])) <= extentLimit &&
-          std::abs(static_cast<double>(extent[2 * axis + 1])) <= extentLimit))
-    {
-      vtkErrorMacro("The input's extent (" << extent[2 * axis] << ", " << extent[2 * axis + 1]
-                                           << ") is too large to subdivide by " << this->Subdivision
-                                           << ".");
-      return refuse();
-    }
     inputBounds[2 * axis] = origin[axis] + extent[2 * axis] * spacing[axis];
     inputBounds[2 * axis + 1] = origin[axis] + extent[2 * axis + 1] * spacing[axis];
     spacing[axis] /= this->Subdivision;
@@ -418,21 +425,8 @@ int vtkPeelDeformFilter::RequestData(
   catch (const std::bad_alloc&)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    int extent[6];
-    RequestedExtent(outInfo, extent);
-    double points = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      points *= std::max(0.0, static_cast<double>(extent[2 * axis + 1]) - extent[2 * axis] + 1.0);
-    }
-    vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-    const double inputPoints = input ? static_cast<double>(input->GetNumberOfPoints()) : 0.0;
-    vtkErrorMacro("Out of memory: the output of "
-      << points << " points (" << points * sizeof(float) / 1073741824.0
-      << " GiB of float) and the copy of the input's " << inputPoints << " values ("
-      << inputPoints * sizeof(double) / 1073741824.0
-      << " GiB of double) could not be allocated; use a smaller Subdivision or box, or a "
-         "piece of the input.");
+    vtkErrorMacro(<< vtkPeelDeformPipeline::OutOfMemoryMessage(
+                    outInfo, vtkImageData::GetData(inputVector[0])));
     if (vtkImageData* output = vtkImageData::GetData(outInfo))
     {
       output->Initialize();
@@ -454,10 +448,14 @@ int vtkPeelDeformFilter::Deform(
     vtkErrorMacro("The input has no point scalars to deform.");
     return 0;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  const int components = scalars->GetNumberOfComponents();
+  if (components < 1 || components > 4 ||
+    (!this->IndependentComponents && components != 2 && components != 4))
   {
-    vtkErrorMacro("The input scalars have " << scalars->GetNumberOfComponents()
-                                            << " components; the peel needs exactly one.");
+    vtkErrorMacro("The input scalars have "
+      << components
+      << " components; the peel reads 1 to 4 independent components, or 2 or 4 dependent ones "
+         "(IndependentComponentsOff: luminance and alpha, RGBA).");
     return 0;
   }
   if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
@@ -472,27 +470,14 @@ int vtkPeelDeformFilter::Deform(
   {
     this->FeatureField->SetMask(connected); // the pipeline's mask wins
   }
-  if (this->Alignment == vtkPeelFeatureField::Feature)
+  const std::string featureProblem = this->Alignment == vtkPeelFeatureField::Feature
+    ? vtkPeelDeformPipeline::ReadFeature(
+        this->FeatureField, inputVector[0]->GetInformationObject(0), input, feature)
+    : std::string();
+  if (!featureProblem.empty())
   {
-    // Against the whole input's grid: a streamed piece is part of it.
-    vtkNew<vtkImageData> grid;
-    int whole[6];
-    inputVector[0]->GetInformationObject(0)->Get(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    grid->SetExtent(whole);
-    grid->SetOrigin(input->GetOrigin());
-    grid->SetSpacing(input->GetSpacing());
-    grid->SetDirectionMatrix(input->GetDirectionMatrix());
-    const std::string problem = this->FeatureField->Check(grid);
-    if (!problem.empty())
-    {
-      vtkErrorMacro("Cannot align the peel with the feature: " << problem << ".");
-      return 0;
-    }
-    vtkImageData* field = this->FeatureField->GetField();
-    feature.Field.SetGeometry(field);
-    feature.Field.Data.Values =
-      vtkUnsignedCharArray::FastDownCast(field->GetPointData()->GetScalars())->GetPointer(0);
+    vtkErrorMacro("Cannot align the peel with the feature: " << featureProblem << ".");
+    return 0;
   }
 
   VolumeInterpolator volume;
@@ -500,10 +485,9 @@ int vtkPeelDeformFilter::Deform(
   double origin[3], spacing[3];
   input->GetOrigin(origin);
   input->GetSpacing(spacing);
-  double range[2];
-  vtkPeelDeformWorker::ReadComponent(scalars, 0, volume.Data, range);
-  const double empty =
-    std::isnan(this->EmptyValue) ? (range[0] <= range[1] ? range[0] : 0.0) : this->EmptyValue;
+  vtkPeelDeformWorker::ComponentVolume multiple;
+  double emptyValues[4];
+  vtkPeelDeformWorker::ReadVolumes(scalars, this->EmptyValue, volume, multiple, emptyValues);
 
   int extent[6];
   RequestedExtent(outInfo, extent);
@@ -512,17 +496,9 @@ int vtkPeelDeformFilter::Deform(
   output->SetDirectionMatrix(input->GetDirectionMatrix());
   output->SetSpacing(
     spacing[0] / this->Subdivision, spacing[1] / this->Subdivision, spacing[2] / this->Subdivision);
-  vtkNew<vtkFloatArray> values;
-  values->SetName(scalars->GetName() ? scalars->GetName() : "Scalars");
-  // Allocated here rather than by the array, whose own failure message
-  // would come before the filter's and say less.
   const vtkIdType points = output->GetNumberOfPoints();
-  void* buffer = std::malloc(static_cast<size_t>(points) * sizeof(float));
-  if (!buffer)
-  {
-    throw std::bad_alloc();
-  }
-  values->SetArray(static_cast<float*>(buffer), points, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  vtkSmartPointer<vtkFloatArray> values = vtkPeelDeformPipeline::NewFloatScalars(
+    scalars->GetName() ? scalars->GetName() : "Scalars", components, points);
   output->GetPointData()->SetScalars(values);
   vtkNew<vtkUnsignedCharArray> material;
   if (this->GenerateMaterialMask)
@@ -550,8 +526,17 @@ int vtkPeelDeformFilter::Deform(
   worker.Volume.Mask = mask.Pass.empty() ? nullptr : &mask;
   worker.Origin = volume.Origin;
   worker.Spacing = volume.Spacing / static_cast<double>(this->Subdivision);
-  worker.Opacity = this->ScalarOpacity;
-  worker.EmptyValue = empty;
+  worker.Opacity = this->ScalarOpacities[0];
+  worker.EmptyValue = emptyValues[0];
+  multiple.Mask = worker.Volume.Mask;
+  multiple.Visible.Independent = this->IndependentComponents != 0;
+  for (int c = 0; c < 4; ++c)
+  {
+    multiple.Visible.Opacity[c] = this->ScalarOpacities[c];
+    multiple.Visible.Weight[c] = this->ComponentWeights[c];
+  }
+  worker.Components = components > 1 ? &multiple : nullptr;
+  std::copy(emptyValues, emptyValues + 4, worker.EmptyValues);
   worker.SmoothRegions = this->SmoothRegions;
   worker.Out = values->GetPointer(0);
   worker.Mask = this->GenerateMaterialMask ? material->GetPointer(0) : nullptr;
@@ -572,6 +557,13 @@ int vtkPeelDeformFilter::Deform(
   {
     vtkSMPTools::For(0, rows, worker);
   }
+  // Dependent components are drawn as colour by their type (the ray caster
+  // draws float RGBA white): they keep the input's.
+  if (components > 1 && !this->IndependentComponents)
+  {
+    output->GetPointData()->SetScalars(
+      vtkPeelDeformPipeline::ToScalarType(values, scalars->GetDataType()));
+  }
   return 1;
 }
 
@@ -581,7 +573,12 @@ void vtkPeelDeformFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Peels:\n";
   this->Peels->PrintSelf(os, indent.GetNextIndent());
-  os << indent << "ScalarOpacity: " << this->ScalarOpacity << "\n";
+  for (int c = 0; c < 4; ++c)
+  {
+    os << indent << "ScalarOpacity(" << c << "): " << this->ScalarOpacities[c].Get()
+       << ", ComponentWeight(" << c << "): " << this->ComponentWeights[c] << "\n";
+  }
+  os << indent << "IndependentComponents: " << this->IndependentComponents << "\n";
   os << indent << "EmptyValue: " << this->EmptyValue << "\n";
   os << indent << "Subdivision: " << this->Subdivision << "\n";
   os << indent << "SmoothRegions: " << (this->SmoothRegions ? "On" : "Off") << "\n";

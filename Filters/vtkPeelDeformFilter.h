@@ -8,16 +8,19 @@
  * output is f(p); region 2 (the cut) is empty; region 1 reads the source
  * p_s = M(u' + D); region 3 reads p_s where the scalar opacity function gives
  * it opacity (all of it when no function is set) and f(p) elsewhere. f is the
- * trilinear interpolation of the input's first scalar component; f outside
- * the input is empty. Empty points get the EmptyValue.
+ * trilinear interpolation of the input's scalars, every component (one to
+ * four) read at the same source; f outside the input is empty. Empty
+ * points get the EmptyValue.
  *
  * The output lies on the input's lattice (same origin and spacing, or a
  * finer one with Subdivision) with an extent grown to hold the template box, so flap material
  * rotated outside the input's bounds is kept. The box is held only as far as the flap can carry
  * the input's material into it (vtkPeel::GetPeeledBounds), so the output grows with the box only
  * up to that reach, however large the box; MaximumNumberOfPoints bounds it. The output scalars
- * are float, named like the input's. The matrix used is the peel's current one (GetTemplateMatrix):
- * the last view-dependent matrix, or the fixed matrix.
+ * are float, named like the input's, with its number of components; dependent components (colour
+ * data, IndependentComponentsOff) keep the input's type, rounded, as VTK's ray caster draws
+ * colour by its type (float RGBA is drawn white). The matrix used is the peel's
+ * current one (GetTemplateMatrix): the last view-dependent matrix, or the fixed matrix.
  *
  * With several peels (AddPeel) each applies to what the earlier ones left,
  * the rules of vtkPeelMath::SamplePeeledStack and of the mapper.
@@ -35,6 +38,7 @@
 #include "PeelAwayFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 #include "vtkPeelFeatureField.h" // For vtkPeelFeatureField::AlignmentModes
+#include "vtkSmartPointer.h"     // For the opacity functions
 
 class vtkPeel;
 class vtkPeelStack;
@@ -117,10 +121,30 @@ public:
   /**
    * Optional scalar opacity function that decides region 3: the flap wins
    * where it gives the displaced value opacity > 0. Default none (the flap
-   * always wins).
+   * always wins). With several components, one function per component
+   * (SetScalarOpacity(f) is component 0's, as vtkVolumeProperty's).
    */
-  virtual void SetScalarOpacity(vtkPiecewiseFunction* opacity);
-  vtkGetObjectMacro(ScalarOpacity, vtkPiecewiseFunction);
+  void SetScalarOpacity(vtkPiecewiseFunction* opacity) { this->SetScalarOpacity(0, opacity); }
+  vtkPiecewiseFunction* GetScalarOpacity() { return this->GetScalarOpacity(0); }
+  virtual void SetScalarOpacity(int component, vtkPiecewiseFunction* opacity);
+  vtkPiecewiseFunction* GetScalarOpacity(int component);
+  ///@}
+
+  ///@{
+  /**
+   * How region 3 reads scalars of two to four components, as the volume
+   * property that draws them does (vtkVolumeProperty's settings of the
+   * same names): independent components (the default) show where one with
+   * a weight above 0 has opacity by its own function; dependent ones (2:
+   * luminance and alpha, 4: RGBA) where component 0's function gives the
+   * last component opacity. Every component is deformed, read where the
+   * sample's value comes from. Weights default to 1, clamped to [0, 1].
+   */
+  vtkSetMacro(IndependentComponents, vtkTypeBool);
+  vtkGetMacro(IndependentComponents, vtkTypeBool);
+  vtkBooleanMacro(IndependentComponents, vtkTypeBool);
+  void SetComponentWeight(int component, double weight);
+  double GetComponentWeight(int component);
   ///@}
 
   ///@{
@@ -248,7 +272,9 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkPeelStack* Peels;
-  vtkPiecewiseFunction* ScalarOpacity;
+  vtkSmartPointer<vtkPiecewiseFunction> ScalarOpacities[4];
+  vtkTypeBool IndependentComponents = 1;
+  double ComponentWeights[4] = { 1.0, 1.0, 1.0, 1.0 };
   double EmptyValue;
   int Subdivision;
   bool SmoothRegions;
@@ -265,6 +291,8 @@ private:
 
   /// RequestData's work; RequestData reports its allocation failures.
   int Deform(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  /// Whether component is 0 to 3 (an error if not).
+  bool IsComponent(int component);
 
   unsigned long PeelsObserver = 0;
 };

@@ -5,6 +5,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkPeelComponentRule.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelMath.h"
 #include "vtkPeelSamplingRules.h"
@@ -113,9 +114,68 @@ struct MaskedVolume
   }
 };
 
+/// Every component of the input (two to four), each read as the one
+/// component is, with the binary mask; for the sampling rules the value
+/// at p is whether its tuple shows (1 or 0), and the tuple itself is read
+/// where the rules' descent ended.
+struct ComponentVolume
+{
+  std::vector<VolumeInterpolator> Components;
+  const BinaryMask* Mask = nullptr;
+  vtkPeelComponentRule Visible;
+
+  /// Every component at p into tuple; false outside the volume (tuple
+  /// untouched).
+  bool Read(const glm::dvec3& p, double* tuple) const
+  {
+    for (std::size_t c = 0; c < this->Components.size(); ++c)
+    {
+      if (!this->Components[c](p, tuple[c]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool operator()(const glm::dvec3& p, double& shows) const
+  {
+    double tuple[4];
+    if (!this->Read(p, tuple) || (this->Mask && !(*this->Mask)(p)))
+    {
+      return false;
+    }
+    shows = this->Visible(tuple) ? 1.0 : 0.0;
+    return true;
+  }
+};
+
+/// Every component of scalars as the worker reads them (one: into volume;
+/// several: into multiple, whose interpolators take volume's geometry), and
+/// each component's empty value (NaN: the component's minimum).
+inline void ReadVolumes(vtkDataArray* scalars, double emptyValue, VolumeInterpolator& volume,
+  ComponentVolume& multiple, double empty[4])
+{
+  const int components = scalars->GetNumberOfComponents();
+  multiple.Components.assign(components > 1 ? components : 0, volume);
+  multiple.Visible.Count = components;
+  std::fill(empty, empty + 4, 0.0);
+  for (int c = 0; c < components; ++c)
+  {
+    double range[2];
+    VolumeInterpolator& read = components > 1 ? multiple.Components[c] : volume;
+    ReadComponent(scalars, c, read.Data, range);
+    empty[c] = std::isnan(emptyValue) ? (range[0] <= range[1] ? range[0] : 0.0) : emptyValue;
+  }
+}
+
 struct OutputWorker
 {
   MaskedVolume Volume;
+  // Several components (null: one): the sampling rules read whether a
+  // tuple shows, and every component is written from where the sample's
+  // value comes from, EmptyValues where it is empty.
+  const ComponentVolume* Components = nullptr;
+  double EmptyValues[4] = { 0.0, 0.0, 0.0, 0.0 };
   vtkPiecewiseFunction* Opacity;
   std::vector<vtkPeelMath::PeelStage> Stages;
   double EmptyValue;
@@ -129,52 +189,86 @@ struct OutputWorker
   int Extent[6];
   const FeatureDistance* Feature = nullptr;
 
+  /// f'(p) by the sampling rules over volume (empty: emptyValue).
+  template <typename Volume, typename Visible>
+  double Sample(const glm::dvec3& p, const Volume& volume, const Visible& visible,
+    double emptyValue, vtkPeelMath::SampleSource& source, vtkPeelMath::SampleTrace* trace) const
+  {
+    const int count = static_cast<int>(this->Stages.size());
+    double value = emptyValue;
+    source = vtkPeelMath::SampleSource::Direct;
+    if (count > 0 && this->Feature)
+    {
+      return vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, emptyValue, volume,
+        visible, &source, this->SmoothRegions, *this->Feature, trace);
+    }
+    if (count > 0)
+    {
+      return vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, emptyValue, volume,
+        visible, &source, this->SmoothRegions, vtkPeelMath::NoFeature(), trace);
+    }
+    if (!volume(p, value))
+    {
+      source = vtkPeelMath::SampleSource::Empty;
+      return emptyValue;
+    }
+    return value;
+  }
+
   void operator()(vtkIdType rowBegin, vtkIdType rowEnd) const
   {
     const vtkIdType nx = this->Extent[1] - this->Extent[0] + 1;
     const vtkIdType ny = this->Extent[3] - this->Extent[2] + 1;
+    const int stride = this->Components ? static_cast<int>(this->Components->Components.size()) : 1;
     auto visible = [this](double v) { return !this->Opacity || this->Opacity->GetValue(v) > 0.0; };
-    const int count = static_cast<int>(this->Stages.size());
+    auto shows = [](double v) { return v > 0.0; };
     for (vtkIdType row = rowBegin; row < rowEnd; ++row)
     {
       const int j = this->Extent[2] + static_cast<int>(row % ny);
       const int k = this->Extent[4] + static_cast<int>(row / ny);
-      float* out = this->Out + row * nx;
+      float* out = this->Out + row * nx * stride;
       unsigned char* mask = this->Mask ? this->Mask + row * nx : nullptr;
-      for (int i = this->Extent[0]; i <= this->Extent[1]; ++i, ++out)
+      for (int i = this->Extent[0]; i <= this->Extent[1]; ++i, out += stride)
       {
         const glm::dvec3 p = this->Origin + glm::dvec3(i, j, k) * this->Spacing;
-        double value = this->EmptyValue;
-        vtkPeelMath::SampleSource source = vtkPeelMath::SampleSource::Direct;
-        // Where the value was read (asked for only with a binary mask).
+        vtkPeelMath::SampleSource source;
+        // Where the value was read (asked for with a binary mask, and for
+        // the components read there).
         vtkPeelMath::SampleTrace trace;
         trace.Position = p;
-        vtkPeelMath::SampleTrace* traced = this->Volume.Mask ? &trace : nullptr;
-        if (count > 0 && this->Feature)
+        const BinaryMask* binary = this->Components ? this->Components->Mask : this->Volume.Mask;
+        vtkPeelMath::SampleTrace* traced = (binary || this->Components) ? &trace : nullptr;
+        double tuple[4] = { this->EmptyValue, 0.0, 0.0, 0.0 };
+        if (this->Components)
         {
-          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
-            this->Volume, visible, &source, this->SmoothRegions, *this->Feature, traced);
+          this->Sample(p, *this->Components, shows, 0.0, source, traced);
+          std::copy(this->EmptyValues, this->EmptyValues + 4, tuple);
         }
-        else if (count > 0)
+        else
         {
-          value = vtkPeelMath::SamplePeeledStack(p, this->Stages.data(), count, this->EmptyValue,
-            this->Volume, visible, &source, this->SmoothRegions, vtkPeelMath::NoFeature(), traced);
-        }
-        else if (!this->Volume(p, value))
-        {
-          value = this->EmptyValue;
-          source = vtkPeelMath::SampleSource::Empty;
+          tuple[0] = this->Sample(p, this->Volume, visible, this->EmptyValue, source, traced);
         }
         // Material that the binary mask hides keeps its value, as the ray
         // caster's masked samples keep theirs for their neighbours'
         // gradients; only the material mask leaves it out.
-        double unmasked;
-        if (source == vtkPeelMath::SampleSource::Empty && this->Volume.Mask &&
-          !(*this->Volume.Mask)(trace.Position) && (*this->Volume.Volume)(trace.Position, unmasked))
+        const bool hidden =
+          source == vtkPeelMath::SampleSource::Empty && binary && !(*binary)(trace.Position);
+        if (this->Components && (source != vtkPeelMath::SampleSource::Empty || hidden))
         {
-          value = unmasked;
+          double read[4];
+          if (this->Components->Read(trace.Position, read))
+          {
+            std::copy(read, read + stride, tuple);
+          }
         }
-        *out = static_cast<float>(value);
+        else if (hidden)
+        {
+          (*this->Volume.Volume)(trace.Position, tuple[0]);
+        }
+        for (int c = 0; c < stride; ++c)
+        {
+          out[c] = static_cast<float>(tuple[c]);
+        }
         if (mask)
         {
           *mask++ = source == vtkPeelMath::SampleSource::Empty ? 0 : 1;

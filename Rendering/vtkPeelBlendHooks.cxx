@@ -8,7 +8,17 @@ void vtkPeelBlendHooks::Append(
 {
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool slice = c.BlendMode == vtkVolumeMapper::SLICE_BLEND;
-  if (composite)
+  if (composite && c.Components > 1 && c.IndependentComponents)
+  {
+    // Each component is composited by its own transfer function in a loop:
+    // the sample moves on once, where the loop's total opacity starts, and
+    // each component's opacity waits for it (vtkPeelShading.glsl).
+    r.push_back({ "the components' total opacity", "float totalAlpha = 0.0;", false,
+      "float totalAlpha = PEEL_COMPONENTS_BEGIN(scalar);", true });
+    r.push_back({ "the component's opacity lookup", "color[i][3] = computeOpacity(scalar, i);",
+      false, "color[i][3] = PEEL_COMPONENT_OPACITY(scalar, i);", true });
+  }
+  else if (composite)
   {
     r.push_back({ "the opacity lookup", "g_srcColor.a = computeOpacity(scalar);", false,
       "g_srcColor.a = PEEL_OPACITY(scalar);", true });

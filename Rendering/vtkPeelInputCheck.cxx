@@ -9,6 +9,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelTransferFunction2D.h"
+#include "vtkPeelVolumeMapper.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -96,11 +97,6 @@ std::string vtkPeelInputCheck::InputProblem(vtkDataSet* input, vtkDataArray* sca
   if (!scalars)
   {
     return "the input has no scalars";
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    return "the scalars have " + std::to_string(scalars->GetNumberOfComponents()) +
-      " components and the peel needs one";
   }
   int dims[3];
   image->GetDimensions(dims);
@@ -287,14 +283,17 @@ std::string vtkPeelInputCheck::DrawProblem(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkPeelInputCheck::PeelProblem(
-  vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned)
+std::string vtkPeelInputCheck::PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolume* vol)
 {
   vtkDataSet* input = mapper->GetInput();
   int cellFlag = 0;
   vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
   std::string problem = InputProblem(input, scalars);
-  if (problem.empty() && partitioned)
+  if (problem.empty())
+  {
+    problem = PeelInputError(mapper, vol);
+  }
+  if (problem.empty() && mapper->GetPartitioned())
   {
     problem = "partitioned volumes are not supported";
   }
@@ -313,6 +312,17 @@ std::string vtkPeelInputCheck::PeelProblem(
   {
     problem = PropertyProblem(vol->GetProperty());
   }
+  if (problem.empty())
+  {
+    problem = ComponentsProblem(mapper, vol->GetProperty(), scalars);
+  }
+  if (problem.empty() && scalars && scalars->GetNumberOfComponents() > 1 &&
+    (mapper->GetPeeledColor() || mapper->GetPeeledScalarOpacity()))
+  {
+    problem = "the flap's own transfer function (SetPeeledColor, SetPeeledScalarOpacity) is "
+              "for one-component scalars, and these have " +
+      std::to_string(scalars->GetNumberOfComponents());
+  }
   const char* yAxis = mapper->GetTransfer2DYAxisArray();
   if (problem.empty() && vol->GetProperty() &&
     vol->GetProperty()->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D && yAxis &&
@@ -325,4 +335,56 @@ std::string vtkPeelInputCheck::PeelProblem(
               "supported yet";
   }
   return problem;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPeelInputCheck::ComponentsProblem(
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property, vtkDataArray* scalars)
+{
+  const int components = scalars ? scalars->GetNumberOfComponents() : 1;
+  if (components == 1 || !property)
+  {
+    return std::string();
+  }
+  // Several components are read together at each sample's source; the
+  // ray caster's other blend modes reduce them in their own loops, which
+  // the peel does not hook yet.
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
+      "average intensity", "additive", "isosurface", "slice" };
+    const int mode = mapper->GetBlendMode();
+    return std::to_string(components) +
+      "-component scalars are peeled in composite blending only, not yet in " +
+      (mode >= 0 && mode <= 6 ? names[mode] : "this") + " blending";
+  }
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
+    property->GetIndependentComponents())
+  {
+    return "2D transfer functions on " + std::to_string(components) +
+      " independent components are not supported yet";
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPeelInputCheck::PeelInputError(vtkVolumeMapper* mapper, vtkVolume* vol)
+{
+  vtkVolumeProperty* property = vol ? vol->GetProperty() : nullptr;
+  int cellFlag = 0;
+  vtkDataArray* scalars = MapperScalars(mapper, cellFlag);
+  if (!property || !scalars || scalars->GetNumberOfComponents() == 1 ||
+    property->GetIndependentComponents())
+  {
+    return std::string();
+  }
+  // Dependent components are drawn as colour (RGBA) or luminance with
+  // opacity (LA), with no scalar to put on a 2D table's first axis.
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    return "a 2D transfer function is set on " + std::to_string(scalars->GetNumberOfComponents()) +
+      " dependent components (IndependentComponentsOff), which are drawn as colour, not through "
+      "a table";
+  }
+  return std::string();
 }

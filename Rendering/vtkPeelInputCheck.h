@@ -16,6 +16,7 @@
 class vtkDataArray;
 class vtkDataSet;
 class vtkGPUVolumeRayCastMapper;
+class vtkPeelVolumeMapper;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeMapper;
@@ -24,20 +25,30 @@ class vtkVolumeProperty;
 namespace vtkPeelInputCheck
 {
 /// The input must be a vtkImageData volume (at least two points along
-/// every axis, positive finite spacing) with single-component scalars.
+/// every axis, positive finite spacing) with scalars.
 std::string InputProblem(vtkDataSet* input, vtkDataArray* scalars);
+
+/// Scalars of several components peel in composite blending, and under a
+/// 2D transfer function only as one component.
+std::string ComponentsProblem(
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property, vtkDataArray* scalars);
+
+/// A setting that cannot mean anything with this input, for an error (the
+/// stock image is drawn): a 2D transfer function on dependent components.
+std::string PeelInputError(vtkVolumeMapper* mapper, vtkVolume* vol);
 
 /// The scalars must hold one value per point (cellFlag: per cell) of the
 /// input; the message says how many they hold, and that nothing is drawn.
 std::string ScalarCountProblem(vtkDataSet* input, vtkDataArray* scalars, bool cellFlag);
 
-/// The property must use 1D transfer functions.
+/// The property must use 1D transfer functions or a 2D table that
+/// vtkPeelTransferFunction2D::Check accepts.
 std::string PropertyProblem(vtkVolumeProperty* property);
 
 /// Why the peel cannot render this volume (the first problem found): the
-/// input, the blend mode (not isosurface or slice), partitions, the
-/// depth pass and render-to-image modes, the property.
-std::string PeelProblem(vtkGPUVolumeRayCastMapper* mapper, vtkVolume* vol, bool partitioned);
+/// input, partitions, a label-map mask, the depth pass and render-to-image
+/// modes, the property, the scalars' components.
+std::string PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolume* vol);
 
 /// Why VTK's ray caster cannot draw the mapper's input at all, after
 /// updating it: no input, and the problems its own checks report on every

@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPeel.h"
 #include "vtkPeelCameraOrientation.h"
+#include "vtkPeelComponentRule.h"
 #include "vtkPeelFeatureField.h"
 #include "vtkPeelImageInterpolator.h"
 #include "vtkPeelInputCheck.h"
@@ -203,7 +204,7 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   // is picked without it.
   auto* drawn = vtkVolume::SafeDownCast(prop);
   const bool peeled = peelMapper && peelMapper->GetPeelEnabled() && !stages.empty() && drawn &&
-    vtkPeelInputCheck::PeelProblem(peelMapper, drawn, peelMapper->GetPartitioned()).empty();
+    vtkPeelInputCheck::PeelProblem(peelMapper, drawn).empty();
   // Values are read in the image's grid space (origin + index * spacing);
   // p1, p2, the pick and the peels are in data space, which an image's
   // direction matrix turns about the origin. A parameter along the ray is
@@ -212,8 +213,9 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
   const glm::dmat4 dataToGrid = glm::inverse(gridToData);
   const glm::dvec3 a(dataToGrid * glm::dvec4(p1[0], p1[1], p1[2], 1.0));
   const glm::dvec3 b(dataToGrid * glm::dvec4(p2[0], p2[1], p2[2], 1.0));
-  if (!peelMapper || !(peeled || maximum) || !scalars || scalars->GetNumberOfComponents() != 1 ||
-    scalars->GetNumberOfTuples() != data->GetNumberOfPoints())
+  const int components = scalars ? scalars->GetNumberOfComponents() : 0;
+  if (!peelMapper || !(peeled || (maximum && components == 1)) || components < 1 ||
+    components > 4 || scalars->GetNumberOfTuples() != data->GetNumberOfPoints())
   {
     // Not drawn with a peel: the stock picker's rules. It reads the grid as
     // if it had no direction, and turns its gradient normals by it: only the
@@ -281,17 +283,52 @@ double vtkPeelPicker::IntersectVolumeWithLine(const double p1[3], const double p
     feature.Field.Data.Values =
       vtkUnsignedCharArray::SafeDownCast(f->GetPointData()->GetScalars())->GetPointer(0);
   }
-  auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
+  // Several components (drawn in composite blending only): the rules read
+  // each tuple's opacity as the renderer composites it, every component at
+  // the same source.
+  vtkPeelComponentRule rule;
+  rule.Count = components;
+  rule.Independent = property->GetIndependentComponents() != 0;
+  std::vector<decltype(volume)> tuple(components > 1 ? components : 0, volume);
+  for (int c = 0; c < static_cast<int>(tuple.size()); ++c)
+  {
+    tuple[c].Data.Component = c;
+    rule.Opacity[c] = c == 0 || rule.Independent ? property->GetScalarOpacity(c) : nullptr;
+    rule.Weight[c] = property->GetComponentWeight(c);
+  }
+  auto tupleOpacity = [&](const glm::dvec3& p, double& v)
+  {
+    double values[4];
+    for (int c = 0; c < components; ++c)
+    {
+      if (!tuple[c](p, values[c]))
+      {
+        return false;
+      }
+    }
+    v = rule.OpacityOf(values);
+    return true;
+  };
+  auto shows = [](double v) { return v > 0.0; };
+  auto sampleWith = [&](const auto& fetch, const auto& rule3, const glm::dvec3& p,
+                      vtkPeelMath::SampleSource& source)
   {
     const int count = peeled ? static_cast<int>(gridStages.size()) : 0;
-    return aligned ? vtkPeelMath::SamplePeeledStack(p, gridStages.data(), count, empty, volume,
-                       visible, &source, smooth, feature)
+    return aligned ? vtkPeelMath::SamplePeeledStack(
+                       p, gridStages.data(), count, empty, fetch, rule3, &source, smooth, feature)
                    : vtkPeelMath::SamplePeeledStack(
-                       p, gridStages.data(), count, empty, volume, visible, &source, smooth);
+                       p, gridStages.data(), count, empty, fetch, rule3, &source, smooth);
   };
+  auto sample = [&](const glm::dvec3& p, vtkPeelMath::SampleSource& source)
+  { return sampleWith(volume, visible, p, source); };
   auto sampleOpacity = [&](const glm::dvec3& p)
   {
     vtkPeelMath::SampleSource source;
+    if (components > 1)
+    {
+      const double v = sampleWith(tupleOpacity, shows, p, source);
+      return source == vtkPeelMath::SampleSource::Empty ? 0.0 : v;
+    }
     const double v = sample(p, source);
     if (source == vtkPeelMath::SampleSource::Empty)
     {

@@ -72,6 +72,16 @@ bool TemplateMode(const Configuration& c)
 {
   return !c.Analytic;
 }
+// One peel's template fills the whole texture: its size is the texture's,
+// and only the nearest-point regions need its origin (0).
+bool TemplateStack(const Configuration& c)
+{
+  return !c.Analytic && c.PeelCount > 1;
+}
+bool TemplatePlacement(const Configuration& c)
+{
+  return !c.Analytic && (c.PeelCount > 1 || !c.SmoothRegions);
+}
 bool RegionTests(const Configuration& c)
 {
   return c.Analytic || c.SmoothRegions;
@@ -98,7 +108,7 @@ bool Table2D(const Configuration& c)
 const Spec UniformTable[] = {
   { vtkPeelShaderInjector::TexToTemplate, "in_peelTexToTemplate", Type::Mat4, true, 0.f, Always },
   { vtkPeelShaderInjector::TemplateToTex, "in_peelTemplateToTex", Type::Mat4, true, 0.f, Always },
-  { vtkPeelShaderInjector::EmptyRaw, "in_peelEmptyRaw", Type::Float, false, 0.f, Always },
+  { vtkPeelShaderInjector::EmptyRaw, "in_peelEmptyRaw", Type::Vec4, false, 0.f, Always },
   { vtkPeelShaderInjector::GradientReach, "in_peelGradientReach", Type::Float, true, 0.f, Always },
   { vtkPeelShaderInjector::InverseRotation, "in_peelInverseRotation", Type::Mat4, true, 0.f,
     Always },
@@ -108,9 +118,9 @@ const Spec UniformTable[] = {
   { vtkPeelShaderInjector::RayBoxMax, "in_peelRayBoxMax", Type::Vec3, false, 0.f, Always },
   { vtkPeelShaderInjector::Template, "in_peelTemplate", Type::Sampler3D, false, 0.f, TemplateMode },
   { vtkPeelShaderInjector::TemplatePoints, "in_peelTemplatePoints", Type::Vec3, true, 0.f,
-    TemplateMode },
+    TemplateStack },
   { vtkPeelShaderInjector::TemplateOrigin, "in_peelTemplateOrigin", Type::Vec3, true, 0.f,
-    TemplateMode },
+    TemplatePlacement },
   { vtkPeelShaderInjector::ThesisRegions, "in_peelThesisRegions", Type::Float, true, 0.f,
     RegionTests },
   { vtkPeelShaderInjector::TransferFunction, "in_peelTransferFunction", Type::Sampler2D, false, 0.f,
@@ -167,6 +177,8 @@ int vtkPeelShaderInjector::GetComponentCount(UniformType type)
       return 2;
     case UniformType::Vec3:
       return 3;
+    case UniformType::Vec4:
+      return 4;
     case UniformType::Mat4:
       return 16;
     default:
@@ -242,6 +254,11 @@ std::vector<vtkPeelShaderInjector::Replacement> vtkPeelShaderInjector::MakeRepla
   if (c.TransferFunction2D)
   {
     defines += "#define PEEL_TRANSFER_2D\n";
+  }
+  defines += "#define PEEL_COMPONENTS " + std::to_string(c.Components) + "\n";
+  if (c.Components > 1 && c.IndependentComponents)
+  {
+    defines += "#define PEEL_INDEPENDENT\n";
   }
   const bool composite = c.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool isosurface = c.BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
@@ -413,6 +430,9 @@ void vtkPeelShaderInjector::Upload(
       case UniformType::Vec3:
         uniforms->SetUniform3f(name, values);
         break;
+      case UniformType::Vec4:
+        uniforms->SetUniform4f(name, values);
+        break;
       default:
         uniforms->SetUniformMatrix4x4(name, const_cast<float*>(values));
         break;
@@ -430,10 +450,19 @@ void vtkPeelShaderInjector::Upload(
     case UniformType::Vec3:
       uniforms->SetUniform3fv(name, count, reinterpret_cast<const float(*)[3]>(values));
       break;
+    case UniformType::Vec4:
+      uniforms->SetUniform4fv(name, count, reinterpret_cast<const float(*)[4]>(values));
+      break;
     default:
       uniforms->SetUniformMatrix4x4v(name, count, const_cast<float*>(values));
       break;
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPeelShaderInjector::Uses(Uniform id) const
+{
+  return this->Installed && UniformTable[id].UsedBy(this->Current);
 }
 
 //------------------------------------------------------------------------------
@@ -524,4 +553,6 @@ void vtkPeelShaderInjector::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BlendMode: " << this->Current.BlendMode << "\n";
   os << indent << "BinaryMask: " << this->Current.BinaryMask << "\n";
   os << indent << "TransferFunction2D: " << this->Current.TransferFunction2D << "\n";
+  os << indent << "Components: " << this->Current.Components
+     << (this->Current.IndependentComponents ? " independent" : " dependent") << "\n";
 }

@@ -61,6 +61,11 @@ public:
     /// gradient magnitude): the opacity of a sample then waits for its
     /// gradient, and region 3 reads the table's visibility.
     bool TransferFunction2D = false;
+    /// The scalars' components (1 to 4), read together at each sample's
+    /// source, and whether they are independent (each with its own
+    /// transfer function, weight and gradient) or dependent (RGBA, LA).
+    int Components = 1;
+    bool IndependentComponents = true;
     bool operator==(const Configuration& o) const
     {
       return this->SeparateTransferFunction == o.SeparateTransferFunction &&
@@ -68,7 +73,8 @@ public:
         this->Analytic == o.Analytic && this->SmoothRegions == o.SmoothRegions &&
         this->Feature == o.Feature && this->PeelCount == o.PeelCount && this->Curl == o.Curl &&
         this->BlendMode == o.BlendMode && this->BinaryMask == o.BinaryMask &&
-        this->TransferFunction2D == o.TransferFunction2D;
+        this->TransferFunction2D == o.TransferFunction2D && this->Components == o.Components &&
+        this->IndependentComponents == o.IndependentComponents;
     }
   };
 
@@ -109,6 +115,7 @@ public:
     Float,
     Vec2,
     Vec3,
+    Vec4,
     Mat4,
     Sampler2D,
     Sampler3D
@@ -147,6 +154,9 @@ public:
 
   /// Whether replacements are installed at the moment.
   bool IsInstalled() const { return this->Installed; }
+
+  /// Whether the installed shader declares a uniform (its row's UsedBy).
+  bool Uses(Uniform id) const;
 
   /**
    * Uploads a uniform of the installed configuration: values holds

@@ -181,17 +181,22 @@ void vtkPeelVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsi
 //------------------------------------------------------------------------------
 bool vtkPeelVolumeMapper::CanPeel(vtkVolume* vol)
 {
-  const std::string problem = vtkPeelInputCheck::PeelProblem(this, vol, this->Partitioned);
+  const std::string error = vtkPeelInputCheck::PeelInputError(this, vol);
+  const std::string problem = error.empty() ? vtkPeelInputCheck::PeelProblem(this, vol) : error;
   if (problem.empty())
   {
     this->LastWarning.clear();
     return true;
   }
-  if (problem != this->LastWarning)
+  if (problem != this->LastWarning && !error.empty())
+  {
+    vtkErrorMacro("Rendering without the peel: " << problem << ".");
+  }
+  else if (problem != this->LastWarning)
   {
     vtkWarningMacro("Rendering without the peel: " << problem << ".");
-    this->LastWarning = problem;
   }
+  this->LastWarning = problem;
   return false;
 }
 
@@ -352,6 +357,9 @@ bool vtkPeelVolumeMapper::Configure(
   configuration.PeelCount = static_cast<int>(this->ActivePeels.size());
   configuration.Curl = curl;
   configuration.BinaryMask = this->MaskInput && this->MaskType == BinaryMaskType;
+  vtkDataArray* loaded = state.Texture->GetLoadedScalars();
+  configuration.Components = loaded ? loaded->GetNumberOfComponents() : 1;
+  configuration.IndependentComponents = property->GetIndependentComponents() != 0;
   if (configuration.TransferFunction2D &&
     !this->Textures->UpdateVisibility(window, property->GetTransferFunction2D(0),
       property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION))
@@ -381,14 +389,22 @@ void vtkPeelVolumeMapper::UploadUniforms(vtkVolume* vol, RenderState& state)
   shader->SetUniform(vtkPeelShaderInjector::TexToTemplate, state.TexToTemplates);
   shader->SetUniform(vtkPeelShaderInjector::TemplateToTex, state.TemplateToTexs);
 
-  // The raw texture value that reads as the empty value after the ray
-  // caster's scale and bias (which map the scalar range to [0, 1]).
+  // The raw texture value of each component that reads as the empty value
+  // after the ray caster's scale and bias (which map the component's range
+  // to [0, 1]); the default empty value is each component's minimum. One
+  // component fills all four, as a one-component sample is read.
   vtkVolumeTexture* texture = state.Texture;
-  const double range[2] = { texture->ScalarRange[0][0], texture->ScalarRange[0][1] };
-  const double empty = std::isnan(this->EmptyValue) ? range[0] : this->EmptyValue;
-  const double normalised = range[1] > range[0] ? (empty - range[0]) / (range[1] - range[0]) : 0.0;
-  const float emptyRaw = static_cast<float>((normalised - texture->Bias[0]) / texture->Scale[0]);
-  shader->SetUniform(vtkPeelShaderInjector::EmptyRaw, &emptyRaw);
+  float emptyRaw[4];
+  for (int c = 0; c < 4; ++c)
+  {
+    const int from = c < configuration.Components ? c : 0;
+    const float* range = texture->ScalarRange[from];
+    const double empty = std::isnan(this->EmptyValue) ? range[0] : this->EmptyValue;
+    const double normalised =
+      range[1] > range[0] ? (empty - range[0]) / (range[1] - range[0]) : 0.0;
+    emptyRaw[c] = static_cast<float>((normalised - texture->Bias[from]) / texture->Scale[from]);
+  }
+  shader->SetUniform(vtkPeelShaderInjector::EmptyRaw, emptyRaw);
   double spacing[3];
   vtkImageData::SafeDownCast(this->GetInput())->GetSpacing(spacing);
   vtkPeelUniformUpload::GradientRule(shader, this->ActivePeels,
@@ -420,8 +436,14 @@ void vtkPeelVolumeMapper::UploadUniforms(vtkVolume* vol, RenderState& state)
       std::copy(origin, origin + 3, origins.begin() + 3 * i);
       std::copy(n, n + 3, points.begin() + 3 * i);
     }
-    shader->SetUniform(vtkPeelShaderInjector::TemplateOrigin, origins);
-    shader->SetUniform(vtkPeelShaderInjector::TemplatePoints, points);
+    for (const auto& row : { std::make_pair(vtkPeelShaderInjector::TemplateOrigin, &origins),
+           std::make_pair(vtkPeelShaderInjector::TemplatePoints, &points) })
+    {
+      if (shader->Uses(row.first))
+      {
+        shader->SetUniform(row.first, *row.second);
+      }
+    }
   }
   if (configuration.SeparateTransferFunction)
   {

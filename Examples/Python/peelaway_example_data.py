@@ -69,7 +69,7 @@ def read_volume(path):
         raise SystemExit(f"error: could not read a volume from {path}")
     if scalars.GetNumberOfComponents() != 1:
         raise SystemExit(f"error: {path} has {scalars.GetNumberOfComponents()} components; "
-                         "the peel needs a scalar volume")
+                         "the examples' presets draw a scalar volume")
     return image, scanner_matrix(reader)
 
 

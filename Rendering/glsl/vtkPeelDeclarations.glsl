@@ -62,12 +62,25 @@ int g_peelLayered = 0;
 int g_peelForced = 0;
 bool g_peelDisplaced = false;
 int g_peelMoved = 0;
-// The raw value of the point evaluated in this iteration.
+// The raw value of the point evaluated in this iteration, and the
+// gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
+// evaluated after the sample where the full rule is needed: of the one
+// component, or of every component (PEEL_COMPONENTS, each with its own
+// gradient: column a of the neighbours holds axis a's values of all
+// components, and peelNeighbours picks one component's three).
+#if PEEL_COMPONENTS == 1
 float g_peelValue = 0.0;
-// The gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
-// evaluated after the sample where the full rule is needed.
 vec3 g_peelForward = vec3(0.0);
 vec3 g_peelBackward = vec3(0.0);
+#define PEEL_STORED_VALUE(v) v.r
+#define peelNeighbours(n, c) n
+#else
+vec4 g_peelValue = vec4(0.0);
+mat3x4 g_peelForward = mat3x4(0.0);
+mat3x4 g_peelBackward = mat3x4(0.0);
+#define PEEL_STORED_VALUE(v) v
+#define peelNeighbours(n, c) transpose(n)[c]
+#endif
 
 vec4 peelSampleVolume(vec3 texPos);
 vec4 peelStockSample(vec3 texPos);

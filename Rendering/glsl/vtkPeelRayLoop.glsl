@@ -15,9 +15,9 @@
 // PEEL_SAMPLE, PEEL_OPACITY, PEEL_COLOR, PEEL_ADVANCE, (the reductions)
 // PEEL_COUNTS, (isosurfaces) PEEL_ISO_COUNTS and PEEL_ISO_OPACITY, (the
 // slice) PEEL_SLICE_BEYOND and PEEL_SLICE_OPACITY, (a binary mask)
-// PEEL_MASK_VALUE and (a 2D transfer function) PEEL_PRECOMPUTE_GRADIENT,
-// which the
-// mapper's generated code calls (vtkPeelShaderInjector puts them there) and
+// PEEL_MASK_VALUE, (a 2D transfer function) PEEL_PRECOMPUTE_GRADIENT and
+// (independent components) PEEL_COMPONENTS_BEGIN and
+// PEEL_COMPONENT_OPACITY, which the mapper's generated code calls (vtkPeelShaderInjector puts them there) and
 // which are defined anew before each copy.
 //
 // A copy of the body ends the ray by "break" (left the ray box, opaque, or
@@ -63,6 +63,10 @@
 #ifdef PEEL_TRANSFER_2D
 #define PEEL_PRECOMPUTE_GRADIENT g_gradients_0[0] = computeGradient(g_dataPos, 0, in_volume[0], 0)
 #endif
+#ifdef PEEL_INDEPENDENT
+#define PEEL_COMPONENTS_BEGIN(s) 0.0
+#define PEEL_COMPONENT_OPACITY(s, i) peelStockComponentOpacity(s, i)
+#endif
     bool peelStretchOver = false;
     while (!g_exit)
     {
@@ -104,6 +108,10 @@
 #ifdef PEEL_TRANSFER_2D
 #undef PEEL_PRECOMPUTE_GRADIENT
 #endif
+#ifdef PEEL_INDEPENDENT
+#undef PEEL_COMPONENTS_BEGIN
+#undef PEEL_COMPONENT_OPACITY
+#endif
 #define PEEL_SAMPLE(p) peelSampleVolume(p)
 #define PEEL_OPACITY(s) peelComputeOpacity(s)
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
@@ -126,6 +134,10 @@
 #endif
 #ifdef PEEL_TRANSFER_2D
 #define PEEL_PRECOMPUTE_GRADIENT
+#endif
+#ifdef PEEL_INDEPENDENT
+#define PEEL_COMPONENTS_BEGIN(s) peelComponentsBegin(s)
+#define PEEL_COMPONENT_OPACITY(s, i) peelComponentOpacity(s, i)
 #endif
     peelStretchOver = false;
     while (!g_exit || PEEL_HOLDS)
@@ -156,6 +168,10 @@
 #endif
 #ifdef PEEL_TRANSFER_2D
 #undef PEEL_PRECOMPUTE_GRADIENT
+#endif
+#ifdef PEEL_INDEPENDENT
+#undef PEEL_COMPONENTS_BEGIN
+#undef PEEL_COMPONENT_OPACITY
 #endif
   }
 #ifdef PEEL_DEBUG_SAMPLES

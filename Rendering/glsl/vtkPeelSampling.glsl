@@ -376,7 +376,7 @@ vec4 peelSampleVolume(vec3 texPos)
   empty = empty || (mainSample && peelMaskAt(next).r <= 0.0);
 #endif
   int source = empty ? 2 : (displaced ? 1 : 0);
-  value = empty ? vec4(in_peelEmptyRaw) : value;
+  value = empty ? in_peelEmptyRaw : value;
 
   if (mainSample)
   {
@@ -414,7 +414,7 @@ vec4 peelSampleVolume(vec3 texPos)
 #ifdef PEEL_DEBUG_SAMPLES
   peelDebugCapture(mainSample && fresh && g_peelNewPoint, mainSample, texPos, k, region, source, next);
 #endif
-  g_peelValue = value.r;
+  g_peelValue = PEEL_STORED_VALUE(value);
   g_peelSource = phase == 7 ? g_peelMainSource : source;
   return phase == 7 ? g_peelMainValue : value;
 }
@@ -428,13 +428,42 @@ vec4 peelStockSample(vec3 texPos)
     !peelIsFirstSample();
   vec4 value = texture3D(in_volume[0], texPos);
   g_peelSource = outside ? 2 : 0;
-  return outside ? vec4(in_peelEmptyRaw) : value;
+  return outside ? in_peelEmptyRaw : value;
+}
+
+// The opacity that decides whether a value can be seen. With independent
+// components (PEEL_INDEPENDENT) the ray caster composites each component
+// with a weight above 0 by its own transfer function: a value shows where
+// one of those gives it opacity (their largest opacity). Otherwise the
+// ray caster's one lookup (dependent components: the opacity of their
+// last component).
+float peelValueOpacity(vec4 scalar)
+{
+#ifdef PEEL_INDEPENDENT
+  float opacity = 0.0;
+  for (int i = 0; i < PEEL_COMPONENTS; ++i)
+  {
+    opacity = max(opacity, in_componentWeight[i] > 0.0 ? computeOpacity(scalar, i) : 0.0);
+  }
+  return opacity;
+#else
+  return computeOpacity(scalar);
+#endif
 }
 
 float peelStockOpacity(vec4 scalar)
 {
-  return g_peelSource == 2 ? 0.0 : computeOpacity(scalar);
+  return g_peelSource == 2 ? 0.0 : peelValueOpacity(scalar);
 }
+
+#ifdef PEEL_INDEPENDENT
+// One component's opacity in the stock copy of the loop (composite
+// blending with independent components): 0 where the sample is empty.
+float peelStockComponentOpacity(vec4 scalar, int i)
+{
+  return g_peelSource == 2 ? 0.0 : computeOpacity(scalar, i);
+}
+#endif
 
 // The next stretch of template-aware samples that ends at or after step t:
 // the peels' stretches that overlap it merged into one ((3e38, -3e38):
@@ -495,8 +524,8 @@ vec4 peelComputeGradient(in vec3 texPos, in int c, in sampler3D volume, in int i
   }
 #endif
   // As computeGradient: scale and bias, then differences over the spacing.
-  vec3 g1 = g_peelForward * in_volume_scale[index][c] + in_volume_bias[index][c];
-  vec3 g2 = g_peelBackward * in_volume_scale[index][c] + in_volume_bias[index][c];
+  vec3 g1 = peelNeighbours(g_peelForward, c) * in_volume_scale[index][c] + in_volume_bias[index][c];
+  vec3 g2 = peelNeighbours(g_peelBackward, c) * in_volume_scale[index][c] + in_volume_bias[index][c];
 #ifdef PEEL_GRADIENT_OPACITY
   float len = length(gradient.xyz);
   gradient.xyz = (transformed && len > 0.0) ? gradient.xyz / len : gradient.xyz;

@@ -22,7 +22,7 @@ float peelMaterialOpacity(vec4 scalar)
 {
   // Both lookups, then a select: no fetch behind a branch (see
   // vtkPeelSampling.glsl).
-  float stock = computeOpacity(scalar);
+  float stock = peelValueOpacity(scalar);
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
   // The table holds unit-distance opacity; correct it for the step as the
   // ray caster's own opacity table does.
@@ -141,6 +141,24 @@ float peelComputeOpacity(vec4 scalar)
   return peelMoveOn(opacity, opacity > 0.0) ? opacity : 0.0;
 #endif
 }
+
+#ifdef PEEL_INDEPENDENT
+// Composite blending with independent components composites each
+// component by its own transfer function in a loop: the sample moves on
+// once, before that loop (replacing the start of its total opacity, 0),
+// and each component's opacity is 0 until the sample is complete.
+float peelComponentsBegin(vec4 scalar)
+{
+  float opacity = peelLookupOpacity(scalar);
+  peelMoveOn(opacity, opacity > 0.0);
+  return 0.0;
+}
+
+float peelComponentOpacity(vec4 scalar, int i)
+{
+  return (g_peelAdvance > 0.0 && g_peelSource != 2) ? computeOpacity(scalar, i) : 0.0;
+}
+#endif
 
 #ifdef PEEL_SEPARATE_TRANSFER_FUNCTION
 // Replaces computeColor(scalar, opacity): the colour from the table of the

@@ -56,7 +56,7 @@ inline std::string ImageStep(Draw& d, int slot)
   static const char* types[] = { "uchar", "char", "short", "ushort", "int", "uint", "float",
     "double" };
   static const char* defects[] = { "none", "none", "none", "none", "noscalars", "cellscalars",
-    "toofew", "comp2", "comp3", "empty", "flat", "zerospacing", "negspacing", "nanvalues",
+    "toofew", "comp2", "comp3", "comp4", "empty", "flat", "zerospacing", "negspacing", "nanvalues",
     "hugespacing", "singulardirection", "turned", "mirrored" };
   static const int sizes[] = { 1, 2, 3, 8, 12, 16, 20 };
   return Line({ "image", I(slot), d.Pick(types), I(d.Pick(sizes)), I(d.Pick(sizes)),
@@ -112,7 +112,7 @@ inline std::string PeelStep(Draw& d, int p)
 inline std::string VolumeStep(Draw& d, int v)
 {
   const std::string vs = I(v);
-  switch (d.Int(0, 24))
+  switch (d.Int(0, 25))
   {
     case 0:
       return Line({ "vol", vs, "new" });
@@ -177,6 +177,9 @@ inline std::string VolumeStep(Draw& d, int v)
       static const char* kinds[] = { "off", "phantom", "edges", "yaxis" };
       return Line({ "vol", vs, "tf2d", d.Pick(kinds) });
     }
+    case 24:
+      return Line({ "vol", vs, "components", d.Chance(0.5) ? "independent" : "dependent",
+        D(d.Chance(0.7) ? d.Real(0, 1) : Value(d, -1, 2)) });
     default:
       return Line({ "vol", vs, "position", D(d.Real(-5, 5)), D(d.Real(-5, 5)), D(d.Real(-5, 5)) });
   }

@@ -14,11 +14,13 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPeelPhantomSource.h"
+#include "vtkPeelTransferFunctionPresets.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVolumeProperty.h"
 
 #include <malloc.h>
 #include <unistd.h>
@@ -115,7 +117,7 @@ inline vtkSmartPointer<vtkImageData> MakeImage(
   {
     return image;
   }
-  const int components = defect == "comp2" ? 2 : defect == "comp3" ? 3 : 1;
+  const int components = defect == "comp2" ? 2 : defect == "comp3" ? 3 : defect == "comp4" ? 4 : 1;
   vtkSmartPointer<vtkDataArray> values =
     vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(TypeOf(type)));
   values->SetName("values");
@@ -145,6 +147,32 @@ inline vtkSmartPointer<vtkImageData> MakeImage(
   else
     image->GetPointData()->SetScalars(values);
   return image;
+}
+
+/// The fuzzer's 2D transfer functions on a property: "phantom" and
+/// "yaxis" the phantom's table, "edges" opaque white where the gradient is
+/// in the table's top row only; any other kind leaves the table.
+inline void Apply2DTable(vtkVolumeProperty* property, const std::string& kind)
+{
+  if (kind == "phantom" || kind == "yaxis")
+  {
+    const double range[2] = { 0.0, 255.0 };
+    vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
+  }
+  else if (kind == "edges")
+  {
+    vtkNew<vtkImageData> table;
+    table->SetDimensions(16, 8, 1);
+    table->AllocateScalars(VTK_FLOAT, 4);
+    table->GetPointData()->GetScalars()->Fill(0.0);
+    for (int i = 0; i < 16; ++i)
+    {
+      const float white[4] = { 1.f, 1.f, 1.f, 1.f };
+      vtkFloatArray::SafeDownCast(table->GetPointData()->GetScalars())
+        ->SetTypedTuple(7 * 16 + i, white);
+    }
+    property->SetTransferFunction2D(table);
+  }
 }
 
 /// A feature mask for an image: "good" (unsigned char labels, 1 in the

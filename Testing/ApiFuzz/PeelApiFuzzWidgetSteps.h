@@ -154,6 +154,13 @@ inline bool World::DeformStep(const Tokens& t)
   deform->Update();
   this->CheckInputs();
   vtkImageData* output = deform->GetOutput();
+  vtkDataArray* in = image->GetPointData()->GetScalars();
+  vtkDataArray* out = output->GetPointData()->GetScalars();
+  if (out && in && output->GetNumberOfPoints() > 0 &&
+    out->GetNumberOfComponents() != in->GetNumberOfComponents())
+  {
+    throw Failure{ "the deform filter's output has another number of components than its input" };
+  }
   if (deform->GetGenerateMaterialMask() && output->GetNumberOfPoints() > 0)
   {
     // One value per output point, each 0 (empty) or 1 (material).

@@ -11,7 +11,6 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkContourValues.h"
-#include "vtkFloatArray.h"
 #include "vtkGenericRenderWindowInteractor.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -418,30 +417,20 @@ private:
         property->GetIsoSurfaceValues()->SetValue(i, t.D(4 + i));
       }
     }
+    else if (op == "components")
+    {
+      // How several components are read: independent (each with a
+      // function and a weight, component 1 weighted by the step) or
+      // dependent (LA, RGBA).
+      property->SetIndependentComponents(t.S(3) == "independent");
+      property->SetComponentWeight(1, t.D(4));
+      property->SetScalarOpacity(1, property->GetScalarOpacity(0));
+    }
     else if (op == "tf2d")
     {
       const std::string& kind = t.S(3);
       m->SetTransfer2DYAxisArray(kind == "yaxis" ? "Density" : nullptr);
-      if (kind == "phantom" || kind == "yaxis")
-      {
-        const double range[2] = { 0.0, 255.0 };
-        vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
-      }
-      else if (kind == "edges")
-      {
-        // Opaque white where the gradient is in the table's top row only.
-        vtkNew<vtkImageData> table;
-        table->SetDimensions(16, 8, 1);
-        table->AllocateScalars(VTK_FLOAT, 4);
-        table->GetPointData()->GetScalars()->Fill(0.0);
-        for (int i = 0; i < 16; ++i)
-        {
-          const float white[4] = { 1.f, 1.f, 1.f, 1.f };
-          vtkFloatArray::SafeDownCast(table->GetPointData()->GetScalars())
-            ->SetTypedTuple(7 * 16 + i, white);
-        }
-        property->SetTransferFunction2D(table);
-      }
+      Apply2DTable(property, kind);
       property->SetTransferFunctionMode(
         kind == "off" ? vtkVolumeProperty::TF_1D : vtkVolumeProperty::TF_2D);
     }

@@ -125,7 +125,9 @@ int main(int argc, char* argv[])
   //    peeltest::PhantomIsosurfaces), 39 to 41 slice blending (a plane
   //    across the peel's axis, peeltest::PhantomSlice), 42 to 44 a 2D
   //    transfer function (vtkPeelTransferFunctionPresets::ApplyPhantom2D;
-  //    the CPU-peeled volume decides region 3 by its visibility).
+  //    the CPU-peeled volume decides region 3 by its visibility), 45 to 47
+  //    two independent components (the phantom and its label overlay), 48
+  //    to 50 RGBA colour data (MakeBenchFeatures).
   vtkNew<vtkPeel> closedPeel;
   closedPeel->SetSurfacePoint(peel->GetSurfacePoint());
   closedPeel->SetNormal(peel->GetNormal());
@@ -215,7 +217,7 @@ int main(int argc, char* argv[])
     turnedFixedPeel->SetAngle(turnedPeel->GetAngle());
   };
 
-  constexpr int Features = 3;
+  constexpr int Features = 5;
   constexpr int count = 36 + 3 * Features;
   vtkNew<vtkOpenGLGPUVolumeRayCastMapper> stockMapper;
   vtkNew<vtkPeelVolumeMapper> closedMapper;
@@ -323,28 +325,8 @@ int main(int argc, char* argv[])
   maskDeformedMapper->SetMaskInput(maskDeformedMaterial);
   maskDeformedMapper->SetMaskTypeToBinary();
   // The features of 36 on.
-  std::unique_ptr<BenchPeelFeature> features[Features];
-  auto add = [&](int i, const char* name, int blendMode) -> BenchPeelFeature&
-  {
-    features[i].reset(new BenchPeelFeature(name, blendMode, phantom, peel, fixedPeel));
-    return *features[i];
-  };
-  BenchPeelFeature& iso = add(0, "isosurfaces", vtkVolumeMapper::ISOSURFACE_BLEND);
-  peeltest::PhantomIsosurfaces(iso.Property);
-  BenchPeelFeature& slice = add(1, "slice", vtkVolumeMapper::SLICE_BLEND);
-  peeltest::PhantomSlice(slice.Property, phantom->GetOutput());
-  BenchPeelFeature& table = add(2, "2D transfer function", vtkVolumeMapper::COMPOSITE_BLEND);
-  double range[2];
-  phantom->GetOutput()->GetScalarRange(range);
-  vtkPeelTransferFunctionPresets::ApplyPhantom2D(table.Property, range);
-  vtkNew<vtkPiecewiseFunction> visibility;
-  vtkPeelTransferFunction2D::ComputeVisibility(
-    table.Property->GetTransferFunction2D(), range, visibility);
-  for (auto& feature : features)
-  {
-    feature->Deform->SetScalarOpacity(
-      feature.get() == &table ? visibility.Get() : feature->Property->GetScalarOpacity());
-  }
+  const std::vector<std::unique_ptr<BenchPeelFeature>> features =
+    MakeBenchFeatures(phantom, peel, fixedPeel);
   vtkOpenGLGPUVolumeRayCastMapper* mappers[count] = { stockMapper, closedMapper, peelMapper,
     deformedMapper, analyticMapper, binaryMapper, separateMapper, unshadedMapper,
     unshadedStockMapper, twoPeelMapper, fourPeelMapper, curlMapper, gradientMapper,
@@ -432,10 +414,8 @@ int main(int argc, char* argv[])
     if (m >= 36)
     {
       BenchPeelFeature& feature = *features[(m - 36) / 3];
-      if ((m - 36) % 3 == 2)
-      {
-        mappers[m]->SetInputConnection(feature.Deform->GetOutputPort());
-      }
+      mappers[m]->SetInputConnection(
+        (m - 36) % 3 == 2 ? feature.Deform->GetOutputPort() : feature.Source->GetOutputPort(0));
       mappers[m]->SetBlendMode(feature.BlendMode);
     }
     mappers[m]->SetAutoAdjustSampleDistances(0);

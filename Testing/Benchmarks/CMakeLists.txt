@@ -4,7 +4,7 @@ target_link_libraries(BenchPeelTemplateSource PRIVATE PeelAway::Filters VTK::Com
 
 add_executable(BenchPeelVolumeMapper BenchPeelVolumeMapper.cxx)
 target_link_libraries(BenchPeelVolumeMapper PRIVATE PeelAway::TestingHelpers
-  PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::RenderingCore
+  PeelAway::Rendering PeelAway::Filters VTK::CommonSystem VTK::ImagingCore VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchPeelVolumeMapper
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

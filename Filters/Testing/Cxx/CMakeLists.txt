@@ -4,6 +4,7 @@ vtk_add_test_cxx(PeelAwayFiltersCxxTests tests
   TestPeelCameraMath.cxx
   TestPeelCurl.cxx
   TestPeelDeformFilter.cxx
+  TestPeelDeformFilterComponents.cxx
   TestPeelDeformFilterLimits.cxx
   TestPeelDeformFilterStreaming.cxx
   TestPeelFeatureField.cxx

@@ -260,9 +260,21 @@ int TestPeelDeformFilter(int, char*[])
   vectors->AllocateScalars(VTK_FLOAT, 3);
   bad->SetInputData(vectors);
   bad->SetPeel(peel);
+  bad->IndependentComponentsOff();
   bad->Update();
-  Check(errors->CheckErrorMessage("components; the peel needs exactly one") == 0,
-    "multi-component input is an error");
+  Check(errors->CheckErrorMessage("3 components; the peel reads 1 to 4 independent components, "
+                                  "or 2 or 4 dependent ones") == 0,
+    "three dependent components are an error");
+  bad->IndependentComponentsOn();
+  vtkNew<vtkImageData> fiveComponents;
+  fiveComponents->SetDimensions(4, 4, 4);
+  fiveComponents->AllocateScalars(VTK_FLOAT, 5);
+  bad->SetInputData(fiveComponents);
+  bad->Update();
+  Check(errors->CheckErrorMessage("5 components") == 0, "five components are an error");
+  bad->SetScalarOpacity(4, opacity);
+  Check(errors->CheckErrorMessage("There is no component 4") == 0 && !bad->GetScalarOpacity(4),
+    "an opacity function for component 4 is an error");
   vtkNew<vtkImageData> empty;
   bad->SetInputData(empty);
   bad->Update();

@@ -6,6 +6,7 @@ vtk_add_test_cxx(PeelAwayRenderingCxxTests tests
   TestPeelFeaturePlacementColin27.cxx
   TestPeelVolumeMapperBinaryMask.cxx
   TestPeelVolumeMapperClipping.cxx
+  TestPeelVolumeMapperComponents.cxx
   TestPeelVolumeMapperCropping.cxx
   TestPeelVolumeMapperCurl.cxx
   TestPeelVolumeMapperFeature.cxx

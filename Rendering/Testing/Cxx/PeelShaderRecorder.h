@@ -9,6 +9,7 @@
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -39,10 +40,27 @@ struct ShaderRecorder
 
 namespace detail
 {
-/// Evaluates "defined(A) || defined(B)" or "defined(A) && defined(B)":
-/// 1 true, 0 false, -1 not understood.
-inline int EvaluateCondition(const std::string& expression, const std::set<std::string>& defines)
+/// Evaluates "defined(A) || defined(B)", "defined(A) && defined(B)" or
+/// "NAME op N" (op one of == != < > <= >=, NAME defined as a number in
+/// values): 1 true, 0 false, -1 not understood.
+inline int EvaluateCondition(const std::string& expression, const std::set<std::string>& defines,
+  const std::map<std::string, long>& values = {})
 {
+  std::istringstream comparison(expression);
+  std::string name, op;
+  long number = 0;
+  if (comparison >> name >> op >> number && values.count(name) > 0)
+  {
+    const long v = values.at(name);
+    const int result = op == "==" ? v == number
+      : op == "!="                ? v != number
+      : op == "<"                 ? v < number
+      : op == ">"                 ? v > number
+      : op == "<="                ? v <= number
+      : op == ">="                ? v >= number
+                                  : -1;
+    return result;
+  }
   std::istringstream tokens(expression);
   std::string token;
   bool any = false, all = true, sawOr = false, sawAnd = false, understood = true;
@@ -109,6 +127,7 @@ inline std::string ActiveText(const std::string& commented)
 {
   const std::string source = StripComments(commented);
   std::set<std::string> defines;
+  std::map<std::string, long> values;
   struct Level
   {
     bool Active;  // this branch is kept
@@ -146,7 +165,7 @@ inline std::string ActiveText(const std::string& commented)
     {
       std::string rest;
       std::getline(words, rest);
-      const int value = detail::EvaluateCondition(rest, defines);
+      const int value = detail::EvaluateCondition(rest, defines, values);
       stack.push_back({ value != 0, value == 1, value < 0 });
     }
     else if (directive == "#else" && !stack.empty())
@@ -163,6 +182,11 @@ inline std::string ActiveText(const std::string& commented)
       if (directive == "#define" && (words >> name))
       {
         defines.insert(name);
+        long number;
+        if (words >> number)
+        {
+          values[name] = number;
+        }
       }
       kept += line + "\n";
     }

@@ -1,13 +1,14 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars, a 2D transfer function over a second array, a
-// label-map mask input, a
-// partitioned volume.
+// two-component scalars under maximum intensity blending or with a flap
+// transfer function of its own, a 2D transfer function over a second
+// array, a label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
 #include "PeelTestScene.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix4x4.h"
@@ -87,7 +88,8 @@ int TestPeelVolumeMapperFallback(int, char*[])
 {
   vtkNew<vtkTest::ErrorObserver> warnings;
 
-  // Two-component scalars.
+  // Two-component scalars under maximum intensity blending, and with a
+  // flap transfer function of its own: the stock image.
   {
     auto phantom = peeltest::MakePhantom(32);
     vtkNew<vtkImageData> twoComponents;
@@ -108,11 +110,26 @@ int TestPeelVolumeMapperFallback(int, char*[])
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    scene.Mapper->SetBlendModeToMaximumIntensity();
     scene.Window->Render();
-    Check(warnings->CheckWarningMessage("the scalars have 2 components") == 0,
-      "two components: a clear warning");
+    Check(warnings->CheckWarningMessage("2-component scalars are peeled in composite blending "
+                                        "only, not yet in maximum intensity blending") == 0,
+      "two components, maximum intensity: a clear warning");
     scene.Window->Render();
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
+    Check(DifferenceToStock(scene, scene.Mapper->GetInputAlgorithm(),
+            vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND) == 0,
+      "two components, maximum intensity: the stock image");
+    scene.Mapper->SetBlendModeToComposite();
+    scene.Mapper->SetPeeledColor(vtkNew<vtkColorTransferFunction>());
+    scene.Window->Render();
+    Check(
+      warnings->CheckWarningMessage("the flap's own transfer function (SetPeeledColor, "
+                                    "SetPeeledScalarOpacity) is for one-component scalars") == 0,
+      "two components, a flap transfer function: a clear warning");
+    Check(DifferenceToStock(
+            scene, scene.Mapper->GetInputAlgorithm(), vtkVolumeMapper::COMPOSITE_BLEND) == 0,
+      "two components, a flap transfer function: the stock image");
   }
 
   // A 2D transfer function over a second array (SetTransfer2DYAxisArray,

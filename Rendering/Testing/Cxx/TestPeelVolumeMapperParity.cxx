@@ -22,6 +22,7 @@
 // Composite blending with the phantom preset is the first row: the others
 // are compared with the same rules.
 #include "PeelTestCheck.h"
+#include "PeelTestComponents.h"
 #include "PeelTestExtreme.h"
 #include "PeelTestScene.h"
 
@@ -74,11 +75,16 @@ struct Feature
   // half inverted (255 - density: a minimum intensity projection of the
   // phantom shows its air, 0, wherever a ray meets it; inverted, the bone
   // shell is the minimum and air the maximum).
+  // Or the whole phantom's scalars of several components
+  // (PeelTestComponents.h).
   enum Scenes
   {
     Whole,
     UpperHalf,
-    InvertedUpperHalf
+    InvertedUpperHalf,
+    LabelOverlay,
+    LuminanceAlpha,
+    RGBA
   };
   Scenes Scene = Whole;
 };
@@ -184,6 +190,17 @@ void Table2D(peeltest::Rig& rig)
   vtkPeelTransferFunction2D::ComputeVisibility(
     rig.Property->GetTransferFunction2D(), range, visible);
   rig.Deform->SetScalarOpacity(visible);
+}
+
+// Several components, drawn with the scene's settings; the CPU reference
+// reads them the same way.
+std::function<void(peeltest::Rig&)> Components(peeltest::ComponentScene scene)
+{
+  return [scene](peeltest::Rig& rig)
+  {
+    peeltest::ApplyComponents(rig.Property, scene);
+    peeltest::MatchComponents(rig.Deform, rig.Property, scene);
+  };
 }
 
 // Bounds: the largest values measured in either sampling mode, plus 20%.
@@ -307,6 +324,18 @@ std::vector<Feature> Features()
       { { { 8.3, 5.4 }, { 8.2, 5.3 }, { 7.4, 3.95 } },
         { { 8.3, 5.4 }, { 8.2, 5.3 }, { 7.4, 3.95 } } },
       1 },
+    { "two independent components", Components(peeltest::LabelOverlay),
+      { { { 10.5, 5.2 }, { 10.5, 5.2 }, { 9.2, 3.25 } },
+        { { 10.5, 5.2 }, { 10.5, 5.2 }, { 9.2, 3.25 } } },
+      1, Feature::LabelOverlay },
+    { "luminance and alpha", Components(peeltest::LuminanceAlpha),
+      { { { 3.85, 2.5 }, { 4.05, 2.55 }, { 4.45, 2.95 } },
+        { { 3.85, 2.5 }, { 4.05, 2.55 }, { 4.45, 2.95 } } },
+      1, Feature::LuminanceAlpha },
+    { "RGBA", Components(peeltest::RGBA),
+      { { { 10.6, 5.8 }, { 10.4, 5.3 }, { 9.5, 4.4 } },
+        { { 10.6, 5.8 }, { 10.4, 5.3 }, { 9.5, 4.4 } } },
+      1, Feature::RGBA },
     { "isosurface, unshaded",
       [](peeltest::Rig& rig)
       {
@@ -333,7 +362,8 @@ std::unique_ptr<peeltest::Rig> MakeRig(vtkPeelPhantomSource* phantom, vtkAlgorit
   vtkImageData* labels, const Feature& feature, int mode, Setup setup, vtkPeel* second)
 {
   auto rig = std::unique_ptr<peeltest::Rig>(new peeltest::Rig(source, 256));
-  const double above = feature.Scene != Feature::Whole ? 30.0 : 0.0;
+  const double above =
+    feature.Scene == Feature::UpperHalf || feature.Scene == Feature::InvertedUpperHalf ? 30.0 : 0.0;
   feature.Apply(*rig);
   if (mode == 1)
   {
@@ -412,6 +442,12 @@ int TestPeelVolumeMapperParity(int, char*[])
   inverted->SetShift(-255.0);
   inverted->SetScale(-1.0);
   inverted->Update();
+  vtkSmartPointer<vtkAlgorithm> components[3];
+  for (int scene = 0; scene < 3; ++scene)
+  {
+    components[scene] =
+      peeltest::MakeComponents(phantom, static_cast<peeltest::ComponentScene>(scene));
+  }
   const std::vector<Feature> features = Features();
   vtkSmartPointer<vtkImageData> composite[2][NumberOfSetups][2];
   // PEEL_PARITY_FEATURE (a name's start) runs only the rows it names.
@@ -429,9 +465,11 @@ int TestPeelVolumeMapperParity(int, char*[])
         const Setup setup = static_cast<Setup>(s);
         const std::string cell = feature.Name + ", " + ModeNames[mode] + ", " + SetupNames[setup];
         vtkNew<vtkPeel> second;
-        vtkAlgorithm* sources[3] = { phantom, upper, inverted };
-        vtkImageData* labels =
-          feature.Scene == Feature::Whole ? phantom->GetLabelOutput() : upperLabels->GetOutput();
+        vtkAlgorithm* sources[6] = { phantom, upper, inverted, components[0], components[1],
+          components[2] };
+        const bool half =
+          feature.Scene == Feature::UpperHalf || feature.Scene == Feature::InvertedUpperHalf;
+        vtkImageData* labels = half ? upperLabels->GetOutput() : phantom->GetLabelOutput();
         auto rig = MakeRig(phantom, sources[feature.Scene], labels, feature, mode, setup, second);
 
         auto gpu = rig->RenderPeelChecked(cell);

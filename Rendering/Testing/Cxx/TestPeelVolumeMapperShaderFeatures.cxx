@@ -16,11 +16,15 @@
 //  - a 2D transfer function: its visibility table and the peeled gradient
 //    cache; a 1D scene has no 2D code;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
-//    the feature's sampler and fetches.
+//    the feature's sampler and fetches;
+//  - one component: no code of several; several: every component's
+//    gradient neighbours, and with independent ones the components' loop
+//    hooked.
 // Each feature switched on must appear, so that the absence checks see the
 // right text; each switch rebuilds the shader exactly once.
 #include "PeelShaderRecorder.h"
 #include "PeelTestCheck.h"
+#include "PeelTestComponents.h"
 #include "PeelTestScene.h"
 
 #include "vtkColorTransferFunction.h"
@@ -315,5 +319,33 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   text = render(1, "back to the 1D transfer function: one build");
   Check(!Contains(text, "in_peelVisibility") && !Contains(text, "PEEL_PRECOMPUTE_GRADIENT"),
     "back to 1D: no 2D code");
+
+  // Several components: every component's gradient neighbours; with
+  // independent components, the components' loop hooked; one component
+  // has neither.
+  Check(!Contains(text, "mat3x4 g_peelForward") && !Contains(text, "PEEL_COMPONENTS_BEGIN") &&
+      !Contains(text, "#define PEEL_INDEPENDENT"),
+    "one component: no code of several");
+  vtkVolumeProperty* property = scene.Volume->GetProperty();
+  auto overlay = peeltest::MakeComponents(scene.Phantom, peeltest::LabelOverlay);
+  mapper->SetInputConnection(overlay->GetOutputPort());
+  peeltest::ApplyComponents(property, peeltest::LabelOverlay);
+  text = render(1, "two independent components: one build");
+  Check(Contains(text, "#define PEEL_COMPONENTS 2") && Contains(text, "mat3x4 g_peelForward") &&
+      Contains(text, "float totalAlpha = PEEL_COMPONENTS_BEGIN(scalar);") &&
+      Contains(text, "color[i][3] = PEEL_COMPONENT_OPACITY(scalar, i);"),
+    "two independent components: every component's neighbours, the components' loop hooked");
+  property->IndependentComponentsOff();
+  text = render(1, "luminance and alpha: one build");
+  Check(Contains(text, "mat3x4 g_peelForward") && !Contains(text, "#define PEEL_INDEPENDENT") &&
+      !Contains(text, "PEEL_COMPONENTS_BEGIN") &&
+      Contains(text, "g_srcColor.a = PEEL_OPACITY(scalar);"),
+    "dependent components: every component's neighbours, the one opacity lookup");
+  mapper->SetInputConnection(scene.Phantom->GetOutputPort(0));
+  vtkPeelTransferFunctionPresets::ApplyPhantom(property);
+  property->IndependentComponentsOn();
+  text = render(1, "one component again: one build");
+  Check(!Contains(text, "mat3x4 g_peelForward") && Contains(text, "#define PEEL_COMPONENTS 1"),
+    "one component again: no code of several");
   return peeltest::Result();
 }
