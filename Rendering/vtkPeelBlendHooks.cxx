@@ -28,29 +28,75 @@ void vtkPeelBlendHooks::Append(
   // vtkPeelShading.glsl). A ray that meets the volume draws what the stock
   // ray caster draws for it with the empty samples masked out; one beside
   // the volume on which no sample took part draws nothing, as the stock ray
-  // caster draws no fragment there.
+  // caster draws no fragment there. With several components the ray caster
+  // reduces each in a loop of its own (independent components) or by the
+  // last one (dependent): whether the sample takes part is decided once,
+  // where its components are scaled, and every test reads that.
+  const bool several = c.Components > 1;
+  const bool independent = several && c.IndependentComponents;
+  const std::string counts = several ? "peelCounts" : "PEEL_COUNTS(scalar)";
+  const bool reduction = c.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    c.BlendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
+    c.BlendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND ||
+    c.BlendMode == vtkVolumeMapper::ADDITIVE_BLEND;
+  if (several && reduction)
+  {
+    const std::string scale = "scalar = scalar * in_volume_scale[0] + in_volume_bias[0];";
+    r.push_back({ "the components' scale", scale, false,
+      scale + "\n      bool peelCounts = PEEL_COUNTS(scalar);", true });
+  }
+  // The maximum and the minimum start from the first sample that takes
+  // part (the ray caster's test for independent components' minimum keeps
+  // the larger value, and only its start makes it a reduction of the ray's
+  // samples).
+  if (several &&
+    (c.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      c.BlendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND))
+  {
+    r.push_back({ "the reduction's start", "l_firstValue = false;", false,
+      "l_firstValue = !peelCounts;", true });
+  }
+  // "if (condition)" -> "if (counts && (condition))".
+  auto test = [&](const char* name, const std::string& condition)
+  {
+    r.push_back({ name, "if (" + condition + ")", false,
+      "if (" + counts + " && (" + condition + "))", true });
+  };
   switch (c.BlendMode)
   {
     case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      r.push_back({ "the maximum's test", "if (l_maxValue.w < scalar.x || l_firstValue)", false,
-        "if (PEEL_COUNTS(scalar) && (l_maxValue.w < scalar.x || l_firstValue))", true });
+      test("the maximum's test",
+        independent ? "l_maxValue[i] < scalar[i] || l_firstValue"
+          : several ? "l_maxValue.w < scalar.w || l_firstValue"
+                    : "l_maxValue.w < scalar.x || l_firstValue");
       break;
     case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      r.push_back({ "the minimum's test", "if (l_minValue.w > scalar.x || l_firstValue)", false,
-        "if (PEEL_COUNTS(scalar) && (l_minValue.w > scalar.x || l_firstValue))", true });
+      // (The ray caster's test for independent components keeps the
+      // larger value; the peel leaves its rule as it is.)
+      test("the minimum's test",
+        independent ? "l_minValue[i] < scalar[i] || l_firstValue"
+          : several ? "l_minValue.w > scalar.w || l_firstValue"
+                    : "l_minValue.w > scalar.x || l_firstValue");
       break;
     case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
       r.push_back({ "the average's test", "if (in_averageIPRange.x <= intensity &&", false,
-        "if (PEEL_COUNTS(scalar) && in_averageIPRange.x <= intensity &&", true });
+        "if (" + counts + " && in_averageIPRange.x <= intensity &&", true });
       break;
     case vtkVolumeMapper::ADDITIVE_BLEND:
       // Under a 2D transfer function the opacity is looked up once the
       // sample counts, at the gradient that completing it computed.
+      if (independent)
+      {
+        r.push_back(
+          { "the sum's term", "l_sumValue[i] = l_sumValue[i] + opacity * scalar[i];", false,
+            "l_sumValue[i] = l_sumValue[i] + (peelCounts ? opacity : 0.0) * scalar[i];", true });
+        break;
+      }
       r.push_back({ "the sum's term", "l_sumValue.x = l_sumValue.x + opacity * scalar.x;", false,
         c.TransferFunction2D
           ? "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? computeOpacity(scalar) : 0.0) * "
             "scalar.x;"
-          : "l_sumValue.x = l_sumValue.x + (PEEL_COUNTS(scalar) ? opacity : 0.0) * scalar.x;",
+          : "l_sumValue.x = l_sumValue.x + (" + counts + " ? opacity : 0.0) * scalar.x;",
         true });
       break;
     case vtkVolumeMapper::ISOSURFACE_BLEND:

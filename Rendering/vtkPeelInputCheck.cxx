@@ -267,6 +267,16 @@ std::string vtkPeelInputCheck::DrawProblem(
           : std::string("none")) +
       ", and VTK's ray caster cannot compile its shader then; nothing is drawn.";
   }
+  // Nor for independent components, whose opacity and colour take the
+  // component.
+  if (mapper->GetBlendMode() == vtkVolumeMapper::SLICE_BLEND && property &&
+    property->GetIndependentComponents() && components > 1)
+  {
+    return "Slice blending of " + std::to_string(components) +
+      " independent components: VTK's ray caster cannot compile its shader (its slice looks "
+      "up one component's opacity and colour); draw them dependent "
+      "(IndependentComponentsOff) or one component; nothing is drawn.";
+  }
   // A direction matrix that maps the grid onto a plane (or NaN) places the
   // image nowhere: the ray caster draws nothing, and every matrix the peel
   // derives from it is singular.
@@ -346,18 +356,7 @@ std::string vtkPeelInputCheck::ComponentsProblem(
   {
     return std::string();
   }
-  // Several components are read together at each sample's source; the
-  // ray caster's other blend modes reduce them in their own loops, which
-  // the peel does not hook yet.
-  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
-      "average intensity", "additive", "isosurface", "slice" };
-    const int mode = mapper->GetBlendMode();
-    return std::to_string(components) +
-      "-component scalars are peeled in composite blending only, not yet in " +
-      (mode >= 0 && mode <= 6 ? names[mode] : "this") + " blending";
-  }
+
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
     property->GetIndependentComponents())
   {

@@ -10,6 +10,7 @@
 #ifndef PeelTestComponents_h
 #define PeelTestComponents_h
 
+#include "vtkAlgorithmOutput.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageAppendComponents.h"
 #include "vtkImageMapToColors.h"
@@ -31,14 +32,15 @@ enum ComponentScene
   RGBA
 };
 
-/// The phantom's scalars for a scene, as an algorithm whose output the
-/// mappers read (unsigned char, every component).
+/// A scene's scalars from the phantom's density and labels (or a piece of
+/// them), as an algorithm whose output the mappers read (unsigned char,
+/// every component).
 inline vtkSmartPointer<vtkImageAppendComponents> MakeComponents(
-  vtkPeelPhantomSource* phantom, ComponentScene scene)
+  vtkAlgorithmOutput* density, vtkAlgorithmOutput* labelled, ComponentScene scene)
 {
   auto append = vtkSmartPointer<vtkImageAppendComponents>::New();
   vtkNew<vtkImageShiftScale> labels; // 40 per label: the feature (6) is 240
-  labels->SetInputConnection(phantom->GetOutputPort(1));
+  labels->SetInputConnection(labelled);
   labels->SetScale(40.0);
   labels->SetOutputScalarTypeToUnsignedChar();
   labels->ClampOverflowOn();
@@ -46,13 +48,20 @@ inline vtkSmartPointer<vtkImageAppendComponents> MakeComponents(
   vtkNew<vtkPiecewiseFunction> opacity;
   vtkPeelTransferFunctionPresets::FillPhantom(color, opacity);
   vtkNew<vtkImageMapToColors> colors;
-  colors->SetInputConnection(phantom->GetOutputPort(0));
+  colors->SetInputConnection(density);
   colors->SetLookupTable(color);
   colors->SetOutputFormatToRGB();
-  append->AddInputConnection(scene == RGBA ? colors->GetOutputPort() : phantom->GetOutputPort(0));
-  append->AddInputConnection(scene == RGBA ? phantom->GetOutputPort(0) : labels->GetOutputPort());
+  append->AddInputConnection(scene == RGBA ? colors->GetOutputPort() : density);
+  append->AddInputConnection(scene == RGBA ? density : labels->GetOutputPort());
   append->Update();
   return append;
+}
+
+/// The whole phantom's scalars for a scene.
+inline vtkSmartPointer<vtkImageAppendComponents> MakeComponents(
+  vtkPeelPhantomSource* phantom, ComponentScene scene)
+{
+  return MakeComponents(phantom->GetOutputPort(0), phantom->GetOutputPort(1), scene);
 }
 
 /// The volume settings that draw a scene's components (the phantom preset

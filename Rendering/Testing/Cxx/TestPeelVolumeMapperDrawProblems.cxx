@@ -13,7 +13,9 @@
 //  - a mask input on another extent (read out of bounds), and a label-map
 //    mask given after a frame (a crash in VTK's ray caster) draws;
 //  - slice blending without a plane as the slice function (none, or a
-//    sphere: VTK's ray caster's shader does not compile), then with one.
+//    sphere: VTK's ray caster's shader does not compile), then with one;
+//    slice blending of two independent components (does not compile
+//    either), then of two dependent ones.
 // Each case renders three times with one message, finite pixels and the
 // input unchanged; a good input afterwards draws with no message, and the
 // problem, brought back, is said again.
@@ -263,6 +265,24 @@ void SliceCases(peeltest::MessageCapture* capture)
   property->SetSliceFunction(plane);
   Check(rig.Render(capture, "slice blending with a plane") == 0 && rig.Foreground() > 0,
     "slice blending with a plane: drawn with no message (" + All(capture) + ")");
+  // Two independent components: VTK's ray caster's slice looks up one
+  // component's opacity and colour, and its shader does not compile.
+  auto two = Ball(16, 16, 16, false);
+  vtkNew<vtkFloatArray> twoValues;
+  twoValues->SetNumberOfComponents(2);
+  twoValues->SetNumberOfTuples(two->GetNumberOfPoints());
+  twoValues->Fill(200.0);
+  two->GetPointData()->SetScalars(twoValues);
+  rig.Mapper->SetInputData(two);
+  n = rig.Render(capture, "slice blending of two independent components");
+  Check(n == 1 && capture->Count("Slice blending of 2 independent components") == 1 &&
+      rig.Foreground() == 0,
+    "slice blending of two independent components: one message, nothing drawn (" + All(capture) +
+      ")");
+  property->IndependentComponentsOff();
+  Check(
+    rig.Render(capture, "slice blending of two dependent components") == 0 && rig.Foreground() > 0,
+    "slice blending of two dependent components: drawn with no message (" + All(capture) + ")");
 }
 
 int TestPeelVolumeMapperDrawProblems(int, char*[])

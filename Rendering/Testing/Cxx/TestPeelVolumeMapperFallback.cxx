@@ -1,7 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two-component scalars under maximum intensity blending or with a flap
-// transfer function of its own, a 2D transfer function over a second
+// two independent components under a 2D transfer function, two components
+// with a flap transfer function of its own, a 2D transfer function over a second
 // array, a label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
@@ -14,6 +14,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkPeelCameraOrientation.h"
 #include "vtkPeelPicker.h"
+#include "vtkPeelTransferFunctionPresets.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkVolumePicker.h"
 
@@ -88,8 +89,9 @@ int TestPeelVolumeMapperFallback(int, char*[])
 {
   vtkNew<vtkTest::ErrorObserver> warnings;
 
-  // Two-component scalars under maximum intensity blending, and with a
-  // flap transfer function of its own: the stock image.
+  // Two independent components under a 2D transfer function (one table
+  // per component), and two components with a flap transfer function of
+  // its own: the stock image.
   {
     auto phantom = peeltest::MakePhantom(32);
     vtkNew<vtkImageData> twoComponents;
@@ -105,22 +107,25 @@ int TestPeelVolumeMapperFallback(int, char*[])
     twoComponents->GetPointData()->SetScalars(values);
     peeltest::Scene scene(phantom, 96, 96);
     scene.Mapper->SetInputData(twoComponents);
-    scene.Volume->GetProperty()->IndependentComponentsOff();
+    vtkVolumeProperty* property = scene.Volume->GetProperty();
     const double up[3] = { 0.0, 0.0, 1.0 };
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
-    scene.Mapper->SetBlendModeToMaximumIntensity();
+    const double range[2] = { 0.0, 255.0 };
+    vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
+    property->SetTransferFunction2D(1, property->GetTransferFunction2D(0));
     scene.Window->Render();
-    Check(warnings->CheckWarningMessage("2-component scalars are peeled in composite blending "
-                                        "only, not yet in maximum intensity blending") == 0,
-      "two components, maximum intensity: a clear warning");
+    Check(warnings->CheckWarningMessage(
+            "2D transfer functions on 2 independent components are not supported yet") == 0,
+      "two independent components, a 2D transfer function: a clear warning");
     scene.Window->Render();
     Check(!warnings->GetWarning(), "the warning is not repeated every frame");
-    Check(DifferenceToStock(scene, scene.Mapper->GetInputAlgorithm(),
-            vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND) == 0,
-      "two components, maximum intensity: the stock image");
-    scene.Mapper->SetBlendModeToComposite();
+    Check(DifferenceToStock(
+            scene, scene.Mapper->GetInputAlgorithm(), vtkVolumeMapper::COMPOSITE_BLEND) == 0,
+      "two independent components, a 2D transfer function: the stock image");
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+    property->IndependentComponentsOff();
     scene.Mapper->SetPeeledColor(vtkNew<vtkColorTransferFunction>());
     scene.Window->Render();
     Check(

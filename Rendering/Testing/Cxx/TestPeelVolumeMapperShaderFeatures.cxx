@@ -335,6 +335,14 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
       Contains(text, "float totalAlpha = PEEL_COMPONENTS_BEGIN(scalar);") &&
       Contains(text, "color[i][3] = PEEL_COMPONENT_OPACITY(scalar, i);"),
     "two independent components: every component's neighbours, the components' loop hooked");
+  mapper->SetBlendModeToMaximumIntensity();
+  text = render(1, "two independent components, maximum intensity: one build");
+  Check(Contains(text, "bool peelCounts = PEEL_COUNTS(scalar);") &&
+      Contains(text, "if (peelCounts && (l_maxValue[i] < scalar[i] || l_firstValue))") &&
+      Contains(text, "l_firstValue = !peelCounts;") &&
+      !Contains(text, "PEEL_COMPONENTS_BEGIN(scalar)"),
+    "two independent components, maximum intensity: whether a sample takes part, decided once");
+  mapper->SetBlendModeToComposite();
   property->IndependentComponentsOff();
   text = render(1, "luminance and alpha: one build");
   Check(Contains(text, "mat3x4 g_peelForward") && !Contains(text, "#define PEEL_INDEPENDENT") &&
