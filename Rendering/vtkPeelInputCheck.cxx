@@ -13,6 +13,7 @@
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -277,6 +278,17 @@ std::string vtkPeelInputCheck::DrawProblem(
       "up one component's opacity and colour); draw them dependent "
       "(IndependentComponentsOff) or one component; nothing is drawn.";
   }
+#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
+  // From VTK 9.2 on the ray caster writes its 2D lookup of several
+  // independent components without a semicolon after each return.
+  if (property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
+    property->GetIndependentComponents() && components > 1)
+  {
+    return "A 2D transfer function on " + std::to_string(components) +
+      " independent components: VTK " VTK_VERSION "'s ray caster cannot compile its shader (its "
+      "lookup per component misses a semicolon); nothing is drawn.";
+  }
+#endif
   // A direction matrix that maps the grid onto a plane (or NaN) places the
   // image nowhere: the ray caster draws nothing, and every matrix the peel
   // derives from it is singular.

@@ -15,7 +15,8 @@
 //  - slice blending without a plane as the slice function (none, or a
 //    sphere: VTK's ray caster's shader does not compile), then with one;
 //    slice blending of two independent components (does not compile
-//    either), then of two dependent ones.
+//    either; from VTK 9.2 on nor does a 2D transfer function on them),
+//    then of two dependent ones.
 // Each case renders three times with one message, finite pixels and the
 // input unchanged; a good input afterwards draws with no message, and the
 // problem, brought back, is said again.
@@ -32,6 +33,7 @@
 #include "vtkPlane.h"
 #include "vtkShortArray.h"
 #include "vtkSphere.h"
+#include "vtkVersionMacros.h"
 
 #include <string>
 
@@ -279,6 +281,21 @@ void SliceCases(peeltest::MessageCapture* capture)
       rig.Foreground() == 0,
     "slice blending of two independent components: one message, nothing drawn (" + All(capture) +
       ")");
+#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
+  // From VTK 9.2 on, a 2D transfer function on independent components
+  // does not compile either.
+  rig.Mapper->SetBlendModeToComposite();
+  const double range[2] = { 0.0, 255.0 };
+  vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
+  property->SetTransferFunction2D(1, property->GetTransferFunction2D(0));
+  n = rig.Render(capture, "a 2D transfer function on two independent components");
+  Check(n == 1 && capture->Count("A 2D transfer function on 2 independent components: VTK ") == 1 &&
+      rig.Foreground() == 0,
+    "a 2D transfer function on two independent components: one message, nothing drawn (" +
+      All(capture) + ")");
+  property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+  rig.Mapper->SetBlendModeToSlice();
+#endif
   property->IndependentComponentsOff();
   Check(
     rig.Render(capture, "slice blending of two dependent components") == 0 && rig.Foreground() > 0,

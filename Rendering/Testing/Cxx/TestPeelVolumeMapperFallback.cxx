@@ -1,6 +1,7 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two independent components under a 2D transfer function, two components
+// two independent components under a 2D transfer function (VTK 9.1), two
+// components
 // with a flap transfer function of its own, a 2D transfer function over a second
 // array, a label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
@@ -16,6 +17,7 @@
 #include "vtkPeelPicker.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkTestErrorObserver.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolumePicker.h"
 
 #include <cmath>
@@ -112,6 +114,9 @@ int TestPeelVolumeMapperFallback(int, char*[])
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION < 2
+    // (From VTK 9.2 on the ray caster cannot compile this shader:
+    // TestPeelVolumeMapperDrawProblems.)
     const double range[2] = { 0.0, 255.0 };
     vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
     property->SetTransferFunction2D(1, property->GetTransferFunction2D(0));
@@ -125,6 +130,7 @@ int TestPeelVolumeMapperFallback(int, char*[])
             scene, scene.Mapper->GetInputAlgorithm(), vtkVolumeMapper::COMPOSITE_BLEND) == 0,
       "two independent components, a 2D transfer function: the stock image");
     property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+#endif
     property->IndependentComponentsOff();
     scene.Mapper->SetPeeledColor(vtkNew<vtkColorTransferFunction>());
     scene.Window->Render();
