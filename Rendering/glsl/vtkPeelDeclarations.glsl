@@ -64,11 +64,12 @@ bool g_peelDisplaced = false;
 int g_peelMoved = 0;
 // The raw value of the point evaluated in this iteration, and the
 // gradient's six neighbours by the full rule (+x, +y, +z, -x, -y, -z),
-// evaluated after the sample where the full rule is needed: of the one
-// component, or of every component (PEEL_COMPONENTS, each with its own
+// evaluated after the sample where the full rule is needed: of the first
+// component (one component, or dependent ones, which the ray caster lights
+// by their first), or of every independent component (each with its own
 // gradient: column a of the neighbours holds axis a's values of all
 // components, and peelNeighbours picks one component's three).
-#if PEEL_COMPONENTS == 1
+#ifndef PEEL_INDEPENDENT
 float g_peelValue = 0.0;
 vec3 g_peelForward = vec3(0.0);
 vec3 g_peelBackward = vec3(0.0);

@@ -17,9 +17,9 @@
 //    cache; a 1D scene has no 2D code;
 //  - no feature alignment (a mask set, or none): no mask fetch; with it,
 //    the feature's sampler and fetches;
-//  - one component: no code of several; several: every component's
-//    gradient neighbours, and with independent ones the components' loop
-//    hooked.
+//  - one component: no code of several; several independent ones: every
+//    component's gradient neighbours and the components' loop hooked;
+//    dependent ones: the first component's neighbours.
 // Each feature switched on must appear, so that the absence checks see the
 // right text; each switch rebuilds the shader exactly once.
 #include "PeelShaderRecorder.h"
@@ -320,9 +320,9 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   Check(!Contains(text, "in_peelVisibility") && !Contains(text, "PEEL_PRECOMPUTE_GRADIENT"),
     "back to 1D: no 2D code");
 
-  // Several components: every component's gradient neighbours; with
-  // independent components, the components' loop hooked; one component
-  // has neither.
+  // Several independent components: every component's gradient
+  // neighbours and the components' loop hooked; dependent ones are lit by
+  // their first component; one component has neither.
   Check(!Contains(text, "mat3x4 g_peelForward") && !Contains(text, "PEEL_COMPONENTS_BEGIN") &&
       !Contains(text, "#define PEEL_INDEPENDENT"),
     "one component: no code of several");
@@ -345,10 +345,10 @@ int TestPeelVolumeMapperShaderFeatures(int, char*[])
   mapper->SetBlendModeToComposite();
   property->IndependentComponentsOff();
   text = render(1, "luminance and alpha: one build");
-  Check(Contains(text, "mat3x4 g_peelForward") && !Contains(text, "#define PEEL_INDEPENDENT") &&
+  Check(!Contains(text, "mat3x4 g_peelForward") && !Contains(text, "#define PEEL_INDEPENDENT") &&
       !Contains(text, "PEEL_COMPONENTS_BEGIN") &&
       Contains(text, "g_srcColor.a = PEEL_OPACITY(scalar);"),
-    "dependent components: every component's neighbours, the one opacity lookup");
+    "dependent components: the first component's neighbours, the one opacity lookup");
   mapper->SetInputConnection(scene.Phantom->GetOutputPort(0));
   vtkPeelTransferFunctionPresets::ApplyPhantom(property);
   property->IndependentComponentsOn();
