@@ -7,7 +7,8 @@ view's camera, keeps a large flap in the frame when the camera is reset,
 and matches the baseline image (needs an X display). Under the Volume
 representation's Isosurface and Slice blend modes and its Use Transfer 2D
 the closed peel draws what the peel off draws, and an open one changes
-it. A pick on the view
+it, and so for two components drawn as luminance and alpha (Map Scalars
+with Multi Components Mapping). A pick on the view
 (peelaway_paraview, run where the data is) finds the first visible surface
 under the pixel, through the opening where the view shows one, and places
 the peel there: the opening then lies under the pixel. On several ranks
@@ -338,6 +339,27 @@ def main(plugin, output, baseline, server=None):
     peeled_setting(view, display, output, check, "transfer2d", "a 2D transfer function",
                    composite_plain)
     display.UseTransfer2D = 0
+
+    # Two components as luminance and alpha (the Volume representation's
+    # Map Scalars with Multi Components Mapping: dependent components): the
+    # density coloured by the colour map, opaque by twice the density. Every
+    # component is read through the peel.
+    two = pvs.PythonCalculator(Input=phantom, ArrayName="LuminanceAlpha")
+    two.Expression = ("numpy.stack([inputs[0].PointData['Density'], "
+                      "numpy.minimum(2.0 * inputs[0].PointData['Density'], 250.0)], axis=1)")
+    pvs.Hide(phantom, view)
+    la = pvs.Show(two, view)
+    la.Representation = "Peel Volume"
+    pvs.ColorBy(la, ("POINTS", "LuminanceAlpha"))
+    la.MapScalars = 1
+    la.MultiComponentsMapping = 1
+    la.Shade = 1
+    for name, value in scene.PEEL.items():
+        setattr(la.Peel, name, value)
+    peeled_setting(view, la, output, check, "luminance-alpha", "luminance and alpha",
+                   composite_plain)
+    pvs.Hide(two, view)
+    pvs.Show(phantom, view)
 
     # The Angle animated as ParaView's animation view animates it: a
     # key-frame track on the Peel's property, from closed to open.
