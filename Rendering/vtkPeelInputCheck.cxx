@@ -336,7 +336,7 @@ std::string vtkPeelInputCheck::PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolum
   }
   if (problem.empty())
   {
-    problem = ComponentsProblem(mapper, vol->GetProperty(), scalars);
+    problem = ComponentsProblem(vol->GetProperty(), scalars);
   }
   if (problem.empty() && scalars && scalars->GetNumberOfComponents() > 1 &&
     (mapper->GetPeeledColor() || mapper->GetPeeledScalarOpacity()))
@@ -360,16 +360,13 @@ std::string vtkPeelInputCheck::PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolum
 }
 
 //------------------------------------------------------------------------------
-std::string vtkPeelInputCheck::ComponentsProblem(
-  vtkVolumeMapper* mapper, vtkVolumeProperty* property, vtkDataArray* scalars)
+std::string vtkPeelInputCheck::ComponentsProblem(vtkVolumeProperty* property, vtkDataArray* scalars)
 {
   const int components = scalars ? scalars->GetNumberOfComponents() : 1;
-  if (components == 1 || !property)
-  {
-    return std::string();
-  }
-
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
+  // Each independent component's table is looked up in the ray caster's
+  // own loop over the components, which the peel does not hook yet.
+  if (components > 1 && property &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
     property->GetIndependentComponents())
   {
     return "2D transfer functions on " + std::to_string(components) +

@@ -28,10 +28,9 @@ namespace vtkPeelInputCheck
 /// every axis, positive finite spacing) with scalars.
 std::string InputProblem(vtkDataSet* input, vtkDataArray* scalars);
 
-/// Scalars of several components peel in composite blending, and under a
-/// 2D transfer function only as one component.
-std::string ComponentsProblem(
-  vtkVolumeMapper* mapper, vtkVolumeProperty* property, vtkDataArray* scalars);
+/// Scalars of several independent components do not peel under a 2D
+/// transfer function (one table per component) yet.
+std::string ComponentsProblem(vtkVolumeProperty* property, vtkDataArray* scalars);
 
 /// A setting that cannot mean anything with this input, for an error (the
 /// stock image is drawn): a 2D transfer function on dependent components.

@@ -26,13 +26,15 @@
  * cropping planes are then given along the image's index axes (origin +
  * index * spacing), as VTK's ray caster reads them.
  *
- * Supported: single-component scalars on vtkImageData with composite
- * blending or maximum, minimum or average intensity or additive blending
- * (empty space takes no part in a reduction, as samples the stock mapper's
- * mask input masks out), gradient opacity, jittering, cropping and clipping
- * planes, and a binary mask input (SetMaskTypeToBinary), read where each
- * sample's value comes from. Other settings render without the peel, with a
- * warning.
+ * Supported: vtkImageData of one to four components (independent, or
+ * dependent LA and RGBA, every component read at the same source) with
+ * composite, maximum, minimum or average intensity, additive, isosurface
+ * or slice blending (empty space takes no part in a reduction, as samples
+ * the stock mapper's mask input masks out), 1D and 2D transfer functions,
+ * gradient opacity, jittering, cropping and clipping planes, and a binary
+ * mask input (SetMaskTypeToBinary), read where each sample's value comes
+ * from. Other settings (README.md lists them) render without the peel,
+ * with a warning.
  *
  * @sa
  * vtkPeel vtkPeelStack vtkPeelDeformFilter vtkPeelFeatureField vtkPeelFeaturePlacement

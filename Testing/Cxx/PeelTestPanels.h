@@ -119,6 +119,19 @@ inline vtkSmartPointer<vtkImageData> CheckClosedAgainstStock(
   return closed;
 }
 
+/// Where a peel's opening is: above its middle, template point (0.5, 0) at
+/// the surface's height, in world coordinates (point) and on the
+/// renderer's display (a copy: picking moves the renderer's display point).
+inline void OpeningPoint(vtkPeel* peel, vtkRenderer* renderer, double point[4], double display[3])
+{
+  const double* h = peel->GetHalfExtents();
+  const double u[4] = { 0.5, 0.0, peel->GetDepth() / h[2], 1.0 };
+  peel->GetTemplateMatrix()->MultiplyPoint(u, point);
+  renderer->SetWorldPoint(point[0], point[1], point[2], 1.0);
+  renderer->WorldToDisplay();
+  renderer->GetDisplayPoint(display);
+}
+
 /// Pixels of panel i of n (side by side) whose colour is clearly blue: a
 /// flap drawn with a blue peel transfer function.
 inline int CountBluePixels(vtkImageData* image, int i, int n)

@@ -112,14 +112,8 @@ int TestPeelVolumeMapperComponents(int argc, char* argv[])
   for (int i = 0; i < 3; ++i)
   {
     peeltest::PeelPanel& p = panels[i];
-    const double* h = p.Peel->GetHalfExtents();
-    const double u[4] = { 0.5, 0.0, p.Peel->GetDepth() / h[2], 1.0 };
-    double x[4];
-    p.Peel->GetTemplateMatrix()->MultiplyPoint(u, x);
-    p.Renderer->SetWorldPoint(x[0], x[1], x[2], 1.0);
-    p.Renderer->WorldToDisplay();
-    double display[3];
-    p.Renderer->GetDisplayPoint(display);
+    double x[4], display[3];
+    peeltest::OpeningPoint(p.Peel, p.Renderer, x, display);
     auto depth = [&]()
     {
       vtkNew<vtkPeelPicker> picker;

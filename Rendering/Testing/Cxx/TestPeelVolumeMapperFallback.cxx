@@ -7,6 +7,7 @@
 // A view from the surface point itself (perspective, zero view vector) still
 // gives a valid frame.
 #include "PeelTestCheck.h"
+#include "PeelTestPanels.h"
 #include "PeelTestScene.h"
 
 #include "vtkColorTransferFunction.h"
@@ -52,15 +53,8 @@ void CheckPickFollowsDrawing(
   setting(true);
   scene.Window->Render();
   vtkPeelCameraOrientation::OrientPeel(scene.Peel, scene.Renderer, scene.Volume);
-  const double* h = scene.Peel->GetHalfExtents();
-  const double u[4] = { 0.5, 0.0, scene.Peel->GetDepth() / h[2], 1.0 };
-  double p[4];
-  scene.Peel->GetTemplateMatrix()->MultiplyPoint(u, p);
-  scene.Renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
-  scene.Renderer->WorldToDisplay();
-  // A copy: picking moves the renderer's display point.
-  double display[3];
-  scene.Renderer->GetDisplayPoint(display);
+  double p[4], display[3];
+  peeltest::OpeningPoint(scene.Peel, scene.Renderer, p, display);
   auto pickDepth = [&](vtkPicker* picker)
   {
     if (!picker->Pick(display[0], display[1], 0.0, scene.Renderer))
