@@ -278,17 +278,16 @@ std::string vtkPeelInputCheck::DrawProblem(
       "up one component's opacity and colour); draw them dependent "
       "(IndependentComponentsOff) or one component; nothing is drawn.";
   }
-#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
-  // From VTK 9.2 on the ray caster writes its 2D lookup of several
-  // independent components without a semicolon after each return.
+  // Nor a 2D transfer function on several independent components: VTK 9.1
+  // declares its gradient cache for one component and reads one per
+  // component; from 9.2 on its lookup per component misses a semicolon.
   if (property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
     property->GetIndependentComponents() && components > 1)
   {
     return "A 2D transfer function on " + std::to_string(components) +
-      " independent components: VTK " VTK_VERSION "'s ray caster cannot compile its shader (its "
-      "lookup per component misses a semicolon); nothing is drawn.";
+      " independent components: VTK " VTK_VERSION "'s ray caster cannot compile its shader; "
+      "draw them dependent (IndependentComponentsOff) or one component; nothing is drawn.";
   }
-#endif
   // A direction matrix that maps the grid onto a plane (or NaN) places the
   // image nowhere: the ray caster draws nothing, and every matrix the peel
   // derives from it is singular.
@@ -334,10 +333,6 @@ std::string vtkPeelInputCheck::PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolum
   {
     problem = PropertyProblem(vol->GetProperty());
   }
-  if (problem.empty())
-  {
-    problem = ComponentsProblem(vol->GetProperty(), scalars);
-  }
   if (problem.empty() && scalars && scalars->GetNumberOfComponents() > 1 &&
     (mapper->GetPeeledColor() || mapper->GetPeeledScalarOpacity()))
   {
@@ -357,22 +352,6 @@ std::string vtkPeelInputCheck::PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolum
               "supported yet";
   }
   return problem;
-}
-
-//------------------------------------------------------------------------------
-std::string vtkPeelInputCheck::ComponentsProblem(vtkVolumeProperty* property, vtkDataArray* scalars)
-{
-  const int components = scalars ? scalars->GetNumberOfComponents() : 1;
-  // Each independent component's table is looked up in the ray caster's
-  // own loop over the components, which the peel does not hook yet.
-  if (components > 1 && property &&
-    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
-    property->GetIndependentComponents())
-  {
-    return "2D transfer functions on " + std::to_string(components) +
-      " independent components are not supported yet";
-  }
-  return std::string();
 }
 
 //------------------------------------------------------------------------------

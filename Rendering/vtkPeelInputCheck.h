@@ -28,10 +28,6 @@ namespace vtkPeelInputCheck
 /// every axis, positive finite spacing) with scalars.
 std::string InputProblem(vtkDataSet* input, vtkDataArray* scalars);
 
-/// Scalars of several independent components do not peel under a 2D
-/// transfer function (one table per component) yet.
-std::string ComponentsProblem(vtkVolumeProperty* property, vtkDataArray* scalars);
-
 /// A setting that cannot mean anything with this input, for an error (the
 /// stock image is drawn): a 2D transfer function on dependent components.
 std::string PeelInputError(vtkVolumeMapper* mapper, vtkVolume* vol);
@@ -46,7 +42,7 @@ std::string PropertyProblem(vtkVolumeProperty* property);
 
 /// Why the peel cannot render this volume (the first problem found): the
 /// input, partitions, a label-map mask, the depth pass and render-to-image
-/// modes, the property, the scalars' components.
+/// modes, the property, a flap transfer function with several components.
 std::string PeelProblem(vtkPeelVolumeMapper* mapper, vtkVolume* vol);
 
 /// Why VTK's ray caster cannot draw the mapper's input at all, after

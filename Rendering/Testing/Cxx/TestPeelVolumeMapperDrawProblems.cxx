@@ -15,7 +15,7 @@
 //  - slice blending without a plane as the slice function (none, or a
 //    sphere: VTK's ray caster's shader does not compile), then with one;
 //    slice blending of two independent components (does not compile
-//    either; from VTK 9.2 on nor does a 2D transfer function on them),
+//    either, nor does a 2D transfer function on them),
 //    then of two dependent ones.
 // Each case renders three times with one message, finite pixels and the
 // input unchanged; a good input afterwards draws with no message, and the
@@ -33,7 +33,6 @@
 #include "vtkPlane.h"
 #include "vtkShortArray.h"
 #include "vtkSphere.h"
-#include "vtkVersionMacros.h"
 
 #include <string>
 
@@ -281,9 +280,7 @@ void SliceCases(peeltest::MessageCapture* capture)
       rig.Foreground() == 0,
     "slice blending of two independent components: one message, nothing drawn (" + All(capture) +
       ")");
-#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 2)
-  // From VTK 9.2 on, a 2D transfer function on independent components
-  // does not compile either.
+  // Nor does a 2D transfer function on independent components.
   rig.Mapper->SetBlendModeToComposite();
   const double range[2] = { 0.0, 255.0 };
   vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
@@ -295,7 +292,6 @@ void SliceCases(peeltest::MessageCapture* capture)
       All(capture) + ")");
   property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
   rig.Mapper->SetBlendModeToSlice();
-#endif
   property->IndependentComponentsOff();
   Check(
     rig.Render(capture, "slice blending of two dependent components") == 0 && rig.Foreground() > 0,

@@ -1,7 +1,6 @@
 // Inputs the peel does not support render without it, with one clear warning
 // (not one per frame), and look exactly like the stock mapper's render:
-// two independent components under a 2D transfer function (VTK 9.1), two
-// components
+// two components
 // with a flap transfer function of its own, a 2D transfer function over a second
 // array, a label-map mask input, a partitioned volume.
 // A view from the surface point itself (perspective, zero view vector) still
@@ -18,7 +17,6 @@
 #include "vtkPeelPicker.h"
 #include "vtkPeelTransferFunctionPresets.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkVersionMacros.h"
 #include "vtkVolumePicker.h"
 
 #include <cmath>
@@ -85,9 +83,8 @@ int TestPeelVolumeMapperFallback(int, char*[])
 {
   vtkNew<vtkTest::ErrorObserver> warnings;
 
-  // Two independent components under a 2D transfer function (one table
-  // per component), and two components with a flap transfer function of
-  // its own: the stock image.
+  // Two components with a flap transfer function of its own: the stock
+  // image.
   {
     auto phantom = peeltest::MakePhantom(32);
     vtkNew<vtkImageData> twoComponents;
@@ -108,23 +105,6 @@ int TestPeelVolumeMapperFallback(int, char*[])
     peeltest::PlaceOnSurface(scene.Peel, phantom, up, 0.5);
     peeltest::LookAt(scene.Renderer, phantom, 0.0, 30.0);
     scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
-#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION < 2
-    // (From VTK 9.2 on the ray caster cannot compile this shader:
-    // TestPeelVolumeMapperDrawProblems.)
-    const double range[2] = { 0.0, 255.0 };
-    vtkPeelTransferFunctionPresets::ApplyPhantom2D(property, range);
-    property->SetTransferFunction2D(1, property->GetTransferFunction2D(0));
-    scene.Window->Render();
-    Check(warnings->CheckWarningMessage(
-            "2D transfer functions on 2 independent components are not supported yet") == 0,
-      "two independent components, a 2D transfer function: a clear warning");
-    scene.Window->Render();
-    Check(!warnings->GetWarning(), "the warning is not repeated every frame");
-    Check(DifferenceToStock(
-            scene, scene.Mapper->GetInputAlgorithm(), vtkVolumeMapper::COMPOSITE_BLEND) == 0,
-      "two independent components, a 2D transfer function: the stock image");
-    property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
-#endif
     property->IndependentComponentsOff();
     scene.Mapper->SetPeeledColor(vtkNew<vtkColorTransferFunction>());
     scene.Window->Render();
