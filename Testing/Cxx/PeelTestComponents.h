@@ -51,10 +51,6 @@ inline vtkSmartPointer<vtkImageAppendComponents> MakeComponents(
   colors->SetInputConnection(density);
   colors->SetLookupTable(color);
   colors->SetOutputFormatToRGB();
-  // One thread: vtkColorTransferFunction::GetTable rebuilds its table
-  // without a lock, and threads that race on it lose one (a leak that
-  // AddressSanitizer reports).
-  colors->SetNumberOfThreads(1);
   append->AddInputConnection(scene == RGBA ? colors->GetOutputPort() : density);
   append->AddInputConnection(scene == RGBA ? density : labels->GetOutputPort());
   append->Update();
